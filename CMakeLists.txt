@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.18)
+project(wrisees VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(WRISEES_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(WRISEES_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(WRISEES_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+add_compile_options(-Wall -Wextra)
+if(WRISEES_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(TCL REQUIRED)
+find_path(SUITESPARSE_INCLUDE_DIR umfpack.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(UMFPACK_LIB umfpack REQUIRED)
+find_library(CHOLMOD_LIB cholmod REQUIRED)
+find_library(AMD_LIB amd REQUIRED)
+find_library(SSCONFIG_LIB suitesparseconfig REQUIRED)
+find_path(SPECTRA_INCLUDE_DIR Spectra/SymGEigsShiftSolver.h REQUIRED)
+
+# The FE core and the elements: a library with no Tcl types, shared by the
+# interpreter, the tests and (later) the OpenSees plugin.
+file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp elements/*.cpp)
+add_library(wricore STATIC ${CORE_SOURCES})
+target_include_directories(wricore PUBLIC include elements
+  ${SUITESPARSE_INCLUDE_DIR} ${SPECTRA_INCLUDE_DIR})
+target_link_libraries(wricore PUBLIC Eigen3::Eigen ${UMFPACK_LIB} ${CHOLMOD_LIB} ${AMD_LIB} ${SSCONFIG_LIB})
+target_compile_definitions(wricore PUBLIC EIGEN_MPL2_ONLY)
+
+# The Tcl command layer.
+file(GLOB TCL_SOURCES CONFIGURE_DEPENDS tcl/*.cpp)
+list(FILTER TCL_SOURCES EXCLUDE REGEX ".*/Main\\.cpp$")
+add_library(writcl STATIC ${TCL_SOURCES})
+target_include_directories(writcl PUBLIC tcl ${TCL_INCLUDE_PATH})
+target_link_libraries(writcl PUBLIC wricore ${TCL_LIBRARY})
+
+add_executable(wrisees tcl/Main.cpp)
+target_link_libraries(wrisees PRIVATE writcl)
+set_target_properties(wrisees PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+enable_testing()
+if(WRISEES_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(WRISEES_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  endif()
+endif()

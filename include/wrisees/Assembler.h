@@ -1,0 +1,66 @@
+// Sparse assembly with a pattern computed once per analysis: every element, nodal mass
+// and penalty row gets a scatter list into the CSC value array, refilled each iteration.
+#pragma once
+#include <Eigen/Sparse>
+#include <vector>
+
+#include "wrisees/DofMap.h"
+
+namespace wrisees {
+
+class Domain;
+class Element;
+class Node;
+
+enum class TangentKind { Current, Initial };
+
+class Assembler {
+ public:
+  void build(Domain& d, const DofMap& map);
+
+  /// A = c1*K + c2*C + c3*M over the free equations.
+  void assembleMatrix(double c1, double c2, double c3, TangentKind kind);
+  /// K only (c1 = 1) or M only, used by eigen.
+  void assembleMass();
+  /// R = P - F_int (static) or P - F_int - C*V - M*A (dynamic).
+  void assembleResidual(Eigen::VectorXd& R, bool dynamic, const Eigen::VectorXd& U);
+
+  Eigen::SparseMatrix<double>& matrix() { return A_; }
+  const Eigen::SparseMatrix<double>& matrix() const { return A_; }
+  /// True if the matrix values are symmetric to round-off.
+  bool isSymmetric() const;
+  /// True if every element has constant K, C, M (no penalty state either).
+  bool allLinear() const;
+  int largestElementSize() const { return maxSize_; }
+
+ private:
+  struct MatScatter {
+    int value;
+    int local;
+    double c;
+  };
+  struct VecScatter {
+    int eq;
+    int local;
+    double c;
+  };
+  struct Item {
+    Element* element = nullptr;
+    Node* node = nullptr;
+    std::vector<MatScatter> mat;
+    std::vector<VecScatter> vec;
+  };
+  void buildItem(Item& it, const std::vector<int>& flatDofs, const DofMap& map,
+                 std::vector<std::vector<int>>* columns);
+
+  const DofMap* map_ = nullptr;
+  std::vector<Item> items_;
+  std::vector<MatScatter> penaltyMat_;
+  Eigen::SparseMatrix<double> A_;
+  std::vector<int> transposeIndex_;
+  Eigen::MatrixXd work_;
+  Eigen::VectorXd workV_;
+  int maxSize_ = 0;
+};
+
+}  // namespace wrisees

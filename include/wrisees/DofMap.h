@@ -1,0 +1,75 @@
+// Constraint handling and equation numbering: maps every node DOF to a combination
+// of equations (Plain, Transformation) or keeps all DOFs free (Penalty). docs/fe-core.md §2.
+#pragma once
+#include <Eigen/Dense>
+#include <unordered_map>
+#include <vector>
+
+namespace wrisees {
+
+class Domain;
+class Node;
+struct SPConstraint;
+
+enum class HandlerType { Plain, Transformation, Penalty };
+enum class NumbererType { Plain, RCM };
+
+struct HandlerOptions {
+  HandlerType type = HandlerType::Plain;
+  double alphaSP = 0.0, alphaMP = 0.0;
+};
+
+/// One contribution to a node DOF: c * U[eq] (eq >= 0) or c * g[slot] (eq = -1 - slot).
+struct DofTerm {
+  int eq;
+  double c;
+};
+
+/// A penalty row alpha * (r . u - g) with r over equations (Penalty handler only).
+struct PenaltyRow {
+  std::vector<DofTerm> r;
+  double alpha;
+  int spSlot;  ///< prescribed value slot for SP rows, -1 for MP rows
+};
+
+class DofMap {
+ public:
+  void build(Domain& d, const HandlerOptions& h, NumbererType numberer);
+
+  int numEquations() const { return neq_; }
+  int numNodeDofs() const { return static_cast<int>(termStart_.size()) - 1; }
+  /// Flat index of DOF 0 of a node (-1 if the node is unknown).
+  int nodeBase(int nodeTag) const;
+  const DofTerm* termsBegin(int flat) const { return terms_.data() + termStart_[flat]; }
+  const DofTerm* termsEnd(int flat) const { return terms_.data() + termStart_[flat + 1]; }
+  /// The node DOF (node tag, dof) that owns equation eq.
+  std::pair<int, int> equationOwner(int eq) const { return eqOwner_[eq]; }
+  const std::vector<PenaltyRow>& penaltyRows() const { return penalty_; }
+  const std::vector<Node*>& nodes() const { return nodeList_; }
+
+  /// Current prescribed values (from the SP constraints' currentValue).
+  void refreshPrescribed(const Domain& d);
+  double prescribed(int slot) const { return g_[slot]; }
+
+  /// Node trial response from equation vectors (V, A may be null: left unchanged).
+  void setNodeTrial(const Eigen::VectorXd& U, const Eigen::VectorXd* V,
+                    const Eigen::VectorXd* A) const;
+  /// Equation vectors from the nodes' committed response.
+  void gatherCommitted(Eigen::VectorXd& U, Eigen::VectorXd& V, Eigen::VectorXd& A) const;
+  /// Expand an equation vector to the node DOFs of a node (no prescribed part).
+  void expandToNode(const Eigen::VectorXd& x, const Node& n, Eigen::VectorXd& out) const;
+
+ private:
+  int neq_ = 0;
+  std::vector<Node*> nodeList_;
+  std::unordered_map<int, int> nodeBase_;
+  std::vector<int> termStart_;
+  std::vector<DofTerm> terms_;
+  std::vector<std::pair<int, int>> eqOwner_;
+  std::vector<Node*> eqOwnerNode_;
+  std::vector<int> slotSP_;  ///< SP tag of each prescribed slot
+  std::vector<double> g_;
+  std::vector<PenaltyRow> penalty_;
+};
+
+}  // namespace wrisees

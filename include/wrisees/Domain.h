@@ -1,0 +1,73 @@
+// The model: nodes, elements, constraints, load patterns and recorders, plus the
+// domain time. Any topological change bumps version() so analyses rebuild their maps.
+#pragma once
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "wrisees/Constraints.h"
+#include "wrisees/Element.h"
+#include "wrisees/LoadPattern.h"
+#include "wrisees/Node.h"
+#include "wrisees/Recorder.h"
+
+namespace wrisees {
+
+class Domain {
+ public:
+  Node& addNode(std::unique_ptr<Node> n);
+  Element& addElement(std::unique_ptr<Element> e);
+  /// Returns the SP tag, or -1 when the DOF already has a domain-level SP (skipped).
+  int addSP(SPConstraint sp);
+  int addMP(MPConstraint mp);
+  LoadPattern& addPattern(std::unique_ptr<LoadPattern> p);
+  int addRecorder(std::unique_ptr<Recorder> r);
+
+  Node* node(int tag);
+  Element* element(int tag);
+  LoadPattern* pattern(int tag);
+  bool hasFixedSP(int node, int dof) const;
+
+  void removeElement(int tag);
+  void removeNode(int tag);
+  void removePattern(int tag);
+  void removeSP(int tag);
+  void removeMP(int constrainedNode);
+  void removeRecorders();
+  void clear();
+
+  const std::map<int, std::unique_ptr<Node>>& nodes() const { return nodes_; }
+  const std::map<int, std::unique_ptr<Element>>& elements() const { return elements_; }
+  const std::map<int, SPConstraint>& sps() const { return sps_; }
+  std::map<int, SPConstraint>& sps() { return sps_; }
+  const std::map<int, MPConstraint>& mps() const { return mps_; }
+  const std::map<int, std::unique_ptr<LoadPattern>>& patterns() const { return patterns_; }
+
+  /// Evaluate every pattern at time t: node loads and current SP values.
+  void applyLoads(double t);
+  /// Freeze all existing patterns at their current factor (`loadConst`).
+  void setLoadConst();
+
+  void commit();
+  void revertToLastCommit();
+  void revertToStart();
+  void record();
+  void flushRecorders();
+
+  double time = 0.0;
+  double committedTime = 0.0;
+  int version() const { return version_; }
+  void touch() { ++version_; }
+
+ private:
+  std::map<int, std::unique_ptr<Node>> nodes_;
+  std::map<int, std::unique_ptr<Element>> elements_;
+  std::map<int, SPConstraint> sps_;
+  std::map<int, MPConstraint> mps_;
+  std::map<int, std::unique_ptr<LoadPattern>> patterns_;
+  std::vector<std::unique_ptr<Recorder>> recorders_;
+  int nextSP_ = 0, nextMP_ = 0, nextRecorder_ = 0;
+  int version_ = 0;
+};
+
+}  // namespace wrisees

@@ -1,0 +1,83 @@
+// The element interface of the FE core: tangent, damping, mass and resisting force
+// over the element's DOFs, plus Rayleigh damping exactly as OpenSees' Element base.
+#pragma once
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+namespace wrisees {
+
+class Domain;
+class Node;
+
+using MatRef = Eigen::Ref<const Eigen::MatrixXd>;
+using VecRef = Eigen::Ref<const Eigen::VectorXd>;
+
+class Element {
+ public:
+  Element(int tag, std::vector<int> nodeTags);
+  virtual ~Element() = default;
+  Element(const Element&) = delete;
+  Element& operator=(const Element&) = delete;
+
+  int tag() const { return tag_; }
+  const std::vector<int>& nodeTags() const { return nodeTags_; }
+  const std::vector<Node*>& nodes() const { return nodes_; }
+  virtual const char* typeName() const = 0;
+
+  /// Resolve node pointers and build constant data; throws InputError on bad geometry.
+  void setDomain(Domain& d);
+  int numDOF() const { return numDOF_; }
+
+  /// Recompute the trial state from the nodes' trial response.
+  virtual void update() {}
+  virtual MatRef tangent() = 0;
+  virtual MatRef initialTangent() { return tangent(); }
+  /// Damping matrix: Rayleigh part (if the element takes part) plus element damping.
+  virtual MatRef damping();
+  virtual MatRef mass();
+  /// Static resisting force (includes material viscous stresses).
+  virtual VecRef resistingForce() = 0;
+  /// Resisting force including inertia and Rayleigh damping forces.
+  virtual VecRef resistingForceIncInertia();
+
+  /// True when K, C and M are constant (lets the analysis reuse a factorisation).
+  virtual bool isLinear() const { return true; }
+  virtual bool hasMass() const { return false; }
+  virtual bool hasElementDamping() const { return false; }
+  virtual void commit();
+  virtual void revertToLastCommit() {}
+  virtual void revertToStart() {}
+
+  /// Named response for recorders and eleResponse; false when the name is unknown.
+  virtual bool response(const std::vector<std::string>& args, std::vector<double>& out);
+
+  void setRayleigh(double alphaM, double betaK, double betaK0, double betaKc);
+  bool hasRayleigh() const { return alphaM_ != 0 || betaK_ != 0 || betaK0_ != 0 || betaKc_ != 0; }
+  /// twoNodeLink and zeroLength only take part with -doRayleigh.
+  virtual bool takesRayleigh() const { return true; }
+  bool dampingIsNonzero() const { return (takesRayleigh() && hasRayleigh()) || hasElementDamping(); }
+
+  /// Element DOF vector of the nodes' trial displacement / velocity / acceleration.
+  void gatherTrialDisp(Eigen::VectorXd& u) const;
+  void gatherTrialVel(Eigen::VectorXd& v) const;
+  void gatherTrialAccel(Eigen::VectorXd& a) const;
+
+ protected:
+  virtual void setUp(Domain& d) = 0;
+  /// Rayleigh matrix aM*M + bK*K + bK0*K0 + bKc*Kc into C.
+  void addRayleighDamping(Eigen::MatrixXd& C);
+
+  std::vector<Node*> nodes_;
+  int numDOF_ = 0;
+  double alphaM_ = 0, betaK_ = 0, betaK0_ = 0, betaKc_ = 0;
+  Eigen::MatrixXd Kcommit_;    ///< committed tangent, kept only when betaKc != 0
+  Eigen::MatrixXd workC_, workM_;
+  Eigen::VectorXd workP_, workV_, workA_;
+
+ private:
+  int tag_;
+  std::vector<int> nodeTags_;
+};
+
+}  // namespace wrisees

@@ -1,0 +1,174 @@
+#include "wrisees/Algorithm.h"
+
+#include <Eigen/QR>
+#include <cmath>
+#include <iostream>
+
+#include "wrisees/AnalysisModel.h"
+#include "wrisees/ConvergenceTest.h"
+#include "wrisees/Integrator.h"
+
+namespace wrisees {
+
+int LinearAlgorithm::solveStep(AnalysisModel& m, Integrator& in, ConvergenceTest*) {
+  in.formUnbalance(m);
+  if (!(factorOnce_ && factored_)) {
+    in.formTangent(m, initial_ ? TangentKind::Initial : TangentKind::Current);
+    factored_ = true;
+  }
+  m.solve();
+  in.update(m);
+  lastIterations = 1;
+  return 0;
+}
+
+int NewtonAlgorithm::solveStep(AnalysisModel& m, Integrator& in, ConvergenceTest* test) {
+  in.formUnbalance(m);
+  test->start();
+  int iter = 0, result = -1;
+  do {
+    bool form = true;
+    if (factorOnce_ && factored_) form = false;
+    if (modified_ && iter > 0) form = false;
+    if (modified_ && tangent_ == Tangent::Initial && factored_) form = false;
+    if (form) {
+      TangentKind kind = TangentKind::Current;
+      if (tangent_ == Tangent::Initial || (tangent_ == Tangent::InitialThenCurrent && iter == 0))
+        kind = TangentKind::Initial;
+      in.formTangent(m, kind);
+      factored_ = true;
+    }
+    m.solve();
+    in.update(m);
+    in.formUnbalance(m);
+    result = test->test(m.R, m.dU);
+    ++iter;
+  } while (result == -1);
+  lastIterations = iter;
+  return result == -2 ? -3 : result;
+}
+
+KrylovNewtonAlgorithm::KrylovNewtonAlgorithm(bool iterateInitial, bool incrementInitial, int maxDim)
+    : iterInitial_(iterateInitial), incrInitial_(incrementInitial), maxDim_(maxDim) {}
+
+int KrylovNewtonAlgorithm::solveStep(AnalysisModel& m, Integrator& in, ConvergenceTest* test) {
+  const int n = m.map.numEquations();
+  if (static_cast<int>(v_.size()) != maxDim_ + 2) {
+    v_.assign(maxDim_ + 2, Eigen::VectorXd());
+    Av_.assign(maxDim_ + 2, Eigen::VectorXd());
+  }
+  for (auto& x : v_) x.setZero(n);
+  for (auto& x : Av_) x.setZero(n);
+  work_.setZero(n);
+  int dim = 0;
+  in.formUnbalance(m);
+  in.formTangent(m, incrInitial_ ? TangentKind::Initial : TangentKind::Current);
+  test->start();
+  int iter = 0, result = -1;
+  do {
+    m.solve();
+    // Krylov acceleration of the modified-Newton correction (OpenSees KrylovAccelerator).
+    Eigen::VectorXd& r = work_;
+    r = m.dU;
+    Av_[dim] = r;
+    if (dim > 0) {
+      Av_[dim - 1] -= r;
+      Eigen::MatrixXd Amat(n, dim);
+      for (int i = 0; i < dim; ++i) Amat.col(i) = Av_[i];
+      Eigen::VectorXd c = Amat.colPivHouseholderQr().solve(r);
+      for (int j = 0; j < dim; ++j) {
+        r += c[j] * v_[j];
+        r -= c[j] * Av_[j];
+      }
+    }
+    v_[dim] = r;
+    ++dim;
+    Eigen::VectorXd soeX = m.dU;
+    m.dU = r;
+    in.update(m);
+    in.formUnbalance(m);
+    result = test->test(m.R, soeX);
+    ++iter;
+    if (result == -1 && dim > maxDim_) {
+      dim = 0;
+      in.formTangent(m, iterInitial_ ? TangentKind::Initial : TangentKind::Current);
+    }
+  } while (result == -1);
+  lastIterations = iter;
+  return result == -2 ? -3 : result;
+}
+
+NewtonLineSearchAlgorithm::NewtonLineSearchAlgorithm(Type t, double tol, int maxIter, double minEta,
+                                                     double maxEta, bool print)
+    : type_(t), tol_(tol), maxIter_(maxIter), minEta_(minEta), maxEta_(maxEta), print_(print) {}
+
+int NewtonLineSearchAlgorithm::solveStep(AnalysisModel& m, Integrator& in, ConvergenceTest* test) {
+  in.formUnbalance(m);
+  test->start();
+  int iter = 0, result = -1;
+  do {
+    in.formTangent(m, TangentKind::Current);
+    m.solve();
+    dx_ = m.dU;
+    const double sInit = -dx_.dot(m.R);
+    in.update(m);
+    in.formUnbalance(m);
+    const bool converged = [&] {
+      ConvergenceTest probe = *test;
+      probe.start();
+      return probe.test(m.R, dx_) > 0;
+    }();
+    if (!converged) {
+      // Interpolated line search on s(eta) = -dx . R(U0 + eta dx) (Crisfield).
+      double s = -dx_.dot(m.R);
+      double r0 = sInit != 0.0 ? std::fabs(s / sInit) : 0.0;
+      double eta = 1.0, etaPrev = 1.0, r = r0;
+      int count = 0;
+      double sa = sInit, etaA = 0.0;  // bracket end for regula falsi / bisection
+      while (r0 > tol_ && s != sInit && r > tol_ && count < maxIter_) {
+        ++count;
+        double etaNew;
+        switch (type_) {
+          case Type::Bisection:
+            // Bracket [etaA, eta] with s(etaA) of the other sign: halve it.
+            etaNew = s * sa < 0 ? 0.5 * (etaA + eta) : 2.0 * eta;
+            break;
+          case Type::Secant:
+          case Type::RegulaFalsi:
+            etaNew = eta - s * (eta - etaA) / (s - sa);
+            break;
+          default: etaNew = eta * (-sInit / (s - sInit)); break;
+        }
+        if (etaNew > maxEta_) etaNew = maxEta_;
+        if (r > r0) etaNew = 1.0;
+        if (etaNew < minEta_) etaNew = minEta_;
+        if (etaNew == etaPrev) break;
+        if ((type_ == Type::RegulaFalsi || type_ == Type::Bisection) && s * sa > 0) {
+          sa = s;
+          etaA = eta;
+        } else if (type_ == Type::Secant) {
+          sa = s;
+          etaA = eta;
+        }
+        m.dU = (etaNew - etaPrev) * dx_;
+        in.update(m);
+        in.formUnbalance(m);
+        s = -dx_.dot(m.R);
+        r = sInit != 0.0 ? std::fabs(s / sInit) : 0.0;
+        etaPrev = eta = etaNew;
+        if (print_)
+          std::cerr << "LineSearch - iteration: " << count << " , eta(j) : " << eta
+                    << " , Ratio |sj/s0| = " << r << "\n";
+      }
+      m.dU = eta * dx_;
+    } else {
+      m.dU = dx_;
+    }
+    result = test->test(m.R, m.dU);
+    ++iter;
+  } while (result == -1);
+  lastIterations = iter;
+  return result == -2 ? -3 : result;
+}
+
+}  // namespace wrisees

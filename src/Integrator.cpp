@@ -1,0 +1,79 @@
+#include "wrisees/Integrator.h"
+
+#include <algorithm>
+
+#include "wrisees/AnalysisModel.h"
+#include "wrisees/Domain.h"
+#include "wrisees/Error.h"
+
+namespace wrisees {
+
+void Integrator::start(AnalysisModel& m) {
+  m.map.gatherCommitted(m.Uc, m.Vc, m.Ac);
+  m.U = m.Uc;
+  m.V = m.Vc;
+  m.A = m.Ac;
+}
+
+void Integrator::commit(AnalysisModel& m) {
+  m.Uc = m.U;
+  m.Vc = m.V;
+  m.Ac = m.A;
+  m.domain.commit();
+  m.domain.record();
+}
+
+void Integrator::formTangent(AnalysisModel& m, TangentKind kind) {
+  m.formAndFactor(c1_, c2_, c3_, kind);
+}
+
+void Integrator::formUnbalance(AnalysisModel& m) {
+  m.assembler.assembleResidual(m.R, isTransient(), m.U);
+}
+
+LoadControl::LoadControl(double dLambda, int Jd, double minLambda, double maxLambda)
+    : dLambda_(dLambda), Jd_(Jd), min_(minLambda), max_(maxLambda) {}
+
+void LoadControl::newStep(AnalysisModel& m, double) {
+  // OpenSees: dLambda <- dLambda * Jd / (iterations of the last step), clipped.
+  if (lastIterations > 0) {
+    dLambda_ *= static_cast<double>(Jd_) / lastIterations;
+    dLambda_ = std::clamp(dLambda_, std::min(min_, max_), std::max(min_, max_));
+  }
+  m.U = m.Uc;
+  m.domain.time = m.domain.committedTime + dLambda_;
+  m.domain.applyLoads(m.domain.time);
+  m.pushTrial(false);
+}
+
+void LoadControl::update(AnalysisModel& m) {
+  m.U += m.dU;
+  m.pushTrial(false);
+}
+
+Newmark::Newmark(double gamma, double beta) : gamma_(gamma), beta_(beta) {
+  if (beta <= 0.0) throw InputError("integrator Newmark: beta must be > 0 for the displacement form");
+}
+
+void Newmark::newStep(AnalysisModel& m, double dt) {
+  if (dt <= 0.0) throw InputError("analyze: a transient analysis needs a time step dt > 0");
+  c1_ = 1.0;
+  c2_ = gamma_ / (beta_ * dt);
+  c3_ = 1.0 / (beta_ * dt * dt);
+  // Predictor with the displacement kept (OpenSees Newmark::newStep).
+  m.U = m.Uc;
+  m.V = (1.0 - gamma_ / beta_) * m.Vc + dt * (1.0 - 0.5 * gamma_ / beta_) * m.Ac;
+  m.A = (1.0 - 0.5 / beta_) * m.Ac - m.Vc / (beta_ * dt);
+  m.domain.time = m.domain.committedTime + dt;
+  m.domain.applyLoads(m.domain.time);
+  m.pushTrial(true);
+}
+
+void Newmark::update(AnalysisModel& m) {
+  m.U += m.dU;
+  m.V += c2_ * m.dU;
+  m.A += c3_ * m.dU;
+  m.pushTrial(true);
+}
+
+}  // namespace wrisees

@@ -1,0 +1,373 @@
+// constraints, numberer, system, test, algorithm, integrator, analysis, analyze, eigen,
+// loadConst, setTime, getTime, wipe, wipeAnalysis, remove (OpenSees object lifetimes).
+#include <cstdio>
+#include <iostream>
+
+#include "CommandRegistry.h"
+#include "Session.h"
+#include "wrisees/Error.h"
+
+namespace wrisees {
+
+namespace {
+
+void noMore(Args& a) {
+  if (a.more()) a.fail("unexpected argument '" + a.peek() + "'");
+}
+
+void cmdConstraints(Session& s, Args& a) {
+  std::string type = a.str("handler type");
+  HandlerOptions h;
+  if (type == "Plain") h.type = HandlerType::Plain;
+  else if (type == "Transformation") h.type = HandlerType::Transformation;
+  else if (type == "Penalty") {
+    h.type = HandlerType::Penalty;
+    h.alphaSP = a.number("alphaSP");
+    h.alphaMP = a.number("alphaMP");
+    if (h.alphaSP <= 0 || h.alphaMP <= 0) a.fail("the penalty factors must be > 0");
+  } else if (type == "Lagrange") {
+    a.fail("Lagrange is not supported; use Transformation (exact) or Penalty");
+  } else {
+    a.fail("unknown handler '" + type + "'; expected Plain, Transformation or Penalty");
+  }
+  noMore(a);
+  if (s.analysis)
+    std::cerr << "WARNING constraints: the analysis already exists; the new handler takes effect "
+                 "after wipeAnalysis (as in OpenSees)\n";
+  s.handler = h;
+  s.handlerGiven = true;
+}
+
+void cmdNumberer(Session& s, Args& a) {
+  std::string type = a.str("numberer type");
+  if (type == "Plain") s.numberer = NumbererType::Plain;
+  else if (type == "RCM" || type == "AMD") s.numberer = NumbererType::RCM;
+  else a.fail("unknown numberer '" + type + "'; expected Plain, RCM or AMD");
+  if (s.analysis)
+    std::cerr << "WARNING numberer: the analysis already exists; the new numberer takes effect "
+                 "after wipeAnalysis (as in OpenSees)\n";
+}
+
+void cmdSystem(Session& s, Args& a) {
+  std::string name = a.str("system type");
+  auto solver = makeLinearSolver(name);  // validates the name
+  while (a.more()) {
+    std::string opt = a.str("option");
+    if (opt != "p" && opt != "piv" && opt != "-piv" && opt != "-lvalueFact" && opt != "-factLVALUE")
+      a.fail("unknown option '" + opt + "'");
+    if (opt == "-lvalueFact" || opt == "-factLVALUE") a.number("fill factor");
+  }
+  s.systemName = name;
+  if (s.analysis) s.analysis->setSolver(std::move(solver));
+}
+
+void cmdTest(Session& s, Args& a) {
+  std::string type = a.str("test type");
+  ConvergenceTest::Kind k;
+  if (type == "NormUnbalance") k = ConvergenceTest::Kind::NormUnbalance;
+  else if (type == "NormDispIncr") k = ConvergenceTest::Kind::NormDispIncr;
+  else if (type == "EnergyIncr") k = ConvergenceTest::Kind::EnergyIncr;
+  else a.fail("unsupported test '" + type + "'; expected NormUnbalance, NormDispIncr or EnergyIncr");
+  a.setContext("test " + type);
+  double tol = a.number("tol");
+  int maxIter = a.integer("maxIter");
+  int print = a.more() ? a.integer("printFlag") : 0;
+  double normType = a.more() ? a.number("normType") : 2.0;
+  double maxTol = a.more() ? a.number("maxTol") : 1.7e307;
+  noMore(a);
+  if (tol < 0) a.fail("tol must be >= 0");
+  if (maxIter < 1) a.fail("maxIter must be >= 1");
+  auto t = std::make_unique<ConvergenceTest>(k, tol, maxIter, print, normType, maxTol);
+  if (s.analysis) s.analysis->setTest(std::move(t));
+  else s.test = std::move(t);
+}
+
+std::unique_ptr<Algorithm> parseAlgorithm(Args& a) {
+  std::string type = a.str("algorithm type");
+  a.setContext("algorithm " + type);
+  if (type == "Linear") {
+    bool initial = false, once = false;
+    while (a.more()) {
+      std::string f = a.str("option");
+      if (f == "-initial") initial = true;
+      else if (f == "-factorOnce") once = true;
+      else if (f == "-secant") a.fail("-secant is not supported");
+      else a.fail("unknown option '" + f + "'");
+    }
+    return std::make_unique<LinearAlgorithm>(initial, once);
+  }
+  if (type == "Newton" || type == "ModifiedNewton") {
+    auto t = NewtonAlgorithm::Tangent::Current;
+    bool once = false;
+    while (a.more()) {
+      std::string f = a.str("option");
+      if (f == "-initial") t = NewtonAlgorithm::Tangent::Initial;
+      else if (f == "-initialThenCurrent" && type == "Newton") t = NewtonAlgorithm::Tangent::InitialThenCurrent;
+      else if (f == "-factorOnce" || f == "-factoronce") once = true;
+      else if (f == "-secant") a.fail("-secant is not supported");
+      else a.fail("unknown option '" + f + "'");
+    }
+    return std::make_unique<NewtonAlgorithm>(t, type == "ModifiedNewton", once);
+  }
+  if (type == "KrylovNewton") {
+    bool iterInit = false, incrInit = false;
+    int maxDim = 3;
+    while (a.more()) {
+      std::string f = a.str("option");
+      if (f == "-iterate" || f == "-increment") {
+        std::string v = a.str("tangent (current or initial)");
+        if (v != "current" && v != "initial") a.fail(f + ": expected current or initial, got '" + v + "'");
+        (f == "-iterate" ? iterInit : incrInit) = v == "initial";
+      } else if (f == "-maxDim") {
+        maxDim = a.integer("-maxDim");
+        if (maxDim < 1) a.fail("-maxDim must be >= 1");
+      } else a.fail("unknown option '" + f + "'");
+    }
+    return std::make_unique<KrylovNewtonAlgorithm>(iterInit, incrInit, maxDim);
+  }
+  if (type == "NewtonLineSearch") {
+    auto t = NewtonLineSearchAlgorithm::Type::InitialInterpolated;
+    double tol = 0.8, minEta = 0.1, maxEta = 10.0;
+    int maxIter = 10;
+    bool print = false;
+    while (a.more()) {
+      std::string f = a.str("option");
+      if (f == "-type") {
+        std::string v = a.str("-type");
+        if (v == "Bisection") t = NewtonLineSearchAlgorithm::Type::Bisection;
+        else if (v == "Secant") t = NewtonLineSearchAlgorithm::Type::Secant;
+        else if (v == "RegulaFalsi") t = NewtonLineSearchAlgorithm::Type::RegulaFalsi;
+        else if (v == "InitialInterpolated") t = NewtonLineSearchAlgorithm::Type::InitialInterpolated;
+        else a.fail("-type: expected Bisection, Secant, RegulaFalsi or InitialInterpolated, got '" + v + "'");
+      } else if (f == "-tol") tol = a.number("-tol");
+      else if (f == "-maxIter") maxIter = a.integer("-maxIter");
+      else if (f == "-minEta") minEta = a.number("-minEta");
+      else if (f == "-maxEta") maxEta = a.number("-maxEta");
+      else if (f == "-pFlag") print = a.integer("-pFlag") != 0;
+      else if (a.nextIsNumber() && f.size() > 0) a.fail("unknown option '" + f + "'");
+      else a.fail("unknown option '" + f + "'");
+    }
+    return std::make_unique<NewtonLineSearchAlgorithm>(t, tol, maxIter, minEta, maxEta, print);
+  }
+  a.fail("unsupported algorithm '" + type +
+         "'; expected Linear, Newton, ModifiedNewton, KrylovNewton or NewtonLineSearch");
+}
+
+void cmdAlgorithm(Session& s, Args& a) {
+  auto alg = parseAlgorithm(a);
+  if (s.analysis) s.analysis->setAlgorithm(std::move(alg));
+  else s.algorithm = std::move(alg);
+}
+
+void cmdIntegrator(Session& s, Args& a) {
+  std::string type = a.str("integrator type");
+  a.setContext("integrator " + type);
+  std::unique_ptr<Integrator> in;
+  if (type == "LoadControl") {
+    double dl = a.number("dLambda");
+    int Jd = 1;
+    double mn = dl, mx = dl;
+    if (a.remaining() >= 3) {
+      Jd = a.integer("Jd");
+      mn = a.number("minLambda");
+      mx = a.number("maxLambda");
+    } else if (a.more()) {
+      a.fail("give all three of Jd minLambda maxLambda, or none");
+    }
+    noMore(a);
+    in = std::make_unique<LoadControl>(dl, Jd, mn, mx);
+  } else if (type == "Newmark") {
+    double g = a.number("gamma"), b = a.number("beta");
+    if (a.accept("-form")) {
+      std::string f = a.str("-form");
+      if (f != "D" && f != "d" && f != "displacement")
+        a.fail("-form " + f + " is not supported; only the displacement form D");
+    }
+    noMore(a);
+    if (b <= 0) a.fail("beta must be > 0");
+    if (g <= 0) a.fail("gamma must be > 0");
+    in = std::make_unique<Newmark>(g, b);
+  } else {
+    a.fail("unsupported integrator '" + type + "'; expected LoadControl or Newmark");
+  }
+  if (s.analysis) {
+    if (s.analysis->isTransient() != in->isTransient())
+      a.fail(std::string("a ") + (s.analysis->isTransient() ? "transient" : "static") +
+             " analysis exists; use wipeAnalysis before changing to this integrator");
+    s.analysis->setIntegrator(std::move(in));
+  } else {
+    s.integrator = std::move(in);
+  }
+}
+
+std::unique_ptr<Analysis> makeAnalysis(Session& s, bool transient, bool quiet) {
+  HandlerOptions h = s.handler;
+  if (!s.handlerGiven && !quiet)
+    std::cerr << "WARNING analysis: no ConstraintHandler yet specified, PlainHandler default will be used\n";
+  auto an = std::make_unique<Analysis>(s.domain, transient, h, s.numberer);
+  an->setSolver(makeLinearSolver(s.systemName.empty() ? "ProfileSPD" : s.systemName));
+  if (s.test) an->setTest(std::move(s.test));
+  if (s.algorithm) an->setAlgorithm(std::move(s.algorithm));
+  if (s.integrator) {
+    if (s.integrator->isTransient() != transient)
+      throw CommandError(std::string("analysis: the integrator given is ") +
+                         (transient ? "static" : "transient") + "; use " +
+                         (transient ? "Newmark" : "LoadControl"));
+    an->setIntegrator(std::move(s.integrator));
+  }
+  return an;
+}
+
+void cmdAnalysis(Session& s, Args& a) {
+  std::string type = a.str("analysis type");
+  bool transient;
+  if (type == "Static") transient = false;
+  else if (type == "Transient" || type == "VariableTransient") transient = true;
+  else a.fail("unsupported analysis '" + type + "'; expected Static or Transient");
+  while (a.more()) {
+    std::string f = a.str("option");
+    if (f == "-numSubLevels" || f == "-numSubSteps") a.integer(f.c_str());
+    else a.fail("unknown option '" + f + "'");
+  }
+  if (s.analysis) {
+    if (s.analysis->isTransient() == transient) return;  // OpenSees: no-op
+    std::cerr << "WARNING analysis: replacing the existing " << (transient ? "static" : "transient")
+              << " analysis\n";
+    s.analysis.reset();
+  }
+  s.analysis = makeAnalysis(s, transient, false);
+}
+
+void cmdAnalyze(Session& s, Args& a) {
+  if (!s.analysis) a.fail("no analysis; define one with analysis Static or analysis Transient");
+  int n = a.integer("numIncr");
+  if (n < 0) a.fail("numIncr must be >= 0");
+  double dt = 0.0;
+  if (s.analysis->isTransient()) {
+    if (!a.more()) a.fail("a transient analysis needs the time step: analyze numIncr dt");
+    dt = a.number("dt");
+    if (dt <= 0) a.fail("dt must be > 0");
+  }
+  while (a.more()) {
+    std::string w = a.str("option");
+    if (w != "-noFlush") a.fail("unexpected argument '" + w + "' (variable time steps are not supported)");
+  }
+  int rc = s.analysis->analyze(n, dt);
+  setResult(a, rc);
+}
+
+void cmdEigen(Session& s, Args& a) {
+  int n = -1;
+  while (a.more()) {
+    std::string w = a.peek();
+    if (a.nextIsInteger()) {
+      n = a.integer("numModes");
+      continue;
+    }
+    a.str("flag");
+    std::string f = w[0] == '-' ? w.substr(1) : w;
+    if (f != "generalized" && f != "standard" && f != "genBandArpack" && f != "symmBandLapack" &&
+        f != "fullGenLapack" && f != "findLargest" && f != "symmBandLapackEigen")
+      a.fail("unknown option '" + w + "'");
+    if (f == "standard" || f == "findLargest") a.fail(w + " is not supported; only the lowest generalized modes");
+  }
+  if (n <= 0) a.fail("expected the number of modes (a positive integer)");
+  std::vector<double> lam;
+  if (s.analysis) {
+    lam = s.analysis->eigen(n);
+  } else {
+    // Unlike OpenSees, no analysis object is kept behind the user's back.
+    HandlerOptions h = s.handlerGiven ? s.handler : HandlerOptions{HandlerType::Transformation, 0, 0};
+    Analysis an(s.domain, true, h, s.numberer);
+    an.setSolver(makeLinearSolver("UmfPack"));
+    lam = an.eigen(n);
+  }
+  setResult(a, lam);
+}
+
+void cmdLoadConst(Session& s, Args& a) {
+  s.domain.setLoadConst();
+  if (a.more()) {
+    std::string f = a.str("option");
+    if (f != "-time") a.fail("unknown option '" + f + "'; expected -time t");
+    double t = a.number("-time");
+    s.domain.time = s.domain.committedTime = t;
+  }
+  noMore(a);
+}
+
+void cmdSetTime(Session& s, Args& a) {
+  double t = a.number("time");
+  noMore(a);
+  s.domain.time = s.domain.committedTime = t;
+}
+
+void cmdGetTime(Session& s, Args& a) {
+  if (a.more()) {
+    std::string fmt = a.str("format");
+    char buf[128];
+    std::snprintf(buf, sizeof buf, fmt.c_str(), s.domain.committedTime);
+    setResultString(a, buf);
+    return;
+  }
+  setResult(a, s.domain.committedTime);
+}
+
+void cmdWipe(Session& s, Args& a) {
+  noMore(a);
+  s.wipe();
+}
+
+void cmdWipeAnalysis(Session& s, Args& a) {
+  noMore(a);
+  s.wipeAnalysis();
+}
+
+void cmdRemove(Session& s, Args& a) {
+  std::string what = a.str("object type");
+  if (what == "element" || what == "ele") s.domain.removeElement(a.integer("element tag"));
+  else if (what == "node") s.domain.removeNode(a.integer("node tag"));
+  else if (what == "loadPattern" || what == "pattern") s.domain.removePattern(a.integer("pattern tag"));
+  else if (what == "timeSeries") {
+    int t = a.integer("time series tag");
+    if (!s.series.erase(t)) a.fail("time series " + std::to_string(t) + " does not exist");
+  } else if (what == "recorders") s.domain.removeRecorders();
+  else if (what == "sp" || what == "SPconstraint") {
+    int first = a.integer("sp tag or node tag");
+    if (a.more()) {
+      int dof = a.integer("dof") - 1;
+      int pattern = a.more() ? a.integer("pattern tag") : -1;
+      std::vector<int> hit;
+      for (auto& [t, sp] : s.domain.sps())
+        if (sp.node == first && sp.dof == dof && (pattern < 0 || sp.pattern == pattern)) hit.push_back(t);
+      if (hit.empty()) a.fail("no sp constraint on node " + std::to_string(first) + " dof " + std::to_string(dof + 1));
+      for (int t : hit) s.domain.removeSP(t);
+    } else {
+      s.domain.removeSP(first);
+    }
+  } else if (what == "mp" || what == "MPconstraint") s.domain.removeMP(a.integer("constrained node tag"));
+  else a.fail("unknown object type '" + what + "'; expected element, node, loadPattern, timeSeries, recorders, sp or mp");
+  noMore(a);
+}
+
+}  // namespace
+
+void registerAnalysisCommands(CommandRegistry& r) {
+  r.add("constraints", cmdConstraints);
+  r.add("numberer", cmdNumberer);
+  r.add("system", cmdSystem);
+  r.add("test", cmdTest);
+  r.add("algorithm", cmdAlgorithm);
+  r.add("integrator", cmdIntegrator);
+  r.add("analysis", cmdAnalysis);
+  r.add("analyze", cmdAnalyze);
+  r.add("eigen", cmdEigen);
+  r.add("loadConst", cmdLoadConst);
+  r.add("setTime", cmdSetTime);
+  r.add("getTime", cmdGetTime);
+  r.add("wipe", cmdWipe);
+  r.add("wipeAnalysis", cmdWipeAnalysis);
+  r.add("remove", cmdRemove);
+}
+
+}  // namespace wrisees
