@@ -14,6 +14,9 @@ namespace {
 /// UMFPACK sparse LU: general (nonsymmetric) matrices.
 class UmfpackSolver : public LinearSolver {
  public:
+  // Iterative refinement (UMFPACK's default, up to 2 steps) doubles the solve cost; the
+  // Newton iteration corrects the residual anyway.
+  UmfpackSolver() { lu_.umfpackControl()(UMFPACK_IRSTEP) = 0; }
   void analyzePattern(const Eigen::SparseMatrix<double>& A) override { lu_.analyzePattern(A); }
   bool factorize(const Eigen::SparseMatrix<double>& A) override {
     lu_.factorize(A);

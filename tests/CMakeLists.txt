@@ -1,1 +1,15 @@
+find_package(GTest REQUIRED)
+file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS src/*.cpp elements/*.cpp)
+add_executable(unit_tests ${UNIT_SOURCES})
+target_link_libraries(unit_tests PRIVATE wricore GTest::gtest_main)
+include(GoogleTest)
+gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
 
+# Tcl regression scripts: each runs in wrisees and fails by raising a Tcl error.
+file(GLOB TCL_TESTS CONFIGURE_DEPENDS tcl/test_*.tcl)
+foreach(script ${TCL_TESTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME tcl.${name} COMMAND wrisees ${script} ${CMAKE_CURRENT_BINARY_DIR}/tcl_out
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tcl)
+  set_tests_properties(tcl.${name} PROPERTIES TIMEOUT 300)
+endforeach()
