@@ -24,6 +24,12 @@ struct Binding {
   std::string name;
 };
 
+/// Core messages that already start with the command name are not prefixed twice.
+std::string prefixed(const std::string& cmd, const std::string& msg) {
+  if (msg.rfind(cmd + ":", 0) == 0 || msg.rfind(cmd + " ", 0) == 0) return msg;
+  return cmd + ": " + msg;
+}
+
 int dispatch(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
   auto* b = static_cast<Binding*>(cd);
   Args args(interp, objc, objv, b->name);
@@ -34,9 +40,9 @@ int dispatch(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[])
   } catch (const CommandError& e) {
     Tcl_SetObjResult(interp, Tcl_NewStringObj(e.what(), -1));
   } catch (const InputError& e) {
-    Tcl_SetObjResult(interp, Tcl_NewStringObj((b->name + ": " + e.what()).c_str(), -1));
+    Tcl_SetObjResult(interp, Tcl_NewStringObj(prefixed(b->name, e.what()).c_str(), -1));
   } catch (const NumericalError& e) {
-    Tcl_SetObjResult(interp, Tcl_NewStringObj((b->name + ": " + e.what()).c_str(), -1));
+    Tcl_SetObjResult(interp, Tcl_NewStringObj(prefixed(b->name, e.what()).c_str(), -1));
   } catch (const std::exception& e) {
     Tcl_SetObjResult(interp, Tcl_NewStringObj((b->name + ": internal error: " + e.what()).c_str(), -1));
   }

@@ -1,0 +1,57 @@
+// Analysis core: the factorisation of a linear model is reused for a whole Newmark run,
+// and a model with a nonlinear element is refactorised every iteration.
+#include <gtest/gtest.h>
+
+#include "ElasticBeam3d.h"
+#include "wrisees/Analysis.h"
+#include "wrisees/Domain.h"
+
+using namespace wrisees;
+
+namespace {
+
+void buildCantilever(Domain& d, CrdTransf::Kind kind) {
+  for (int i = 0; i <= 4; ++i) {
+    auto n = std::make_unique<Node>(i + 1, 3, 6, Eigen::Vector3d(i * 1.0, 0, 0));
+    n->setMass(Eigen::VectorXd::Constant(6, 10.0).asDiagonal());
+    d.addNode(std::move(n));
+  }
+  for (int k = 0; k < 6; ++k) d.addSP(SPConstraint{0, 1, k, 0.0, true, -1, 0.0});
+  CrdTransf t;
+  t.kind = kind;
+  BeamSection3d s{0.01, 2e11, 8e10, 1e-5, 1e-5, 1e-5};
+  for (int i = 1; i <= 4; ++i)
+    d.addElement(std::make_unique<ElasticBeam3d>(i, i, i + 1, s, t, 0.0, false, 0, 0));
+  auto p = std::make_unique<LoadPattern>(1, std::make_unique<ConstantSeries>(1, 1.0), 1.0);
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(6);
+  f[0] = -1e4;
+  f[1] = 100.0;
+  p->loads.push_back({5, f});
+  d.addPattern(std::move(p));
+}
+
+}  // namespace
+
+TEST(Analysis, LinearModelFactorisesOnce) {
+  Domain d;
+  buildCantilever(d, CrdTransf::Kind::Linear);
+  Analysis an(d, true, HandlerOptions{}, NumbererType::RCM);
+  an.setSolver(makeLinearSolver("UmfPack"));
+  an.setTest(std::make_unique<ConvergenceTest>(ConvergenceTest::Kind::NormUnbalance, 1e-6, 10, 0, 2, 1e300));
+  ASSERT_EQ(an.analyze(50, 0.01), 0);
+  EXPECT_EQ(an.model().factorizations(), 1);
+  EXPECT_EQ(an.stats().steps, 50);
+}
+
+TEST(Analysis, NonlinearModelRefactorises) {
+  Domain d;
+  buildCantilever(d, CrdTransf::Kind::PDelta);
+  Analysis an(d, false, HandlerOptions{}, NumbererType::Plain);
+  an.setSolver(makeLinearSolver("UmfPack"));
+  an.setTest(std::make_unique<ConvergenceTest>(ConvergenceTest::Kind::NormUnbalance, 1e-8, 20, 0, 2, 1e300));
+  ASSERT_EQ(an.analyze(1, 0.0), 0);
+  EXPECT_GE(an.model().factorizations(), 2);
+  // Compression softens: the lateral tip deflection exceeds the linear one.
+  const double linear = 100.0 * 64.0 / (3 * 2e11 * 1e-5);
+  EXPECT_GT(d.node(5)->commitDisp[1], linear);
+}
