@@ -40,10 +40,12 @@ analyze 1
 loadConst -time 0.0
 assertClose "time reset" [getTime] 0.0 0 0
 assertTrue "getTime format" {[getTime %.3f] eq "0.000"}
+pattern Plain 3 2 { load 2 0 1.0 0 0 0 0 }
 analyze 1
-# pattern 1 stays frozen at its factor at t = 2 (zero); pattern 2 is live: lambda = 0.5
-assertClose "live pattern after loadConst" [nodeDisp 2 1] [expr {0.5/2000.0}] 1e-9
-assertClose "frozen pattern" [nodeDisp 2 3] 0.0 0 1e-15
+# Patterns 1 and 2 are frozen at their factors at t = 3 (0 and 3); pattern 3 is live: 1.0.
+assertClose "frozen pattern 2" [nodeDisp 2 1] [expr {3.0/2000.0}] 1e-9
+assertClose "live pattern 3" [nodeDisp 2 2] [expr {1.0/1000.0}] 1e-9
+assertClose "frozen pattern 1" [nodeDisp 2 3] 0.0 0 1e-15
 assertTrue "eleResponse force size" {[llength [eleResponse 1 force]] == 12}
 assertTrue "unknown response is empty" {[eleResponse 1 nonsense] eq ""}
 done
