@@ -1,1 +1,4 @@
-
+add_executable(bench_seven_span seven_span_bench.cpp)
+target_link_libraries(bench_seven_span PRIVATE writcl benchmark::benchmark)
+target_compile_definitions(bench_seven_span PRIVATE
+  WRISEES_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

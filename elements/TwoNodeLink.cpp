@@ -89,14 +89,23 @@ void TwoNodeLink::setUp(Domain&) {
     }
   }
   K_.setZero(n, n);
+  K0_.setZero(n, n);
   C_.setZero(n, n);
+  Cmat_.setZero(n, n);
   kl_.setZero(n, n);
+  work_.setZero(n, n);
   M_.setZero(n, n);
   if (opt_.mass != 0.0)
     for (int i = 0; i < ndm_; ++i) M_(i, i) = M_(i + half, i + half) = 0.5 * opt_.mass;
-  for (Eigen::VectorXd* v : {&ug_, &vg_, &ul_, &ql_, &P_}) v->setZero(n);
+  for (Eigen::VectorXd* v : {&ug_, &vg_, &ul_, &uldot_, &ql_, &P_}) v->setZero(n);
   for (Eigen::VectorXd* v : {&ub_, &ubdot_, &q_}) v->setZero(nd);
   update();
+  // Linear materials: K, K0 and the material damping are constant; form them once.
+  cacheValid_ = false;
+  formLocal(K_, 0, true);
+  formLocal(K0_, 1, false);
+  formLocal(Cmat_, 2, false);
+  cacheValid_ = true;
 }
 
 void TwoNodeLink::update() {
@@ -104,7 +113,8 @@ void TwoNodeLink::update() {
   gatherTrialVel(vg_);
   ul_.noalias() = Tgl_ * ug_;
   ub_.noalias() = Tlb_ * ul_;
-  ubdot_.noalias() = Tlb_ * (Tgl_ * vg_);
+  uldot_.noalias() = Tgl_ * vg_;
+  ubdot_.noalias() = Tlb_ * uldot_;
   for (std::size_t i = 0; i < mats_.size(); ++i) mats_[i]->setTrial(ub_[i], ubdot_[i]);
 }
 
@@ -143,30 +153,34 @@ void TwoNodeLink::addPDelta(Eigen::VectorXd* pl, Eigen::MatrixXd* kl) const {
   }
 }
 
-MatRef TwoNodeLink::tangent() {
-  const int nd = static_cast<int>(dirs_.size());
+void TwoNodeLink::formLocal(Eigen::MatrixXd& out, int which, bool withPDelta) {
+  // which: 0 tangent, 1 initial tangent, 2 damping tangent (diagonal basic matrices).
   kl_.setZero();
-  for (int i = 0; i < nd; ++i) kl_.noalias() += mats_[i]->tangent() * Tlb_.row(i).transpose() * Tlb_.row(i);
-  addPDelta(nullptr, &kl_);
-  K_.noalias() = Tgl_.transpose() * kl_ * Tgl_;
+  for (std::size_t i = 0; i < mats_.size(); ++i) {
+    const double k = which == 0 ? mats_[i]->tangent()
+                     : which == 1 ? mats_[i]->initialTangent() : mats_[i]->dampTangent();
+    if (k != 0.0) kl_.noalias() += k * (Tlb_.row(i).transpose() * Tlb_.row(i));
+  }
+  if (withPDelta) addPDelta(nullptr, &kl_);
+  work_.noalias() = kl_ * Tgl_;
+  out.noalias() = Tgl_.transpose() * work_;
+}
+
+MatRef TwoNodeLink::tangent() {
+  if (!cacheValid_ || !isLinear()) formLocal(K_, 0, true);
   return K_;
 }
 
 MatRef TwoNodeLink::initialTangent() {
-  const int nd = static_cast<int>(dirs_.size());
-  kl_.setZero();
-  for (int i = 0; i < nd; ++i) kl_.noalias() += mats_[i]->initialTangent() * Tlb_.row(i).transpose() * Tlb_.row(i);
-  K_.noalias() = Tgl_.transpose() * kl_ * Tgl_;
-  return K_;
+  if (!cacheValid_ || !isLinear()) formLocal(K0_, 1, false);
+  return K0_;
 }
 
 MatRef TwoNodeLink::damping() {
-  C_.setZero();
+  if (cacheValid_ && isLinear() && !(opt_.doRayleigh && hasRayleigh())) return Cmat_;
+  formLocal(Cmat_, 2, false);
+  C_ = Cmat_;
   if (opt_.doRayleigh && hasRayleigh()) addRayleighDamping(C_);
-  const int nd = static_cast<int>(dirs_.size());
-  kl_.setZero();
-  for (int i = 0; i < nd; ++i) kl_.noalias() += mats_[i]->dampTangent() * Tlb_.row(i).transpose() * Tlb_.row(i);
-  C_.noalias() += Tgl_.transpose() * kl_ * Tgl_;
   return C_;
 }
 

@@ -48,6 +48,7 @@ class TwoNodeLink : public Element {
 
  private:
   void addPDelta(Eigen::VectorXd* pl, Eigen::MatrixXd* kl) const;
+  void formLocal(Eigen::MatrixXd& out, int which, bool withPDelta);
 
   int ndm_;
   std::vector<std::unique_ptr<UniaxialMaterial>> mats_;
@@ -55,8 +56,9 @@ class TwoNodeLink : public Element {
   TwoNodeLinkOptions opt_;
   double L_ = 0;
   Eigen::Matrix3d trans_;
-  Eigen::MatrixXd Tgl_, Tlb_, K_, C_, M_, kl_;
-  Eigen::VectorXd ug_, vg_, ul_, ub_, ubdot_, q_, ql_, P_;
+  Eigen::MatrixXd Tgl_, Tlb_, K_, K0_, C_, Cmat_, M_, kl_, work_;
+  Eigen::VectorXd ug_, vg_, ul_, uldot_, ub_, ubdot_, q_, ql_, P_;
+  bool cacheValid_ = false;
 };
 
 }  // namespace wrisees

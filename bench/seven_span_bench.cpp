@@ -1,0 +1,97 @@
+// Where the time of a seven-span bridge step goes: assembly of the tangent and of the
+// residual, numeric factorisation, solve, and whole Newmark steps (Linear and Newton).
+#include <benchmark/benchmark.h>
+#include <tcl.h>
+
+#include <cstdio>
+#include <string>
+
+#include "CommandRegistry.h"
+#include "Session.h"
+
+namespace {
+
+struct Model {
+  Tcl_Interp* interp = nullptr;
+  wrisees::Session session;
+  Model() {
+    interp = Tcl_CreateInterp();
+    Tcl_Init(interp);
+    wrisees::installCommands(interp, session);
+    std::string script = std::string(WRISEES_SOURCE_DIR) + "/examples/bridge/seven_span.tcl";
+    Tcl_SetVar(interp, "argv", "0 0.6 /tmp/wrisees_bench Newton", TCL_GLOBAL_ONLY);
+    Tcl_SetVar(interp, "argc", "4", TCL_GLOBAL_ONLY);
+    if (Tcl_EvalFile(interp, script.c_str()) != TCL_OK)
+      std::fprintf(stderr, "bench: %s\n", Tcl_GetStringResult(interp));
+  }
+  wrisees::AnalysisModel& am() { return session.analysis->model(); }
+  void eval(const char* s) {
+    if (Tcl_Eval(interp, s) != TCL_OK) std::fprintf(stderr, "bench: %s\n", Tcl_GetStringResult(interp));
+  }
+};
+
+Model& model() {
+  static Model m;
+  return m;
+}
+
+void setCounters(benchmark::State& st) {
+  st.counters["equations"] = model().am().map.numEquations();
+  st.counters["nnz"] = static_cast<double>(model().am().assembler.matrix().nonZeros());
+}
+
+void BM_AssembleTangent(benchmark::State& st) {
+  auto& a = model().am().assembler;
+  for (auto _ : st) a.assembleMatrix(1.0, 2000.0, 4.0e6, wrisees::TangentKind::Current);
+  setCounters(st);
+}
+
+void BM_AssembleResidual(benchmark::State& st) {
+  auto& m = model().am();
+  for (auto _ : st) m.assembler.assembleResidual(m.R, true, m.U);
+}
+
+void BM_Factorize(benchmark::State& st) {
+  auto& m = model().am();
+  m.assembler.assembleMatrix(1.0, 2000.0, 4.0e6, wrisees::TangentKind::Current);
+  m.solver()->analyzePattern(m.assembler.matrix());
+  for (auto _ : st) benchmark::DoNotOptimize(m.solver()->factorize(m.assembler.matrix()));
+  setCounters(st);
+}
+
+void BM_Solve(benchmark::State& st) {
+  auto& m = model().am();
+  m.assembler.assembleMatrix(1.0, 2000.0, 4.0e6, wrisees::TangentKind::Current);
+  m.solver()->analyzePattern(m.assembler.matrix());
+  m.solver()->factorize(m.assembler.matrix());
+  m.R.setOnes();
+  for (auto _ : st) m.solver()->solve(m.R, m.dU);
+}
+
+void BM_UpdateElements(benchmark::State& st) {
+  auto& m = model().am();
+  for (auto _ : st) m.pushTrial(true);
+}
+
+void BM_StepLinear(benchmark::State& st) {
+  model().eval("algorithm Linear");
+  for (auto _ : st) model().eval("analyze 10 0.001");
+  st.SetItemsProcessed(st.iterations() * 10);
+}
+
+void BM_StepNewton(benchmark::State& st) {
+  model().eval("algorithm Newton");
+  for (auto _ : st) model().eval("analyze 10 0.001");
+  st.SetItemsProcessed(st.iterations() * 10);
+}
+
+}  // namespace
+
+BENCHMARK(BM_AssembleTangent)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AssembleResidual)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Factorize)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Solve)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_UpdateElements)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StepLinear)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StepNewton)->Unit(benchmark::kMillisecond);
+BENCHMARK_MAIN();
