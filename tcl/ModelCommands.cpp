@@ -85,7 +85,7 @@ void cmdFix(Session& s, Args& a) {
   if (a.remaining() != n.ndf())
     a.fail("node " + std::to_string(tag) + " has " + std::to_string(n.ndf()) + " DOFs; expected " +
            std::to_string(n.ndf()) + " fixity flags, got " + std::to_string(a.remaining()));
-  std::vector<double> tags;
+  Tcl_Obj* tags = Tcl_NewListObj(0, nullptr);
   for (int d = 0; d < n.ndf(); ++d) {
     int flag = a.integer("fixity flag");
     if (flag == 0) continue;
@@ -96,9 +96,9 @@ void cmdFix(Session& s, Args& a) {
     if (spTag < 0)
       std::fprintf(stderr, "WARNING fix: node %d dof %d is already fixed; skipped\n", tag, d + 1);
     else
-      tags.push_back(spTag);
+      Tcl_ListObjAppendElement(a.interp(), tags, Tcl_NewIntObj(spTag));
   }
-  setResult(a, tags);
+  Tcl_SetObjResult(a.interp(), tags);
 }
 
 void cmdFixCoord(Session& s, Args& a, int axis) {
