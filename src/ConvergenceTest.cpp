@@ -64,8 +64,17 @@ int ConvergenceTest::test(const Eigen::VectorXd& R, const Eigen::VectorXd& dU) {
   if (value <= tol_) {
     if (printFlag_ == 1 || printFlag_ == 4) os << "\n";
     else if (printFlag_ == 2 || printFlag_ == 6) {
-      line(what);
-      tail();
+      // OpenSees' final-iteration lines differ slightly from the per-iteration ones.
+      if (kind_ == Kind::EnergyIncr) {
+        os << name() << "::test() - iteration: " << iter_ << " last EnergyIncr: " << value
+           << " (max: " << tol_ << " norm x: " << nX << " norm b: " << nR << ")\n";
+      } else if (kind_ == Kind::NormDispIncr) {
+        line(what);
+        os << " (max: " << tol_ << ", Norm deltaR: " << nR << ")\n";
+      } else {
+        line(what);
+        tail();
+      }
     }
     return iter_;
   }
