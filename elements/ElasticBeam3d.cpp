@@ -117,8 +117,10 @@ void ElasticBeam3d::setUp(Domain&) {
 }
 
 void ElasticBeam3d::update() {
-  gatherTrialDisp(uWork_);
-  u_ = uWork_ - u0_;
+  for (int i = 0; i < 6; ++i) {
+    u_[i] = nodes_[0]->trialDisp[i] - u0_[i];
+    u_[6 + i] = nodes_[1]->trialDisp[i] - u0_[6 + i];
+  }
   v_ = Ab_ * u_;
   q_ = kb_ * v_;
   P_ = Ab_.transpose() * q_;
@@ -141,6 +143,38 @@ void ElasticBeam3d::update() {
 MatRef ElasticBeam3d::tangent() { return K_; }
 
 VecRef ElasticBeam3d::resistingForce() { return P_; }
+
+VecRef ElasticBeam3d::resistingForceIncInertia() {
+  if (rho_ == 0.0 && !hasRayleigh()) return P_;
+  Pinertia_ = P_;
+  if (rho_ > 0.0) {
+    for (int i = 0; i < 6; ++i) {
+      a_[i] = nodes_[0]->trialAccel[i];
+      a_[6 + i] = nodes_[1]->trialAccel[i];
+    }
+    if (cMass_) {
+      Pinertia_.noalias() += M_ * a_;
+    } else {
+      const double m = 0.5 * rho_ * L_;
+      for (int i : {0, 1, 2, 6, 7, 8}) Pinertia_[i] += m * a_[i];
+    }
+  }
+  if (hasRayleigh()) {
+    // Rayleigh force C_R * v (OpenSees Element base; K is constant for Linear).
+    Vec12 v;
+    for (int i = 0; i < 6; ++i) {
+      v[i] = nodes_[0]->trialVel[i];
+      v[6 + i] = nodes_[1]->trialVel[i];
+    }
+    Vec12 f = Vec12::Zero();
+    if (alphaM_ != 0.0) f += alphaM_ * (M_ * v);
+    if (betaK_ != 0.0) f += betaK_ * (K_ * v);
+    if (betaK0_ != 0.0) f += betaK0_ * (K0_ * v);
+    if (betaKc_ != 0.0) f += betaKc_ * (Kcommit_.size() ? Vec12(Kcommit_ * v) : Vec12(K0_ * v));
+    Pinertia_ += f;
+  }
+  return Pinertia_;
+}
 
 bool ElasticBeam3d::response(const std::vector<std::string>& args, std::vector<double>& out) {
   if (args.empty()) return false;

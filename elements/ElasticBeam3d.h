@@ -28,6 +28,7 @@ class ElasticBeam3d : public Element {
   MatRef initialTangent() override { return K0_; }
   MatRef mass() override { return M_; }
   VecRef resistingForce() override;
+  VecRef resistingForceIncInertia() override;
   bool isLinear() const override { return transf_.kind == CrdTransf::Kind::Linear; }
   bool hasMass() const override { return rho_ > 0.0; }
   bool response(const std::vector<std::string>& args, std::vector<double>& out) override;
@@ -50,7 +51,7 @@ class ElasticBeam3d : public Element {
   Eigen::Matrix<double, 6, 12> Ab_;  ///< basic deformations from global displacements
   Eigen::Matrix<double, 6, 6> kb_;
   Mat12 Tgl_, K0_, K_, M_;
-  Vec12 u0_, u_, P_;
+  Vec12 u0_, u_, P_, Pinertia_, a_;
   Vec6 v_, q_;
   Eigen::VectorXd uWork_;
 };

@@ -88,6 +88,7 @@ void TwoNodeLink::setUp(Domain&) {
       }
     }
   }
+  B_ = Tlb_ * Tgl_;
   K_.setZero(n, n);
   K0_.setZero(n, n);
   C_.setZero(n, n);
@@ -111,10 +112,9 @@ void TwoNodeLink::setUp(Domain&) {
 void TwoNodeLink::update() {
   gatherTrialDisp(ug_);
   gatherTrialVel(vg_);
-  ul_.noalias() = Tgl_ * ug_;
-  ub_.noalias() = Tlb_ * ul_;
-  uldot_.noalias() = Tgl_ * vg_;
-  ubdot_.noalias() = Tlb_ * uldot_;
+  ub_.noalias() = B_ * ug_;
+  ubdot_.noalias() = B_ * vg_;
+  if (!opt_.pDelta.empty()) ul_.noalias() = Tgl_ * ug_;  // P-Delta needs local displacements
   for (std::size_t i = 0; i < mats_.size(); ++i) mats_[i]->setTrial(ub_[i], ubdot_[i]);
 }
 
@@ -186,6 +186,10 @@ MatRef TwoNodeLink::damping() {
 
 VecRef TwoNodeLink::resistingForce() {
   for (std::size_t i = 0; i < mats_.size(); ++i) q_[i] = mats_[i]->stress();
+  if (opt_.pDelta.empty()) {
+    P_.noalias() = B_.transpose() * q_;
+    return P_;
+  }
   ql_.noalias() = Tlb_.transpose() * q_;
   addPDelta(&ql_, nullptr);
   P_.noalias() = Tgl_.transpose() * ql_;
@@ -240,11 +244,14 @@ bool TwoNodeLink::response(const std::vector<std::string>& args, std::vector<dou
     out.assign(P_.data(), P_.data() + P_.size());
   } else if (a == "localForce" || a == "localForces") {
     resistingForce();
+    ql_.noalias() = Tlb_.transpose() * q_;
+    addPDelta(&ql_, nullptr);
     out.assign(ql_.data(), ql_.data() + ql_.size());
   } else if (a == "basicForce" || a == "basicForces") {
     resistingForce();
     out.assign(q_.data(), q_.data() + q_.size());
   } else if (a == "localDisplacement") {
+    ul_.noalias() = Tgl_ * ug_;
     out.assign(ul_.data(), ul_.data() + ul_.size());
   } else if (a == "deformation" || a == "deformations" || a == "basicDeformation" ||
              a == "basicDisplacement") {

@@ -56,7 +56,7 @@ class TwoNodeLink : public Element {
   TwoNodeLinkOptions opt_;
   double L_ = 0;
   Eigen::Matrix3d trans_;
-  Eigen::MatrixXd Tgl_, Tlb_, K_, K0_, C_, Cmat_, M_, kl_, work_;
+  Eigen::MatrixXd Tgl_, Tlb_, B_, K_, K0_, C_, Cmat_, M_, kl_, work_;
   Eigen::VectorXd ug_, vg_, ul_, uldot_, ub_, ubdot_, q_, ql_, P_;
   bool cacheValid_ = false;
 };

@@ -11,6 +11,8 @@ namespace wrisees {
 void AnalysisModel::setUp(const HandlerOptions& h, NumbererType n) {
   if (builtVersion == domain.version()) return;
   map.build(domain, h, n);
+  elements.clear();
+  for (auto& [tag, e] : domain.elements()) elements.push_back(e.get());
   assembler.build(domain, map);
   const int neq = map.numEquations();
   for (Eigen::VectorXd* v : {&U, &V, &A, &Uc, &Vc, &Ac, &R, &dU}) v->setZero(neq);
@@ -28,7 +30,7 @@ void AnalysisModel::setSolver(std::unique_ptr<LinearSolver> s) {
 void AnalysisModel::pushTrial(bool withRates) {
   map.refreshPrescribed(domain);
   map.setNodeTrial(U, withRates ? &V : nullptr, withRates ? &A : nullptr);
-  for (auto& [tag, e] : domain.elements()) e->update();
+  for (Element* e : elements) e->update();
 }
 
 void AnalysisModel::formAndFactor(double c1, double c2, double c3, TangentKind kind) {

@@ -3,6 +3,7 @@
 #pragma once
 #include <Eigen/Dense>
 #include <memory>
+#include <vector>
 
 #include "wrisees/Assembler.h"
 #include "wrisees/DofMap.h"
@@ -11,6 +12,7 @@
 namespace wrisees {
 
 class Domain;
+class Element;
 
 class AnalysisModel {
  public:
@@ -32,6 +34,7 @@ class AnalysisModel {
   int factorizations() const { return numFactor_; }
 
   Domain& domain;
+  std::vector<Element*> elements;  ///< cached from the domain map at set-up
   DofMap map;
   Assembler assembler;
   Eigen::VectorXd U, V, A, Uc, Vc, Ac, R, dU;
