@@ -29,7 +29,7 @@ find_path(SPECTRA_INCLUDE_DIR Spectra/SymGEigsShiftSolver.h REQUIRED)
 
 # The FE core and the elements: a library with no Tcl types, shared by the
 # interpreter, the tests and (later) the OpenSees plugin.
-file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp elements/*.cpp)
+file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp elements/*.cpp elements/wri/*.cpp)
 add_library(wricore STATIC ${CORE_SOURCES})
 target_include_directories(wricore PUBLIC include elements
   ${SUITESPARSE_INCLUDE_DIR} ${SPECTRA_INCLUDE_DIR})

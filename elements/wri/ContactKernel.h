@@ -1,0 +1,96 @@
+// The WRI contact kernel: for one wheel on one rail segment, nodal displacements and
+// velocities (18 + 18) -> resisting force R and tangents K = dR/du, C = dR/dv.
+// Pure math (Eigen only), shared by the wrisees element and the OpenSees plugin.
+#pragma once
+#include <Eigen/Dense>
+#include <memory>
+#include <vector>
+
+#include "Creep.h"
+#include "Profile.h"
+#include "Scalar.h"
+
+namespace wri {
+
+using Vec18 = Eigen::Matrix<double, 18, 1>;
+using Mat18 = Eigen::Matrix<double, 18, 18>;
+using Mat6x18 = Eigen::Matrix<double, 6, 18>;
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+
+enum class NormalLaw { Hertz, Zhai };
+enum class TangentMode { CTS, PerturbCentral, PerturbForward };
+
+/// Constant data of one wheel-rail pair (docs/contact-theory.md §1 for the frames).
+struct ContactSetup {
+  std::shared_ptr<const Profile> wheel, rail;
+  int side = +1;          ///< +1: wheel on the +y side (flange faces -y); -1: the -y side
+  double r0 = 0.43;       ///< nominal rolling radius [m]
+  double cant = 0.025;    ///< rail inclination angle [rad], tilting the head towards the track centre
+  double railTop = 0.0;   ///< height of the rail-profile origin above the rail node [m]
+  double railOffset = 0.0;   ///< lateral offset of the rail-profile origin from the rail node, + field side
+  double wheelOffset = 0.0;  ///< lateral offset of the tread datum from the wheel node, + field side
+  double E = 2.06e11, nu = 0.296, mu = 0.3;
+  NormalLaw normal = NormalLaw::Hertz;
+  CreepLaw creep = CreepLaw::Polach;
+  Polach2005Params polach2005;
+  double V = 0.0;         ///< train speed [m/s]; 0: no creep forces (static)
+  double searchStep = 1.0e-3;  ///< grid step of the contact search along the wheel [m]
+};
+
+/// Geometry of the active portion: reference coordinates and the contact station.
+struct SegmentGeometry {
+  Eigen::Vector3d wheel;   ///< wheel-node reference coordinates
+  Eigen::Vector3d railI, railJ;  ///< rail nodes b_i, b_{i+1} (x increasing)
+  double xStation = 0.0;   ///< reference x of the contact (the wheel's own ux is added)
+};
+
+struct PatchInfo {
+  double penetration = 0, normalApproach = 0, N = 0, Fx = 0, Fy = 0, Mz = 0;
+  double sWheel = 0, uRail = 0, contactAngle = 0, rollingRadius = 0, a = 0, b = 0;
+  double xi_x = 0, xi_y = 0, spin = 0;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::Zero();
+  bool clampedB = false;
+};
+
+struct ContactResult {
+  int nPatches = 0;
+  PatchInfo patch[2];
+  Vec18 R = Vec18::Zero();  ///< [wheel; rail i; rail j]
+  Vec6 Rw = Vec6::Zero(), Rr = Vec6::Zero();  ///< wheel node and virtual rail node
+  double xi = 0.0;  ///< local coordinate of the station in the segment (0..1)
+  bool outside = false;  ///< the station left the segment
+};
+
+struct ContactTangent {
+  Mat18 K = Mat18::Zero(), C = Mat18::Zero();
+  Mat6x18 dRw_du = Mat6x18::Zero(), dRr_du = Mat6x18::Zero();
+  Mat6x18 dRw_dv = Mat6x18::Zero(), dRr_dv = Mat6x18::Zero();
+};
+
+class ContactKernel {
+ public:
+  explicit ContactKernel(ContactSetup s);
+  const ContactSetup& setup() const { return s_; }
+
+  /// Resisting force only.
+  ContactResult evaluate(const SegmentGeometry& g, const Vec18& u, const Vec18& v) const;
+  /// Resisting force and tangents by the chosen mode. h: perturbation step (0: default).
+  ContactResult evaluate(const SegmentGeometry& g, const Vec18& u, const Vec18& v, TangentMode mode,
+                         ContactTangent& t, double h = 0.0) const;
+
+  /// Candidate contact parameters s* (at most 2 patches) for a state; exposed for tests.
+  int search(const SegmentGeometry& g, const Vec18& u, double sStar[2]) const;
+
+ private:
+  template <class T>
+  void core(const SegmentGeometry& g, const Eigen::Matrix<T, 18, 1>& u,
+            const Eigen::Matrix<T, 18, 1>& v, int n, const double* sStar, ContactResult& out,
+            Eigen::Matrix<T, 18, 1>& R, Eigen::Matrix<T, 6, 1>& Rw,
+            Eigen::Matrix<T, 6, 1>& Rr) const;
+
+  ContactSetup s_;
+  KalkerTable kalker_;
+  double Estar_, G_;
+};
+
+}  // namespace wri

@@ -1,0 +1,71 @@
+// Kalker's linear creep coefficients C11, C22, C23, C33 (Kalker 1990 Table E.3 via
+// contact-mechanics.md §2.3): table for 0.1 <= g <= 1, asymptotes beyond, Poisson interpolation.
+#pragma once
+#include <array>
+
+#include "Scalar.h"
+
+namespace wri {
+
+template <class T>
+struct KalkerCoefficients {
+  T C11, C22, C23, C33;
+};
+
+class KalkerTable {
+ public:
+  explicit KalkerTable(double nu);
+  double nu() const { return nu_; }
+  /// Coefficients for semi-axes a (rolling direction) and b (lateral).
+  template <class T>
+  KalkerCoefficients<T> at(const T& a, const T& b) const;
+  /// Table row coordinate: x = a/b for a <= b, x = 2 - b/a for a > b (rows 0.1 ... 1.9).
+  static constexpr int kRows = 19;
+
+ private:
+  double nu_;
+  std::array<std::array<double, 4>, kRows> c_;  ///< at this nu, rows x = 0.1 ... 1.9
+};
+
+template <class T>
+KalkerCoefficients<T> KalkerTable::at(const T& a, const T& b) const {
+  using std::log;
+  using std::pow;
+  using std::sqrt;
+  KalkerCoefficients<T> k;
+  const double a0 = valueOf(a), b0 = valueOf(b);
+  const double g0 = a0 <= b0 ? a0 / b0 : b0 / a0;
+  if (g0 < 0.1) {
+    // Asymptotes (contact-mechanics.md §2.3); C33 from the last row.
+    const T g = a0 <= b0 ? T(a / b) : T(b / a);
+    const double nu = nu_;
+    if (a0 <= b0) {
+      k.C11 = T(M_PI * M_PI / (4 * (1 - nu)));
+      k.C22 = T(M_PI * M_PI / 4);
+      k.C23 = M_PI * sqrt(g) / (3 * (1 - nu)) * (1.0 + nu * (log(16.0 / g) - 5.0));
+      k.C33 = T(c_[0][3]);
+    } else {
+      T Lam = log(16.0 / (g * g));
+      k.C11 = 2 * M_PI / ((Lam - 2 * nu) * g) * (1.0 + (3 - std::log(4.0)) / (Lam - 2 * nu));
+      T den = (1 - nu) * Lam + 2 * nu;
+      k.C22 = (2 * M_PI / g) * (1.0 + (1 - nu) * (3 - std::log(4.0)) / den) / den;
+      k.C23 = 2 * M_PI / (3.0 * pow(g, 1.5) * ((1 - nu) * Lam - 2 + 4 * nu));
+      k.C33 = T(c_[kRows - 1][3]);
+    }
+    return k;
+  }
+  const T x = a0 <= b0 ? T(a / b) : T(2.0 - b / a);
+  const double x0 = valueOf(x);
+  int i = static_cast<int>((x0 - 0.1) / 0.1);
+  if (i < 0) i = 0;
+  if (i > kRows - 2) i = kRows - 2;
+  const T w = (x - (0.1 + 0.1 * i)) / 0.1;
+  auto lerp = [&](int col) { return T(c_[i][col]) + w * (c_[i + 1][col] - c_[i][col]); };
+  k.C11 = lerp(0);
+  k.C22 = lerp(1);
+  k.C23 = lerp(2);
+  k.C33 = lerp(3);
+  return k;
+}
+
+}  // namespace wri

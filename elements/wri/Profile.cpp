@@ -1,0 +1,277 @@
+#include "Profile.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace wri {
+
+void PiecewiseProfile::add(const Piece& p) {
+  pieces_.push_back(p);
+  xmin = pieces_.front().x0;
+  xmax = pieces_.back().x1;
+}
+
+std::vector<double> PiecewiseProfile::joints() const {
+  std::vector<double> j;
+  for (std::size_t i = 1; i < pieces_.size(); ++i) j.push_back(pieces_[i].x0);
+  return j;
+}
+
+Profile::Value PiecewiseProfile::eval(double x) const {
+  // Pieces are few (<= 10): a linear scan is cheaper than a search structure.
+  const Piece* p = &pieces_.back();
+  for (const Piece& q : pieces_)
+    if (x <= q.x1) {
+      p = &q;
+      break;
+    }
+  Value v{0, 0, 0, 0};
+  if (p->kind == Piece::Kind::Poly) {
+    const auto& c = p->c;
+    const int n = static_cast<int>(c.size());
+    // Horner for f and its derivatives.
+    for (int k = n - 1; k >= 0; --k) {
+      v.f3 = v.f3 * x + 3 * v.f2;
+      v.f2 = v.f2 * x + 2 * v.f1;
+      v.f1 = v.f1 * x + v.f;
+      v.f = v.f * x + c[k];
+    }
+    return v;
+  }
+  const double t = x - p->xc;
+  const double q2 = std::max(p->R * p->R - t * t, 1e-30);
+  const double q = std::sqrt(q2);
+  const double s = p->sign, R2 = p->R * p->R;
+  v.f = p->fc + s * q;
+  v.f1 = -s * t / q;
+  v.f2 = -s * R2 / (q2 * q);
+  v.f3 = -3 * s * R2 * t / (q2 * q2 * q);
+  return v;
+}
+
+SplineProfile::SplineProfile(std::vector<double> x, std::vector<double> f)
+    : x_(std::move(x)), f_(std::move(f)) {
+  const std::size_t n = x_.size();
+  if (n < 4 || f_.size() != n) throw std::invalid_argument("profile needs at least 4 points");
+  for (std::size_t i = 1; i < n; ++i)
+    if (!(x_[i] > x_[i - 1]))
+      throw std::invalid_argument("profile abscissae must be strictly increasing (point " +
+                                  std::to_string(i + 1) + ")");
+  // Natural cubic spline: tridiagonal system for the second derivatives.
+  m_.assign(n, 0.0);
+  std::vector<double> c(n, 0.0), d(n, 0.0);
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    double h0 = x_[i] - x_[i - 1], h1 = x_[i + 1] - x_[i];
+    double a = h0 / 6, b = (h0 + h1) / 3, cc = h1 / 6;
+    double r = (f_[i + 1] - f_[i]) / h1 - (f_[i] - f_[i - 1]) / h0;
+    double den = b - a * c[i - 1];
+    c[i] = cc / den;
+    d[i] = (r - a * d[i - 1]) / den;
+  }
+  for (std::size_t i = n - 2; i >= 1; --i) {
+    m_[i] = d[i] - c[i] * m_[i + 1];
+    if (i == 1) break;
+  }
+  xmin = x_.front();
+  xmax = x_.back();
+}
+
+Profile::Value SplineProfile::eval(double x) const {
+  std::size_t i = std::upper_bound(x_.begin(), x_.end(), x) - x_.begin();
+  i = std::clamp<std::size_t>(i, 1, x_.size() - 1);
+  const double h = x_[i] - x_[i - 1];
+  const double a = (x_[i] - x) / h, b = (x - x_[i - 1]) / h;
+  Value v;
+  v.f = a * f_[i - 1] + b * f_[i] + ((a * a * a - a) * m_[i - 1] + (b * b * b - b) * m_[i]) * h * h / 6;
+  v.f1 = (f_[i] - f_[i - 1]) / h + (-(3 * a * a - 1) * m_[i - 1] + (3 * b * b - 1) * m_[i]) * h / 6;
+  v.f2 = a * m_[i - 1] + b * m_[i];
+  v.f3 = (m_[i] - m_[i - 1]) / h;
+  return v;
+}
+
+namespace {
+
+using Piece = PiecewiseProfile::Piece;
+
+Piece poly(double x0, double x1, std::vector<double> c) {
+  Piece p;
+  p.kind = Piece::Kind::Poly;
+  p.x0 = x0;
+  p.x1 = x1;
+  p.c = std::move(c);
+  return p;
+}
+
+Piece arc(double x0, double x1, double xc, double fc, double R, double sign) {
+  Piece p;
+  p.kind = Piece::Kind::Arc;
+  p.x0 = x0;
+  p.x1 = x1;
+  p.xc = xc;
+  p.fc = fc;
+  p.R = R;
+  p.sign = sign;
+  return p;
+}
+
+/// Polynomial in S (mm) -> polynomial in s (m) with F in m: F(s) = 1e-3 * sum c_k (1e3 s)^k.
+std::vector<double> scalePoly(std::vector<double> c) {
+  double f = 1e-3;
+  for (double& ck : c) {
+    ck *= f;
+    f *= 1e3;
+  }
+  return c;
+}
+
+}  // namespace
+
+std::shared_ptr<PiecewiseProfile> makeS1002() {
+  // contact-mechanics.md §4.1 (DLR/Netter definition), S and F in mm, converted to m.
+  auto p = std::make_shared<PiecewiseProfile>();
+  p->name = "S1002";
+  const double mm = 1e-3;
+  p->add(arc(-70 * mm, -62.764705882 * mm, -49.5 * mm, 9.519259302 * mm, 20.5 * mm, +1));  // H
+  p->add(arc(-62.764705882 * mm, -49.662510381 * mm, -55 * mm, 16 * mm, 12 * mm, +1));     // G
+  p->add(arc(-49.662510381 * mm, -39.764473993 * mm, -58.558326413 * mm, 8.834924130 * mm, 20 * mm, +1));  // F
+  p->add(poly(-39.764473993 * mm, -38.426669071 * mm, scalePoly({-93.576667419, -2.747477419})));  // E
+  p->add(arc(-38.426669071 * mm, -35 * mm, -26.210665 * mm, 16.446 * mm, 13 * mm, -1));  // D
+  p->add(poly(-35 * mm, -26 * mm,
+              scalePoly({-4.320221063e+3, -1.038384026e+3, -1.065501873e+2, -6.051367875,
+                         -2.054332446e-1, -4.169739389e-3, -4.687195829e-5, -2.252755540e-7})));  // C
+  p->add(poly(-26 * mm, 32.15796 * mm,
+              scalePoly({0, -3.358537058e-2, 1.565681624e-3, -2.810427944e-5, 5.844240864e-8,
+                         -1.562379023e-8, 5.309217349e-15, -5.957839843e-12, 2.646656573e-13})));  // B
+  p->add(poly(32.15796 * mm, 60 * mm, scalePoly({1.364323640, -0.066666667})));  // A
+  return p;
+}
+
+std::shared_ptr<PiecewiseProfile> makeConicalWheel(double tanGamma, double halfWidth) {
+  auto p = std::make_shared<PiecewiseProfile>();
+  p->name = "conical";
+  p->add(poly(-halfWidth, halfWidth, {0.0, -tanGamma}));
+  return p;
+}
+
+std::shared_ptr<PiecewiseProfile> makeArcChainRail(double R0, const std::vector<double>& radii,
+                                                   const std::vector<double>& centres,
+                                                   double flankSlope, double maxDepth,
+                                                   const std::string& name) {
+  // Work with depth d(|u|) (down) and convert to height h = -d; arcs are convex (height
+  // f = fc + sqrt(R^2 - (u - xc)^2) with fc = -(centre depth)).
+  struct Arc {
+    double R, xc, dc;  // centre (lateral, depth)
+  };
+  std::vector<Arc> arcs{{R0, 0.0, R0}};
+  for (std::size_t k = 0; k < radii.size(); ++k) {
+    const Arc& prev = arcs.back();
+    // Internal tangency: |c_k - c_prev| = R_prev - R_k.
+    double dist = prev.R - radii[k], dx = centres[k] - prev.xc;
+    if (dist <= std::fabs(dx)) throw std::invalid_argument("arc chain: arcs cannot be tangent");
+    arcs.push_back({radii[k], centres[k], prev.dc - std::sqrt(dist * dist - dx * dx)});
+  }
+  // Joints on the lines through consecutive centres; the flank leaves the last arc where
+  // its tangent has slope 1:flankSlope to the vertical.
+  std::vector<double> ujoint;
+  for (std::size_t k = 1; k < arcs.size(); ++k) {
+    const Arc &a = arcs[k - 1], &b = arcs[k];
+    double t = a.R / (a.R - b.R);
+    ujoint.push_back(a.xc + t * (b.xc - a.xc));
+  }
+  const Arc& last = arcs.back();
+  // Flank tangent: d(depth)/du = flankSlope on the last arc.
+  const double uF = last.xc + last.R * flankSlope / std::sqrt(1.0 + flankSlope * flankSlope);
+  const double dF = last.dc - std::sqrt(last.R * last.R - (uF - last.xc) * (uF - last.xc));
+  const double slope = flankSlope;  // d(depth)/du on the flank
+  const double uEnd = uF + (maxDepth - dF) / slope;
+
+  // Right half (u >= 0): crown, further arcs, flank; height h = -depth.
+  std::vector<Piece> right;
+  double u0 = 0.0;
+  for (std::size_t k = 0; k < arcs.size(); ++k) {
+    double u1 = k < ujoint.size() ? ujoint[k] : uF;
+    right.push_back(arc(u0, u1, arcs[k].xc, -arcs[k].dc, arcs[k].R, +1));
+    u0 = u1;
+  }
+  right.push_back(poly(uF, uEnd, {-(dF - slope * uF), -slope}));
+  auto rail = std::make_shared<PiecewiseProfile>();
+  rail->name = name;
+  // Mirror image for u < 0 (reverse order), then the crown across u = 0, then the right half.
+  for (std::size_t k = right.size() - 1; k >= 1; --k) {
+    Piece m = right[k];
+    m.x0 = -right[k].x1;
+    m.x1 = -right[k].x0;
+    if (m.kind == Piece::Kind::Arc) m.xc = -right[k].xc;
+    else m.c = {right[k].c[0], -right[k].c[1]};
+    rail->add(m);
+  }
+  Piece crown = right[0];
+  crown.x0 = -right[0].x1;
+  rail->add(crown);
+  for (std::size_t k = 1; k < right.size(); ++k) rail->add(right[k]);
+  return rail;
+}
+
+std::shared_ptr<PiecewiseProfile> makeUIC60() {
+  const double mm = 1e-3;
+  // contact-mechanics.md §4.2, variant fitted to MBench_UIC60_v3 (centre depths from tangency).
+  return makeArcChainRail(300 * mm, {80 * mm, 13 * mm}, {7.7 * mm, 23.016 * mm}, 20.0, 40 * mm,
+                          "UIC60");
+}
+
+std::shared_ptr<PiecewiseProfile> makeCircleRail(double R, double halfWidth) {
+  auto p = std::make_shared<PiecewiseProfile>();
+  p->name = "circle";
+  p->add(arc(-halfWidth, halfWidth, 0.0, -R, R, +1));
+  return p;
+}
+
+std::shared_ptr<SplineProfile> loadProfileFile(const std::string& path, double scale, bool flipX,
+                                               bool flipZ) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument("cannot open profile file '" + path + "'");
+  std::vector<std::pair<double, double>> pts;
+  std::string line;
+  int lineNo = 0;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    auto hash = line.find('#');
+    if (hash != std::string::npos) line.erase(hash);
+    for (char& ch : line)
+      if (ch == ',' || ch == ';' || ch == '\t') ch = ' ';
+    std::istringstream ss(line);
+    std::vector<double> v;
+    std::string tok;
+    while (ss >> tok) {
+      try {
+        std::size_t used;
+        v.push_back(std::stod(tok, &used));
+        if (used != tok.size()) throw std::invalid_argument(tok);
+      } catch (...) {
+        throw std::invalid_argument("profile file '" + path + "' line " + std::to_string(lineNo) +
+                                    ": '" + tok + "' is not a number");
+      }
+    }
+    if (v.empty()) continue;
+    if (v.size() != 2)
+      throw std::invalid_argument("profile file '" + path + "' line " + std::to_string(lineNo) +
+                                  ": expected two columns (y z)");
+    pts.push_back({(flipX ? -v[0] : v[0]) * scale, (flipZ ? -v[1] : v[1]) * scale});
+  }
+  if (pts.size() < 4)
+    throw std::invalid_argument("profile file '" + path + "' has fewer than 4 points");
+  if (flipX) std::reverse(pts.begin(), pts.end());
+  std::vector<double> x, f;
+  for (auto& [a, b] : pts) {
+    x.push_back(a);
+    f.push_back(b);
+  }
+  auto p = std::make_shared<SplineProfile>(x, f);
+  p->name = path;
+  return p;
+}
+
+}  // namespace wri

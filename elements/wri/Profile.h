@@ -1,0 +1,74 @@
+// Wheel and rail cross-section profiles as smooth functions with three derivatives:
+// S1002, UIC60 (arc chain), conical wheel, circular-crown rail, and splines from files.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace wri {
+
+/// f(x) on [xmin, xmax] with derivatives up to the third (SI units, metres).
+/// Wheel: x = s (lateral from the tread datum, + towards the field side), f = radius increase.
+/// Rail: x = u (lateral from the head centre line, + towards the field side), f = height (up).
+class Profile {
+ public:
+  virtual ~Profile() = default;
+  struct Value {
+    double f, f1, f2, f3;
+  };
+  virtual Value eval(double x) const = 0;
+  double xmin = 0.0, xmax = 0.0;
+  std::string name;
+};
+
+/// A chain of analytic pieces (polynomials, lines, circular arcs) over increasing x.
+class PiecewiseProfile : public Profile {
+ public:
+  struct Piece {
+    enum class Kind { Poly, Arc } kind = Kind::Poly;
+    double x0 = 0, x1 = 0;
+    std::vector<double> c;  ///< Poly: f = sum c_k x^k
+    double xc = 0, fc = 0, R = 0, sign = 1;  ///< Arc: f = fc + sign*sqrt(R^2 - (x - xc)^2)
+  };
+  Value eval(double x) const override;
+  void add(const Piece& p);
+  const std::vector<Piece>& pieces() const { return pieces_; }
+  /// x positions where two pieces meet (for tests that stay away from joints).
+  std::vector<double> joints() const;
+
+ private:
+  std::vector<Piece> pieces_;
+};
+
+/// Natural cubic spline through samples (x increasing).
+class SplineProfile : public Profile {
+ public:
+  SplineProfile(std::vector<double> x, std::vector<double> f);
+  Value eval(double x) const override;
+  std::vector<double> joints() const { return x_; }
+
+ private:
+  std::vector<double> x_, f_, m_;  ///< m: second derivatives at the knots
+};
+
+/// S1002 wheel (EN 13715), DLR/Netter piecewise definition; s in m, F = radius increase.
+std::shared_ptr<PiecewiseProfile> makeS1002();
+/// Conical (flangeless) tread: F = -tanGamma * s on [-halfWidth, halfWidth].
+std::shared_ptr<PiecewiseProfile> makeConicalWheel(double tanGamma, double halfWidth = 0.07);
+/// Rail head from a chain of tangent arcs (crown radius R0 centred on the axis, then arcs
+/// (R_k, lateral centre x_k)), closed by a straight flank of slope 1:flank to the vertical;
+/// symmetric about u = 0; heights exactly tangent at every joint (centres from tangency).
+std::shared_ptr<PiecewiseProfile> makeArcChainRail(double R0, const std::vector<double>& radii,
+                                                   const std::vector<double>& centres,
+                                                   double flankSlope, double maxDepth,
+                                                   const std::string& name);
+/// UIC60 (60E1): R300 - R80 (centre 7.7 mm) - R13 (centre 23.016 mm) + 1:20 flank.
+std::shared_ptr<PiecewiseProfile> makeUIC60();
+/// Circular crown of radius R (analytic tests).
+std::shared_ptr<PiecewiseProfile> makeCircleRail(double R, double halfWidth = 0.036);
+/// Two-column text file (x z in mm, '#' comments); spline through the points.
+/// Throws std::invalid_argument for non-numeric, too short or non-monotonic data.
+std::shared_ptr<SplineProfile> loadProfileFile(const std::string& path, double scale = 1e-3,
+                                               bool flipX = false, bool flipZ = false);
+
+}  // namespace wri

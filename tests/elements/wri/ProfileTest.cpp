@@ -1,0 +1,98 @@
+// Built-in profiles against the generated reference tables and their defining facts.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "Profile.h"
+
+using namespace wri;
+
+namespace {
+
+std::vector<std::pair<double, double>> readCsv(const std::string& name) {
+  std::ifstream in(std::string(WRISEES_DATA_DIR) + "/profiles/" + name);
+  std::vector<std::pair<double, double>> v;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#' || line[0] == 'y') continue;
+    std::istringstream ss(line);
+    double a, b;
+    char comma;
+    if (ss >> a >> comma >> b) v.push_back({a, b});
+  }
+  return v;
+}
+
+}  // namespace
+
+TEST(Profile, S1002MatchesTheGeneratedTableAndItsFacts) {
+  auto w = makeS1002();
+  auto tab = readCsv("S1002_DLR_formula.csv");
+  ASSERT_GT(tab.size(), 2000u);
+  double maxErr = 0;
+  for (auto [y, z] : tab) {
+    if (y <= -69.9) continue;  // arc H ends vertically at -70
+    maxErr = std::max(maxErr, std::fabs(w->eval(y * 1e-3).f * 1e3 - z));
+  }
+  EXPECT_LT(maxErr, 2e-6);  // mm (table printed with 6 decimals)
+  EXPECT_NEAR(w->eval(0.0).f, 0.0, 1e-12);
+  EXPECT_NEAR(w->eval(-55e-3).f, 28e-3, 1e-9);  // flange height
+  EXPECT_NEAR(std::atan(-w->eval(-39e-3).f1), 70.0 * M_PI / 180, 1e-3);  // flank 70 deg
+  // Joints continuous to the published 1.2e-4 mm.
+  for (double j : w->joints()) {
+    EXPECT_NEAR(w->eval(j - 1e-12).f, w->eval(j + 1e-12).f, 1.3e-7) << "joint " << j;
+  }
+  // Derivatives agree with finite differences inside a piece.
+  for (double s : {-0.045, -0.03, -0.01, 0.0, 0.015, 0.04}) {
+    const double h = 1e-6;
+    auto v = w->eval(s), vp = w->eval(s + h), vm = w->eval(s - h);
+    EXPECT_NEAR(v.f1, (vp.f - vm.f) / (2 * h), 1e-6 * (1 + std::fabs(v.f1)));
+    EXPECT_NEAR(v.f2, (vp.f1 - vm.f1) / (2 * h), 1e-4 * (1 + std::fabs(v.f2)));
+    EXPECT_NEAR(v.f3, (vp.f2 - vm.f2) / (2 * h), 1e-3 * (1 + std::fabs(v.f3)));
+  }
+}
+
+TEST(Profile, UIC60ArcChainMatchesTheTableAndIsTangent) {
+  auto r = makeUIC60();
+  auto tab = readCsv("UIC60_arcs_uncanted.csv");
+  ASSERT_GT(tab.size(), 500u);
+  double maxErr = 0;
+  for (auto [y, d] : tab) maxErr = std::max(maxErr, std::fabs(-r->eval(y * 1e-3).f * 1e3 - d));
+  EXPECT_LT(maxErr, 2e-4);  // mm: the table's centre depths are rounded to 1e-4 mm
+  // Exact tangency: value and slope continuous at every joint.
+  // (tolerances allow for the change of f and f' across the 2e-13 probe interval)
+  for (double j : r->joints()) {
+    auto lo = r->eval(j - 1e-13), hi = r->eval(j + 1e-13);
+    EXPECT_NEAR(lo.f, hi.f, std::fabs(lo.f1) * 2.5e-13 + 1e-15) << j;
+    EXPECT_NEAR(lo.f1, hi.f1, std::max(std::fabs(lo.f2), std::fabs(hi.f2)) * 2.5e-13 + 1e-10) << j;
+  }
+  EXPECT_NEAR(r->eval(0.0).f, 0.0, 1e-15);
+  EXPECT_NEAR(-r->eval(0.036).f * 1e3, 14.26, 0.01);
+  auto c = r->eval(0.005);
+  EXPECT_NEAR(c.f2 / std::pow(1 + c.f1 * c.f1, 1.5), -1.0 / 0.3, 1e-9);  // crown R300
+  auto g = r->eval(0.030);
+  EXPECT_NEAR(g.f2 / std::pow(1 + g.f1 * g.f1, 1.5), -1.0 / 0.013, 1e-6);  // gauge corner R13
+}
+
+TEST(Profile, FileProfileSplineAndErrors) {
+  const std::string path = ::testing::TempDir() + "/p.txt";
+  {
+    std::ofstream f(path);
+    f << "# circle-ish\n";
+    for (int i = -20; i <= 20; ++i) f << i << " " << 0.01 * i * i << "\n";
+  }
+  auto p = loadProfileFile(path);
+  EXPECT_NEAR(p->eval(0.0105).f, 1e-3 * 0.01 * 10.5 * 10.5, 1e-7);
+  {
+    std::ofstream f(path);
+    f << "1 2\n0 1\n2 3\n3 4\n";
+  }
+  EXPECT_THROW(loadProfileFile(path), std::invalid_argument);
+  {
+    std::ofstream f(path);
+    f << "1 2\n2 abc\n";
+  }
+  EXPECT_THROW(loadProfileFile(path), std::invalid_argument);
+}
