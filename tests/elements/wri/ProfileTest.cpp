@@ -34,6 +34,9 @@ TEST(Profile, S1002MatchesTheGeneratedTableAndItsFacts) {
   double maxErr = 0;
   for (auto [y, z] : tab) {
     if (y <= -69.9) continue;  // arc H ends vertically at -70
+    bool atJoint = false;  // the definition's own join steps (<= 1.2e-4 mm) are tested below
+    for (double j : w->joints()) atJoint |= std::fabs(y * 1e-3 - j) < 1e-9;
+    if (atJoint) continue;
     maxErr = std::max(maxErr, std::fabs(w->eval(y * 1e-3).f * 1e3 - z));
   }
   EXPECT_LT(maxErr, 2e-6);  // mm (table printed with 6 decimals)
