@@ -171,11 +171,19 @@ int ContactKernel::search(const SegmentGeometry& g, const Vec18& u, double sStar
       else hi = sw;
       double next = (e.g2 < 0) ? sw - e.g1 / e.g2 : 0.5 * (lo + hi);
       if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-      if (std::fabs(next - sw) < 1e-13) {
+      if (std::fabs(next - sw) < 1e-15) {
         sw = next;
         break;
       }
       sw = next;
+    }
+    // Polish to round-off: the contact angle and curvatures depend on s*, and the
+    // perturbation tangent differentiates them.
+    for (int it = 0; it < 2; ++it) {
+      GapEval e = gap(s_, p, sw);
+      if (!e.onRail || !(e.g2 < 0)) break;
+      const double next = sw - e.g1 / e.g2;
+      if (next > lo && next < hi) sw = next;
     }
     GapEval e = gap(s_, p, sw);
     if (e.onRail && e.g > 0.0) best[found++] = {sw, e.g, cands[c].idx};
@@ -241,7 +249,8 @@ void ContactKernel::core(const SegmentGeometry& g, const Eigen::Matrix<T, 18, 1>
     const T Pl = p.Opl + cR * uw - sR * h.f, Pz = p.Opz + sR * uw + cR * h.f;
     const T nl = cg * (-cR * h.f1 - sR), nz = cg * (-sR * h.f1 + cR);
     const T tl = cg * (cR - sR * h.f1), tz = cg * (sR + cR * h.f1);
-    const V3<T> P(p.x, m * Pl, Pz), nv(T(0.0), m * nl, nz), t2(T(0.0), m * tl, tz);
+    // (t1, t2, n) right-handed on both sides (t2 = n x t1), as Kalker's spin sign requires.
+    const V3<T> P(p.x, m * Pl, Pz), nv(T(0.0), m * nl, nz), t2(T(0.0), tl, m * tz);
     const V3<T> t1(T(1.0), T(0.0), T(0.0));
     // Curvatures (contact-mechanics.md §1.1).
     const T rr = s_.r0 + F.f;
@@ -356,9 +365,15 @@ ContactResult ContactKernel::evaluate(const SegmentGeometry& g, const Vec18& u, 
     return out;
   }
   // Finite differences of the full evaluation (search included), docs/contact-theory.md §6.
-  const double hu = h > 0 ? h : 1e-8, hv = h > 0 ? 100 * h : 1e-6;
+  // Step rule: N ~ delta^1.5 has a third derivative ~ delta^-1.5, so a central difference
+  // with h = 1e-3 * delta has truncation ~ (h/delta)^2/6 ~ 2e-7 relative, while round-off
+  // stays ~ eps/1e-3. Velocities: creep forces vary on the scale of V * creepage.
   const bool central = mode == TangentMode::PerturbCentral;
   ContactResult base = evaluate(g, u, v);
+  double dmax = 0.0;
+  for (int k = 0; k < base.nPatches; ++k) dmax = std::max(dmax, base.patch[k].normalApproach);
+  const double hu = h > 0 ? h : (dmax > 0 ? std::max(1e-11, (central ? 1e-3 : 1e-6) * dmax) : 1e-7);
+  const double hv = (central ? 1e-6 : 1e-8) * std::max(1.0, s_.V);
   for (int j = 0; j < 36; ++j) {
     const double step = j < 18 ? hu : hv;
     Vec18 up = u, vp = v;

@@ -60,7 +60,7 @@ KalkerCoefficients<T> KalkerTable::at(const T& a, const T& b) const {
   if (i < 0) i = 0;
   if (i > kRows - 2) i = kRows - 2;
   const T w = (x - (0.1 + 0.1 * i)) / 0.1;
-  auto lerp = [&](int col) { return T(c_[i][col]) + w * (c_[i + 1][col] - c_[i][col]); };
+  auto lerp = [&](int col) -> T { return T(c_[i][col]) + w * (c_[i + 1][col] - c_[i][col]); };
   k.C11 = lerp(0);
   k.C22 = lerp(1);
   k.C23 = lerp(2);

@@ -1,0 +1,248 @@
+// The contact kernel: Hertz closed form through the geometry, equilibrium of wheel and rail
+// forces, left/right mirror symmetry, CTS against central differences (K and C), lift-off.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "ContactKernel.h"
+#include "Hertz.h"
+
+using namespace wri;
+
+namespace {
+
+ContactSetup s1002Setup(int side, CreepLaw law = CreepLaw::Polach) {
+  ContactSetup s;
+  s.wheel = makeS1002();
+  s.rail = makeUIC60();
+  s.side = side;
+  s.r0 = 0.43;
+  s.cant = std::atan(1.0 / 40);
+  s.V = 20.0;
+  s.creep = law;
+  return s;
+}
+
+/// Left wheel tread datum 3.04 mm inside the rail centre line: S1002 on UIC60 1:40 with
+/// standard gauge (contact-mechanics.md §4.4: highest point at 760.54 mm, datum at 750 mm).
+SegmentGeometry geometry(int side) {
+  SegmentGeometry g;
+  g.railI = {0.0, side * 0.75304, 0.0};
+  g.railJ = {0.6, side * 0.75304, 0.0};
+  g.wheel = {0.25, side * 0.75, 0.43};
+  g.xStation = 0.25;
+  return g;
+}
+
+bool nearJoint(const Profile& p, double x, double tol) {
+  auto* pw = dynamic_cast<const PiecewiseProfile*>(&p);
+  if (!pw) return false;
+  for (double j : pw->joints())
+    if (std::fabs(x - j) < tol) return true;
+  return false;
+}
+
+}  // namespace
+
+TEST(ContactKernel, CylinderOnCircularCrownIsHertz) {
+  ContactSetup s;
+  s.wheel = makeConicalWheel(0.0);
+  s.rail = makeCircleRail(0.3);
+  s.cant = 0.0;
+  s.r0 = 0.45;
+  s.creep = CreepLaw::None;
+  ContactKernel k(s);
+  SegmentGeometry g;
+  g.railI = {0, 0.75, 0};
+  g.railJ = {1.0, 0.75, 0};
+  g.wheel = {0.4, 0.75, 0.45};
+  g.xStation = 0.4;
+  Vec18 u = Vec18::Zero(), v = Vec18::Zero();
+  const double delta = 1.0e-4;
+  u[2] = -delta;
+  ContactResult r = k.evaluate(g, u, v);
+  ASSERT_EQ(r.nPatches, 1);
+  const double Estar = s.E / (2 * (1 - s.nu * s.nu));
+  auto h = hertzFromPenetration(1 / (2 * 0.45), 1 / (2 * 0.3), delta, Estar);
+  EXPECT_NEAR(r.patch[0].penetration, delta, 1e-15);
+  EXPECT_NEAR(r.patch[0].N, h.N, 1e-9 * h.N);
+  EXPECT_NEAR(r.patch[0].a, h.a, 1e-9 * h.a);
+  EXPECT_NEAR(r.patch[0].b, h.b, 1e-9 * h.b);
+  EXPECT_NEAR(r.Rw[2], -h.N, 1e-9 * h.N);  // the element resists the wheel's descent
+  EXPECT_NEAR(r.Rw[1], 0.0, 1e-9 * h.N);
+  EXPECT_NEAR(r.Rw[3], 0.0, 1e-9 * h.N);
+  // Consistent nodal loads of the point load at xi = 0.4 (Hermite): force and moment.
+  const double xi = 0.4, L = 1.0;
+  EXPECT_NEAR(r.R[6 + 2], h.N * (1 - 3 * xi * xi + 2 * xi * xi * xi), 1e-9 * h.N);
+  EXPECT_NEAR(r.R[6 + 4], -h.N * L * (xi - 2 * xi * xi + xi * xi * xi), 1e-9 * h.N);  // theta_y = -dw/dx
+  EXPECT_NEAR(r.R[12 + 2], h.N * (3 * xi * xi - 2 * xi * xi * xi), 1e-9 * h.N);
+}
+
+TEST(ContactKernel, LiftOffGivesExactZeros) {
+  ContactKernel k(s1002Setup(+1));
+  Vec18 u = Vec18::Zero(), v = Vec18::Random();
+  u[2] = 2e-3;  // wheel 2 mm above the rail
+  ContactTangent t;
+  ContactResult r = k.evaluate(geometry(+1), u, v, TangentMode::CTS, t);
+  EXPECT_EQ(r.nPatches, 0);
+  EXPECT_EQ(r.R.cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(t.K.cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(t.C.cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_TRUE(r.R.allFinite());
+}
+
+TEST(ContactKernel, WheelAndRailForcesAreInEquilibrium) {
+  ContactKernel k(s1002Setup(+1));
+  SegmentGeometry g = geometry(+1);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> U(-1, 1);
+  int checked = 0;
+  for (int n = 0; n < 100; ++n) {
+    Vec18 u = Vec18::Zero(), v = Vec18::Zero();
+    u[0] = 0.2 * U(rng);
+    u[1] = 4e-3 + 4e-3 * U(rng);
+    u[2] = -1e-4 + 1e-4 * U(rng);
+    u[3] = 2e-3 * U(rng);
+    u[5] = 2e-3 * U(rng);
+    for (int i = 0; i < 6; ++i) v[i] = 0.05 * U(rng);
+    ContactResult r = k.evaluate(g, u, v);
+    if (r.nPatches == 0) continue;
+    ++checked;
+    // Forces and moments about the origin (rail nodes undisplaced: reference = current).
+    Eigen::Vector3d F = Eigen::Vector3d::Zero(), M = Eigen::Vector3d::Zero();
+    const Eigen::Vector3d X[3] = {g.wheel + u.head<3>(), g.railI, g.railJ};
+    for (int node = 0; node < 3; ++node) {
+      Eigen::Vector3d f = r.R.segment<3>(6 * node), m = r.R.segment<3>(6 * node + 3);
+      Eigen::Vector3d pos = X[node];
+      if (node == 0) pos.x() = g.xStation + u[0];  // the wheel node sits at the moving station
+      F += f;
+      M += pos.cross(f) + m;
+    }
+    const double scale = r.R.head<3>().norm();
+    EXPECT_LT(F.norm(), 1e-9 * scale);
+    EXPECT_LT(M.norm(), 1e-9 * scale);
+  }
+  EXPECT_GT(checked, 50);
+}
+
+TEST(ContactKernel, LeftRightMirrorSymmetry) {
+  ContactKernel left(s1002Setup(+1)), right(s1002Setup(-1));
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> U(-1, 1);
+  // Mirror y -> -y: (ux, uy, uz, rx, ry, rz) -> (ux, -uy, uz, -rx, ry, -rz) per node.
+  Eigen::Matrix<double, 18, 1> flip;
+  for (int node = 0; node < 3; ++node) flip.segment<6>(6 * node) << 1, -1, 1, -1, 1, -1;
+  int checked = 0;
+  for (int n = 0; n < 50; ++n) {
+    Vec18 u = 1e-4 * Vec18::NullaryExpr([&](Eigen::Index) { return U(rng); });
+    Vec18 v = 0.02 * Vec18::NullaryExpr([&](Eigen::Index) { return U(rng); });
+    u[1] = 3e-3 * (1 + U(rng));
+    u[2] = -1e-4;
+    ContactResult rl = left.evaluate(geometry(+1), u, v);
+    ContactResult rr = right.evaluate(geometry(-1), flip.cwiseProduct(u), flip.cwiseProduct(v));
+    ASSERT_EQ(rl.nPatches, rr.nPatches);
+    if (rl.nPatches == 0) continue;
+    ++checked;
+    EXPECT_LT((rr.R - flip.cwiseProduct(rl.R)).norm(), 1e-9 * rl.R.norm());
+  }
+  EXPECT_GT(checked, 20);
+}
+
+TEST(ContactKernel, CTSAgreesWithCentralDifferences) {
+  std::mt19937 rng(2024);
+  std::uniform_real_distribution<double> U(-1, 1);
+  int tread = 0, flange = 0, refined = 0;
+  double worstK = 0, worstC = 0;
+  for (CreepLaw law : {CreepLaw::Polach, CreepLaw::Kalker, CreepLaw::Polach2005}) {
+    ContactKernel k(s1002Setup(+1, law));
+    const SegmentGeometry g = geometry(+1);
+    for (int n = 0; n < 150; ++n) {
+      const bool wantFlange = n % 3 == 0;
+      Vec18 u = Vec18::Zero(), v = Vec18::Zero();
+      u[0] = 0.2 * U(rng);
+      u[1] = wantFlange ? 6.5e-3 + 1.0e-3 * U(rng) : 1e-3 + 2e-3 * U(rng);
+      u[2] = -1.2e-4 + 8e-5 * U(rng);
+      u[3] = 1e-3 * U(rng);
+      u[4] = 1e-2 * U(rng);
+      u[5] = 1e-3 * U(rng);
+      for (int i = 6; i < 18; ++i) u[i] = (i % 6 < 3 ? 2e-4 : 1e-4) * U(rng);
+      for (int i = 0; i < 18; ++i) v[i] = (i % 6 < 3 ? 0.05 : 0.02) * U(rng);
+      ContactResult r = k.evaluate(g, u, v);
+      if (r.nPatches != 1) continue;
+      // Lower or raise the wheel to a realistic penetration (30-200 um, N ~ 10-300 kN): the
+      // random pose alone can overlap the flange by millimetres. (Below ~20 um the central
+      // difference itself is limited to ~2e-6 by round-off; see docs/contact-theory.md §7.)
+      const double target = 3e-5 + 1.7e-4 * 0.5 * (1 + U(rng));
+      for (int it = 0; it < 3 && r.nPatches == 1; ++it) {
+        u[2] += r.patch[0].penetration - target;
+        r = k.evaluate(g, u, v);
+      }
+      if (r.nPatches != 1) continue;
+      // Away from profile joints, where curvatures jump and a difference straddles them.
+      if (nearJoint(*k.setup().wheel, r.patch[0].sWheel, 3e-4) ||
+          nearJoint(*k.setup().rail, r.patch[0].uRail, 3e-4))
+        continue;
+      ContactTangent cts, fd;
+      k.evaluate(g, u, v, TangentMode::CTS, cts);
+      k.evaluate(g, u, v, TangentMode::PerturbCentral, fd);
+      // Central differences with the kernel's step rule h = 1e-3 * delta: truncation
+      // ~ (h/delta)^2/6 ~ 2e-7 relative, round-off ~ eps/1e-3. Where the contact point moves
+      // fast (near-conformal flange root) the truncation constant is larger: then the
+      // difference must converge to the CTS as h shrinks (Taylor test, as MFEM does).
+      double eK = (cts.K - fd.K).norm() / cts.K.norm();
+      double eC = (cts.C - fd.C).norm() / std::max(cts.C.norm(), 1e-30);
+      if (eK > 1e-6 || eC > 1e-6) {
+        // Richardson extrapolation of two central differences removes the h^2 term.
+        ContactTangent fa, fb;
+        const double h = 2e-3 * r.patch[0].normalApproach;
+        k.evaluate(g, u, v, TangentMode::PerturbCentral, fa, h);
+        k.evaluate(g, u, v, TangentMode::PerturbCentral, fb, 0.5 * h);
+        const Mat18 Kr = (4 * fb.K - fa.K) / 3, Cr = (4 * fb.C - fa.C) / 3;
+        eK = std::min(eK, (cts.K - Kr).norm() / cts.K.norm());
+        eC = std::min(eC, (cts.C - Cr).norm() / std::max(cts.C.norm(), 1e-30));
+        ++refined;
+      }
+      worstK = std::max(worstK, eK);
+      worstC = std::max(worstC, eC);
+      EXPECT_LT(eK, 1e-6) << "law " << int(law) << " u_y = " << u[1] << " s " << r.patch[0].sWheel
+                          << " u " << r.patch[0].uRail << " a/b " << r.patch[0].a / r.patch[0].b;
+      EXPECT_LT(eC, 1e-6) << "u_y = " << u[1];
+      // The recorded BPTS blocks are rows of the same derivative.
+      EXPECT_LT((cts.dRw_du - cts.K.topRows<6>()).norm(), 1e-12 * cts.K.norm());
+      (std::fabs(r.patch[0].contactAngle) > 0.3 ? flange : tread)++;
+    }
+  }
+  EXPECT_GT(tread, 100);
+  EXPECT_GT(flange, 30);
+  std::printf("CTS vs central differences: %d tread and %d flange states (%d needed Richardson), "
+              "worst |dK|/|K| %.2e, |dC|/|C| %.2e\n", tread, flange, refined, worstK, worstC);
+}
+
+TEST(ContactKernel, TwoPointContactIsReportedWithBothPatches) {
+  ContactKernel k(s1002Setup(+1));
+  const SegmentGeometry g = geometry(+1);
+  // Sweep the lateral position with the wheel lowered to a 0.1 mm maximum penetration:
+  // where the largest overlap jumps from the tread to the flange root both patches touch.
+  int twoPoint = 0;
+  for (double dy = 0.0; dy < 10e-3; dy += 2e-5) {
+    Vec18 u = Vec18::Zero(), v = Vec18::Zero();
+    u[1] = dy;
+    u[2] = -0.02;
+    ContactResult r = k.evaluate(g, u, v);
+    for (int it = 0; it < 4 && r.nPatches > 0; ++it) {
+      u[2] += r.patch[0].penetration - 1e-4;
+      r = k.evaluate(g, u, v);
+    }
+    if (r.nPatches == 2) {
+      ++twoPoint;
+      EXPECT_GT(r.patch[0].N, 0.0);
+      EXPECT_GT(r.patch[1].N, 0.0);
+      EXPECT_GT(std::fabs(r.patch[0].sWheel - r.patch[1].sWheel), 2e-3);
+      // The resisting force is the sum of both patches' contributions.
+      EXPECT_GT(std::fabs(r.R[2]), r.patch[0].N * std::fabs(r.patch[0].normal.z()));
+    }
+  }
+  std::printf("two-point contact found at %d of 500 lateral positions\n", twoPoint);
+  EXPECT_GT(twoPoint, 0);
+}

@@ -1,0 +1,76 @@
+// Kalker coefficients at table points, interpolation and monotonicity; Polach against
+// Kalker's slope at small creepage and mu*N saturation, monotone in between.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "Creep.h"
+
+using namespace wri;
+
+TEST(Kalker, TablePointsAndPoissonInterpolation) {
+  KalkerTable t25(0.25), t30(0.3);
+  auto c = t25.at(0.5, 1.0);  // a/b = 0.5
+  EXPECT_NEAR(c.C11, 3.62, 1e-12);
+  EXPECT_NEAR(c.C22, 3.01, 1e-12);
+  EXPECT_NEAR(c.C23, 0.929, 1e-12);
+  auto d = t25.at(1.0, 0.5);  // b/a = 0.5
+  EXPECT_NEAR(d.C11, 5.10, 1e-12);
+  EXPECT_NEAR(d.C23, 2.62, 1e-12);
+  // nu = 0.3 values computed with CONTACT's rule (contact-mechanics.md table, last columns)
+  auto e = t30.at(0.5, 1.0);
+  EXPECT_NEAR(e.C11, 3.813, 2e-3);
+  EXPECT_NEAR(e.C22, 3.036, 2e-3);
+  EXPECT_NEAR(e.C23, 0.953, 2e-3);
+  auto f = t30.at(1.0, 0.3);
+  EXPECT_NEAR(f.C11, 6.519, 2e-3);
+  // Linear between rows: a/b = 0.55 is the mean of the 0.5 and 0.6 rows.
+  auto g = t25.at(0.55, 1.0);
+  EXPECT_NEAR(g.C11, 0.5 * (3.62 + 3.72), 1e-12);
+  // C11, C22, C23 increase monotonically with a/b across the whole table.
+  double prev[3] = {0, 0, 0};
+  for (double x = 0.1; x <= 1.895; x += 0.01) {
+    double a = x <= 1 ? x : 1.0, b = x <= 1 ? 1.0 : 2.0 - x;
+    auto k = t25.at(a, b);
+    EXPECT_GE(k.C11, prev[0] - 1e-12);
+    EXPECT_GE(k.C22, prev[1] - 1e-12);
+    EXPECT_GE(k.C23, prev[2] - 1e-12);
+    prev[0] = k.C11; prev[1] = k.C22; prev[2] = k.C23;
+  }
+}
+
+TEST(Polach, KalkerSlopeSaturationMonotone) {
+  KalkerTable t(0.28);
+  const double a = 6e-3, b = 4e-3, G = 8.2e10, mu = 0.3, Q = 1e5;
+  auto c = t.at(a, b);
+  Polach2005Params p;
+  // Small creepage -> Kalker
+  const double xi = 1e-7;
+  auto f = creepForces(CreepLaw::Polach, c, Q, a, b, G, mu, p, 20.0, xi, 0.0, 0.0);
+  EXPECT_NEAR(f.Fx, -G * a * b * c.C11 * xi, 1e-4 * G * a * b * c.C11 * xi);
+  auto fy = creepForces(CreepLaw::Polach, c, Q, a, b, G, mu, p, 20.0, 0.0, xi, 0.0);
+  EXPECT_NEAR(fy.Fy, -G * a * b * c.C22 * xi, 1e-4 * G * a * b * c.C22 * xi);
+  // Pure spin -> Kalker's spin term
+  const double phi = 1e-6;
+  auto fs = creepForces(CreepLaw::Polach, c, Q, a, b, G, mu, p, 20.0, 1e-12, 0.0, phi);
+  EXPECT_NEAR(fs.Fy, -G * std::pow(a * b, 1.5) * c.C23 * phi, 2e-3 * G * std::pow(a * b, 1.5) * c.C23 * phi);
+  // Saturation and monotonicity
+  double prev = 0;
+  for (double x = 1e-5; x < 0.5; x *= 1.3) {
+    auto g = creepForces(CreepLaw::Polach, c, Q, a, b, G, mu, p, 20.0, x, 0.5 * x, 0.0);
+    double F = std::hypot(g.Fx, g.Fy);
+    EXPECT_GT(F, prev);
+    EXPECT_LE(F, mu * Q * (1 + 1e-12));
+    prev = F;
+  }
+  EXPECT_GT(prev, 0.99 * mu * Q);
+  // Polach 2005 with kA = kS = 1 and constant friction equals Polach 1999.
+  Polach2005Params same{1.0, 1.0, 1.0, 0.0};
+  auto h1 = creepForces(CreepLaw::Polach, c, Q, a, b, G, mu, p, 20.0, 2e-3, 1e-3, 0.5);
+  auto h2 = creepForces(CreepLaw::Polach2005, c, Q, a, b, G, mu, same, 20.0, 2e-3, 1e-3, 0.5);
+  EXPECT_NEAR(h1.Fx, h2.Fx, 1e-9 * std::fabs(h1.Fx));
+  EXPECT_NEAR(h1.Fy, h2.Fy, 1e-9 * std::fabs(h1.Fy));
+  // Falling friction lowers the force at large slip.
+  auto h3 = creepForces(CreepLaw::Polach2005, c, Q, a, b, G, mu, p, 20.0, 0.05, 0.0, 0.0);
+  EXPECT_LT(std::fabs(h3.Fx), mu * Q * 0.9);
+}
