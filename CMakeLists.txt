@@ -57,3 +57,8 @@ if(WRISEES_BUILD_BENCH)
     add_subdirectory(bench)
   endif()
 endif()
+
+# Contact-geometry table and equivalent conicity (docs/contact-geometry.md).
+add_executable(wri_geometry tools/wri_geometry.cpp)
+target_include_directories(wri_geometry PRIVATE elements/wri)
+target_link_libraries(wri_geometry PRIVATE wricore)

@@ -1,6 +1,7 @@
 #include "ContactKernel.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "Hertz.h"
@@ -96,9 +97,8 @@ struct GapEval {
   bool onRail;
 };
 
-GapEval gap(const ContactSetup& s, const Pose<double>& p, double sw) {
+GapEval gap(const ContactSetup& s, const Pose<double>& p, double cr, double sr, double sw) {
   const Profile::Value F = s.wheel->eval(sw);
-  const double cr = std::cos(p.rho), sr = std::sin(p.rho);
   const double q1 = s.wheelOffset + sw, q2 = -(s.r0 + F.f), dq2 = -F.f1, ddq2 = -F.f2;
   const double uw = p.c0l + cr * q1 - sr * q2;
   const double zw = p.c0z + sr * q1 + cr * q2;
@@ -127,6 +127,7 @@ ContactKernel::ContactKernel(ContactSetup s) : s_(std::move(s)), kalker_(s_.nu) 
 int ContactKernel::search(const SegmentGeometry& g, const Vec18& u, double sStar[2]) const {
   const Vec18 zero = Vec18::Zero();
   const Pose<double> p = makePose<double>(s_, g, u, zero);
+  const double cr = std::cos(p.rho), sr = std::sin(p.rho);
   const Profile& w = *s_.wheel;
   // Grid over the wheel profile, then Newton on g'(s) = 0 at every local maximum: the
   // S1002/UIC60 contact point jumps, so no warm start from the previous solution.
@@ -136,36 +137,34 @@ int ContactKernel::search(const SegmentGeometry& g, const Vec18& u, double sStar
     double s, g;
     int idx;
   };
-  Cand cands[8];
+  std::array<Cand, 8> cands{};
   int nc = 0;
   double gPrev2 = -1e300, gPrev = -1e300;
-  std::vector<double> grid;  // only the sign between candidates is needed later
-  double gmax = -1e300;
-  (void)gmax;
-  double lastGrid[3] = {0, 0, 0};
-  (void)lastGrid;
-  static thread_local std::vector<double> gv;
+  static thread_local std::vector<double> gv, gb;
   gv.resize(n);
+  gb.resize(n);
   for (int i = 0; i < n; ++i) {
     const double sw = w.xmin + i * ds;
-    GapEval e = gap(s_, p, sw);
+    GapEval e = gap(s_, p, cr, sr, sw);
+    // A maximum between grid points exceeds the grid value by at most |g''| ds^2 / 8.
     gv[i] = e.onRail ? e.g : -1e300;
-    if (i >= 2 && gPrev >= gPrev2 && gPrev > gv[i] && gPrev > -1e299 && nc < 8)
+    gb[i] = e.onRail ? e.g + 0.125 * ds * ds * std::fabs(e.g2) : -1e300;
+    if (i >= 2 && gPrev >= gPrev2 && gPrev > gv[i] && gb[i - 1] > 0.0 && nc < 8)
       cands[nc++] = {w.xmin + (i - 1) * ds, gPrev, i - 1};
     gPrev2 = gPrev;
     gPrev = gv[i];
   }
-  if (n >= 2 && gv[n - 1] > gv[n - 2] && gv[n - 1] > -1e299 && nc < 8)
+  if (n >= 2 && gv[n - 1] > gv[n - 2] && gb[n - 1] > 0.0 && nc < 8)
     cands[nc++] = {w.xmax, gv[n - 1], n - 1};
-  if (gv[0] > gv[1] && gv[0] > -1e299 && nc < 8) cands[nc++] = {w.xmin, gv[0], 0};
+  if (gv[0] > gv[1] && gb[0] > 0.0 && nc < 8) cands[nc++] = {w.xmin, gv[0], 0};
   // Refine each candidate: safeguarded Newton on g' in [s - ds, s + ds].
   int found = 0;
-  Cand best[8];
+  std::array<Cand, 8> best{};
   for (int c = 0; c < nc; ++c) {
     double lo = std::max(w.xmin, cands[c].s - ds), hi = std::min(w.xmax, cands[c].s + ds);
     double sw = cands[c].s;
-    for (int it = 0; it < 50; ++it) {
-      GapEval e = gap(s_, p, sw);
+    for (int it = 0; it < 60; ++it) {
+      GapEval e = gap(s_, p, cr, sr, sw);
       if (!e.onRail) break;
       if (e.g1 > 0) lo = sw;
       else hi = sw;
@@ -180,15 +179,16 @@ int ContactKernel::search(const SegmentGeometry& g, const Vec18& u, double sStar
     // Polish to round-off: the contact angle and curvatures depend on s*, and the
     // perturbation tangent differentiates them.
     for (int it = 0; it < 2; ++it) {
-      GapEval e = gap(s_, p, sw);
+      GapEval e = gap(s_, p, cr, sr, sw);
       if (!e.onRail || !(e.g2 < 0)) break;
       const double next = sw - e.g1 / e.g2;
       if (next > lo && next < hi) sw = next;
     }
-    GapEval e = gap(s_, p, sw);
+    GapEval e = gap(s_, p, cr, sr, sw);
     if (e.onRail && e.g > 0.0) best[found++] = {sw, e.g, cands[c].idx};
   }
-  std::sort(best, best + found, [](const Cand& a, const Cand& b) { return a.g > b.g; });
+  for (int i = 1; i < found; ++i)  // insertion sort, largest penetration first (<= 8 items)
+    for (int j = i; j > 0 && best[j].g > best[j - 1].g; --j) std::swap(best[j], best[j - 1]);
   if (found == 0) return 0;
   sStar[0] = best[0].s;
   int np = 1;

@@ -1,5 +1,7 @@
 #include "Hertz.h"
 
+#include <algorithm>
+
 namespace wri {
 
 void ellipticKE(double m, double& K, double& E) {
@@ -17,13 +19,19 @@ void ellipticKE(double m, double& K, double& E) {
   E = K * (1.0 - c2sum);
 }
 
+
 namespace {
 
-double ratioOfM(double m) {
-  if (m < 1e-8) return 1.0 - 0.75 * m;
+void ratioAndSlope(double m, double& q, double& dq) {
   double K, E;
   ellipticKE(m, K, E);
-  return (1 - m) * (K - E) / (E - (1 - m) * K);
+  const double dK = (E - (1 - m) * K) / (2 * m * (1 - m));
+  const double dE = (E - K) / (2 * m);
+  const double num = (1 - m) * (K - E), den = E - (1 - m) * K;
+  const double dnum = -(K - E) + (1 - m) * (dK - dE);
+  const double dden = dE + K - (1 - m) * dK;
+  q = num / den;
+  dq = (dnum * den - num * dden) / (den * den);
 }
 
 }  // namespace
@@ -34,22 +42,26 @@ void hertzEccentricity(double q, double& m, double& dqdm) {
     dqdm = -0.75;
     return;
   }
-  // q(m) decreases from 1 (m = 0) to 0 (m -> 1): bisection in m, then two Newton polishes.
-  double lo = 0.0, hi = 1.0 - 1e-16;
-  for (int i = 0; i < 200 && hi - lo > 1e-16; ++i) {
-    double mid = 0.5 * (lo + hi);
-    if (ratioOfM(mid) > q) lo = mid;
-    else hi = mid;
+  // Newton on q(m) - q = 0 from Hertz's estimate b/a ~ (A/B)^(2/3), safeguarded by the
+  // bracket [lo, hi] (q decreases monotonically from 1 at m = 0 to 0 at m = 1).
+  double lo = 0.0, hi = 1.0;
+  m = std::clamp(1.0 - std::pow(q, 4.0 / 3.0), 1e-12, 1.0 - 1e-15);
+  for (int it = 0; it < 100; ++it) {
+    double qm, dq;
+    ratioAndSlope(m, qm, dq);
+    const double f = qm - q;
+    if (f > 0) lo = m;
+    else hi = m;
+    double next = m - f / dq;
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (std::fabs(next - m) <= 1e-15 * std::max(1.0, m) || hi - lo < 1e-16) {
+      m = next;
+      break;
+    }
+    m = next;
   }
-  m = 0.5 * (lo + hi);
-  double K, E;
-  ellipticKE(m, K, E);
-  const double dK = (E - (1 - m) * K) / (2 * m * (1 - m));
-  const double dE = (E - K) / (2 * m);
-  const double num = (1 - m) * (K - E), den = E - (1 - m) * K;
-  const double dnum = -(K - E) + (1 - m) * (dK - dE);
-  const double dden = dE + K - (1 - m) * dK;
-  dqdm = (dnum * den - num * dden) / (den * den);
+  double qm;
+  ratioAndSlope(m, qm, dqdm);
 }
 
 }  // namespace wri
