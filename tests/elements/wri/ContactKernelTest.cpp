@@ -246,3 +246,27 @@ TEST(ContactKernel, TwoPointContactIsReportedWithBothPatches) {
   std::printf("two-point contact found at %d of 500 lateral positions\n", twoPoint);
   EXPECT_GT(twoPoint, 0);
 }
+
+TEST(ContactKernel, ZhaiNormalLawAndForwardDifferences) {
+  ContactSetup s = s1002Setup(+1, CreepLaw::Polach);
+  s.normal = NormalLaw::Zhai;
+  ContactKernel k(s);
+  Vec18 u = Vec18::Zero(), v = Vec18::Zero();
+  u[1] = 2e-3;
+  u[2] = -0.02;
+  ContactResult r = k.evaluate(geometry(+1), u, v);
+  for (int it = 0; it < 4; ++it) {
+    u[2] += r.patch[0].penetration - 1e-4;
+    r = k.evaluate(geometry(+1), u, v);
+  }
+  ASSERT_EQ(r.nPatches, 1);
+  // OpenSees WheelRail: delta = G N^(2/3), G = 4.57e-8 R^-0.149 (R the wheel radius, m).
+  const double G = 4.57e-8 * std::pow(0.43, -0.149);
+  EXPECT_NEAR(r.patch[0].N, std::pow(r.patch[0].normalApproach / G, 1.5), 1e-9 * r.patch[0].N);
+  ContactTangent cts, fwd;
+  k.evaluate(geometry(+1), u, v, TangentMode::CTS, cts);
+  k.evaluate(geometry(+1), u, v, TangentMode::PerturbForward, fwd);
+  // Forward differences with h = 1e-6 delta: error ~ h |R''| / |R'| ~ 1e-6.
+  EXPECT_LT((cts.K - fwd.K).norm() / cts.K.norm(), 1e-5);
+  EXPECT_LT((cts.C - fwd.C).norm() / cts.C.norm(), 1e-5);
+}
