@@ -37,6 +37,7 @@ int Analysis::analyze(int n, double dt) {
     throw InputError("analyze: the transient analysis has a static integrator");
   if (!transient_ && integrator_->isTransient())
     throw InputError("analyze: the static analysis has a transient integrator (use LoadControl)");
+  for (auto& [tag, e] : domain_.elements()) e->startAnalysis(transient_, domain_.committedTime);
   integrator_->start(model_);
   for (int step = 0; step < n; ++step) {
     int rc;

@@ -45,16 +45,23 @@ void Assembler::build(Domain& d, const DofMap& map) {
   const int neq = map.numEquations();
   maxSize_ = 0;
   std::vector<std::vector<int>> flats;
+  elementItems_.clear();
   for (auto& [tag, e] : d.elements()) {
-    Item it;
-    it.element = e.get();
-    std::vector<int> flat;
-    for (Node* n : e->nodes())
-      for (int k = 0; k < n->ndf(); ++k) flat.push_back(map.nodeBase(n->tag()) + k);
-    maxSize_ = std::max(maxSize_, static_cast<int>(flat.size()));
-    items_.push_back(std::move(it));
-    flats.push_back(std::move(flat));
+    elementItems_.push_back({e.get(), static_cast<int>(items_.size())});
+    for (int seg = 0; seg < e->numSegments(); ++seg) {
+      Item it;
+      it.element = e.get();
+      std::vector<int> flat;
+      for (int idx : e->segmentNodes(seg)) {
+        Node* n = e->nodes()[idx];
+        for (int k = 0; k < n->ndf(); ++k) flat.push_back(map.nodeBase(n->tag()) + k);
+      }
+      maxSize_ = std::max(maxSize_, static_cast<int>(flat.size()));
+      items_.push_back(std::move(it));
+      flats.push_back(std::move(flat));
+    }
   }
+  firstNodeItem_ = items_.size();
   for (Node* n : map.nodes()) {
     Item it;
     it.node = n;
@@ -106,18 +113,24 @@ void Assembler::build(Domain& d, const DofMap& map) {
 void Assembler::assembleMatrix(double c1, double c2, double c3, TangentKind kind) {
   double* val = A_.valuePtr();
   std::fill(val, val + A_.nonZeros(), 0.0);
-  for (Item& it : items_) {
-    if (it.mat.empty()) continue;
-    Element* e = it.element;
-    const int n = e ? e->numDOF() : it.node->ndf();
+  for (const ElementItems& ei : elementItems_) {
+    Item& it = activeItem(ei);
+    Element* e = ei.element;
+    MatRef K = kind == TangentKind::Initial ? e->initialTangent() : e->tangent();
+    const int n = static_cast<int>(K.rows());
     Eigen::Map<Eigen::MatrixXd> W(work_.data(), n, n);
-    if (e) {
-      W = c1 * (kind == TangentKind::Initial ? e->initialTangent() : e->tangent());
-      if (c2 != 0.0 && e->dampingIsNonzero()) W += c2 * e->damping();
-      if (c3 != 0.0 && e->hasMass()) W += c3 * e->mass();
-    } else {
-      W = (c3 + c2 * it.node->alphaM) * it.node->mass();
-    }
+    W = c1 * K;
+    if (c2 != 0.0 && e->dampingIsNonzero()) W += c2 * e->damping();
+    if (c3 != 0.0 && e->hasMass()) W += c3 * e->mass();
+    const double* w = W.data();
+    for (const MatScatter& s : it.mat) val[s.value] += s.c * w[s.local];
+  }
+  for (std::size_t k = firstNodeItem_; k < items_.size(); ++k) {
+    Item& it = items_[k];
+    if (it.mat.empty()) continue;
+    const int n = it.node->ndf();
+    Eigen::Map<Eigen::MatrixXd> W(work_.data(), n, n);
+    W = (c3 + c2 * it.node->alphaM) * it.node->mass();
     const double* w = W.data();
     for (const MatScatter& s : it.mat) val[s.value] += s.c * w[s.local];
   }
@@ -127,21 +140,28 @@ void Assembler::assembleMatrix(double c1, double c2, double c3, TangentKind kind
 void Assembler::assembleMass() {
   double* val = A_.valuePtr();
   std::fill(val, val + A_.nonZeros(), 0.0);
-  for (Item& it : items_) {
+  for (const ElementItems& ei : elementItems_) {
+    if (!ei.element->hasMass()) continue;
+    const double* w = ei.element->mass().data();
+    for (const MatScatter& s : activeItem(ei).mat) val[s.value] += s.c * w[s.local];
+  }
+  for (std::size_t k = firstNodeItem_; k < items_.size(); ++k) {
+    Item& it = items_[k];
     if (it.mat.empty()) continue;
-    if (it.element && !it.element->hasMass()) continue;
-    const double* w = it.element ? it.element->mass().data() : it.node->mass().data();
+    const double* w = it.node->mass().data();
     for (const MatScatter& s : it.mat) val[s.value] += s.c * w[s.local];
   }
 }
 
 void Assembler::assembleResidual(Eigen::VectorXd& R, bool dynamic, const Eigen::VectorXd& U) {
   R.setZero(map_->numEquations());
-  for (Item& it : items_) {
-    if (it.element) {
-      VecRef f = dynamic ? it.element->resistingForceIncInertia() : it.element->resistingForce();
-      for (const VecScatter& s : it.vec) R[s.eq] -= s.c * f[s.local];
-    } else {
+  for (const ElementItems& ei : elementItems_) {
+    VecRef f = dynamic ? ei.element->resistingForceIncInertia() : ei.element->resistingForce();
+    for (const VecScatter& s : activeItem(ei).vec) R[s.eq] -= s.c * f[s.local];
+  }
+  for (std::size_t k = firstNodeItem_; k < items_.size(); ++k) {
+    Item& it = items_[k];
+    {
       Node* n = it.node;
       auto p = workV_.head(n->ndf());
       p = n->load;
@@ -170,8 +190,8 @@ bool Assembler::isSymmetric() const {
 }
 
 bool Assembler::allLinear() const {
-  for (const Item& it : items_)
-    if (it.element && !it.element->isLinear()) return false;
+  for (const ElementItems& ei : elementItems_)
+    if (!ei.element->isLinear()) return false;
   return true;
 }
 

@@ -145,9 +145,12 @@ void DofMap::build(Domain& d, const HandlerOptions& h, NumbererType numberer) {
     std::vector<std::set<int>> adjSet(nodeList_.size());
     for (auto& [tag, e] : d.elements()) {
       const auto& nt = e->nodeTags();
-      for (int a : nt)
-        for (int b : nt)
-          if (a != b) adjSet[index[a]].insert(index[b]);
+      for (int seg = 0; seg < e->numSegments(); ++seg) {
+        const std::vector<int> sn = e->segmentNodes(seg);
+        for (int a : sn)
+          for (int b : sn)
+            if (a != b) adjSet[index[nt[a]]].insert(index[nt[b]]);
+      }
     }
     for (auto& [tag, mp] : d.mps()) {
       adjSet[index[mp.constrained]].insert(index[mp.retained]);

@@ -19,8 +19,9 @@ void Element::setDomain(Domain& d) {
       throw InputError("element " + std::string(typeName()) + " " + std::to_string(tag_) +
                        ": node " + std::to_string(t) + " does not exist");
     nodes_.push_back(n);
-    numDOF_ += n->ndf();
   }
+  // The assembled size is that of one segment (all nodes for ordinary elements).
+  for (int idx : segmentNodes(0)) numDOF_ += nodes_[idx]->ndf();
   workC_.setZero(numDOF_, numDOF_);
   workM_.setZero(numDOF_, numDOF_);
   workP_.setZero(numDOF_);
@@ -87,6 +88,12 @@ VecRef Element::resistingForceIncInertia() {
 
 void Element::commit() {
   if (betaKc_ != 0.0) Kcommit_ = tangent();
+}
+
+std::vector<int> Element::segmentNodes(int) const {
+  std::vector<int> all(nodeTags_.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  return all;
 }
 
 bool Element::response(const std::vector<std::string>&, std::vector<double>&) { return false; }

@@ -22,13 +22,16 @@ void computeReactions(Domain& d, ReactionMode mode) {
     } else if (mode == ReactionMode::IncInertia) {
       f = e->resistingForceIncInertia();
     } else {
-      v.resize(e->numDOF());
-      e->gatherTrialVel(v);
-      f = (e->takesRayleigh() && e->hasRayleigh()) ? Eigen::VectorXd(e->damping() * v)
-                                                   : Eigen::VectorXd::Zero(e->numDOF());
+      if (e->takesRayleigh() && e->hasRayleigh()) {
+        v.resize(e->numDOF());
+        e->gatherTrialVel(v);
+        f = e->damping() * v;
+      } else {
+        f = Eigen::VectorXd::Zero(e->resistingForce().size());
+      }
     }
     int k = 0;
-    for (Node* n : e->nodes()) {
+    for (Node* n : e->activeNodes()) {
       n->reaction += f.segment(k, n->ndf());
       k += n->ndf();
     }

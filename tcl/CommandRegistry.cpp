@@ -59,6 +59,7 @@ CommandRegistry& theRegistry() {
     registerElementCommands(r);
     registerAnalysisCommands(r);
     registerOutputCommands(r);
+    registerWRICommands(r);
     filled = true;
   }
   return r;

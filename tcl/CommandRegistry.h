@@ -36,6 +36,7 @@ void registerModelCommands(CommandRegistry& r);
 void registerElementCommands(CommandRegistry& r);
 void registerAnalysisCommands(CommandRegistry& r);
 void registerOutputCommands(CommandRegistry& r);
+void registerWRICommands(CommandRegistry& r);
 
 CommandRegistry& commandRegistry();
 

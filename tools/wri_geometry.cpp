@@ -19,26 +19,6 @@ struct Wheelset {
   SegmentGeometry gL, gR;
 };
 
-/// Lateral position of the rail-profile origin so that the gauge point (14 mm below the
-/// highest point of the canted head, gauge side) lies at 717.5 mm from the track centre.
-double railOriginLateral(const Profile& rail, double cant) {
-  double zmax = -1e9;
-  for (double u = rail.xmin; u <= rail.xmax; u += 1e-6) {
-    auto h = rail.eval(u);
-    zmax = std::max(zmax, u * std::sin(cant) + h.f * std::cos(cant));
-  }
-  // Gauge side = negative lambda; scan from the gauge end for the 14 mm level.
-  for (double u = rail.xmin; u <= 0; u += 1e-7) {
-    auto h = rail.eval(u);
-    double z = u * std::sin(cant) + h.f * std::cos(cant);
-    if (z >= zmax - 0.014) {
-      double lambda = u * std::cos(cant) - h.f * std::sin(cant);
-      return 0.7175 - lambda;
-    }
-  }
-  return 0.7175;
-}
-
 /// Both wheels touch: solve roll and height for a lateral displacement y (2x2 Newton).
 bool equilibrium(const Wheelset& w, double y, double& z, double& phi, ContactResult& rl,
                  ContactResult& rr) {
@@ -90,7 +70,7 @@ int main(int argc, char** argv) {
   ContactSetup sl = s, sr = s;
   sl.side = +1;
   sr.side = -1;
-  const double Yr = railOriginLateral(*s.rail, cant);
+  const double Yr = railOriginForGauge(*s.rail, cant);
   Wheelset w{ContactKernel(sl), ContactKernel(sr), {}, {}};
   w.gL.railI = {0, Yr, 0};
   w.gL.railJ = {1, Yr, 0};

@@ -119,6 +119,20 @@ GapEval gap(const ContactSetup& s, const Pose<double>& p, double cr, double sr, 
 
 }  // namespace
 
+double railOriginForGauge(const Profile& rail, double cant, double gauge, double depth) {
+  double zmax = -1e9;
+  for (double u = rail.xmin; u <= rail.xmax; u += 1e-6) {
+    const Profile::Value h = rail.eval(u);
+    zmax = std::max(zmax, u * std::sin(cant) + h.f * std::cos(cant));
+  }
+  for (double u = rail.xmin; u <= 0.0; u += 1e-7) {
+    const Profile::Value h = rail.eval(u);
+    if (u * std::sin(cant) + h.f * std::cos(cant) >= zmax - depth)
+      return 0.5 * gauge - (u * std::cos(cant) - h.f * std::sin(cant));
+  }
+  return 0.5 * gauge;
+}
+
 ContactKernel::ContactKernel(ContactSetup s) : s_(std::move(s)), kalker_(s_.nu) {
   Estar_ = s_.E / (2.0 * (1.0 - s_.nu * s_.nu));
   G_ = s_.E / (2.0 * (1.0 + s_.nu));

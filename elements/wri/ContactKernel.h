@@ -67,6 +67,11 @@ struct ContactTangent {
   Mat6x18 dRw_dv = Mat6x18::Zero(), dRr_dv = Mat6x18::Zero();
 };
 
+/// Lateral distance from the track centre to the rail-profile origin when the gauge points
+/// (depth below the highest point of the canted head, gauge side) are `gauge` apart.
+double railOriginForGauge(const Profile& rail, double cant, double gauge = 1.435,
+                          double depth = 0.014);
+
 class ContactKernel {
  public:
   explicit ContactKernel(ContactSetup s);

@@ -229,13 +229,13 @@ std::shared_ptr<PiecewiseProfile> makeCircleRail(double R, double halfWidth) {
   return p;
 }
 
-std::shared_ptr<SplineProfile> loadProfileFile(const std::string& path, double scale, bool flipX,
-                                               bool flipZ) {
+std::vector<std::pair<double, double>> readProfilePoints(const std::string& path, int& columns) {
   std::ifstream in(path);
   if (!in) throw std::invalid_argument("cannot open profile file '" + path + "'");
   std::vector<std::pair<double, double>> pts;
   std::string line;
   int lineNo = 0;
+  columns = 0;
   while (std::getline(in, line)) {
     ++lineNo;
     auto hash = line.find('#');
@@ -251,18 +251,34 @@ std::shared_ptr<SplineProfile> loadProfileFile(const std::string& path, double s
         v.push_back(std::stod(tok, &used));
         if (used != tok.size()) throw std::invalid_argument(tok);
       } catch (...) {
+        if (pts.empty() && v.empty()) { v.clear(); break; }  // a header line
         throw std::invalid_argument("profile file '" + path + "' line " + std::to_string(lineNo) +
                                     ": '" + tok + "' is not a number");
       }
     }
     if (v.empty()) continue;
-    if (v.size() != 2)
+    if (v.size() != 2 && v.size() != 4)
       throw std::invalid_argument("profile file '" + path + "' line " + std::to_string(lineNo) +
-                                  ": expected two columns (y z)");
-    pts.push_back({(flipX ? -v[0] : v[0]) * scale, (flipZ ? -v[1] : v[1]) * scale});
+                                  ": expected two columns (y z) or four (index y z flag)");
+    if (columns && static_cast<int>(v.size()) != columns)
+      throw std::invalid_argument("profile file '" + path + "' line " + std::to_string(lineNo) +
+                                  ": the number of columns changes");
+    columns = static_cast<int>(v.size());
+    pts.push_back(columns == 2 ? std::make_pair(v[0], v[1]) : std::make_pair(v[1], v[2]));
   }
   if (pts.size() < 4)
     throw std::invalid_argument("profile file '" + path + "' has fewer than 4 points");
+  return pts;
+}
+
+std::shared_ptr<SplineProfile> loadProfileFile(const std::string& path, double scale, bool flipX,
+                                               bool flipZ) {
+  int columns = 0;
+  auto pts = readProfilePoints(path, columns);
+  for (auto& [a, b] : pts) {
+    a = (flipX ? -a : a) * scale;
+    b = (flipZ ? -b : b) * scale;
+  }
   if (flipX) std::reverse(pts.begin(), pts.end());
   std::vector<double> x, f;
   for (auto& [a, b] : pts) {

@@ -66,6 +66,10 @@ std::shared_ptr<PiecewiseProfile> makeArcChainRail(double R0, const std::vector<
 std::shared_ptr<PiecewiseProfile> makeUIC60();
 /// Circular crown of radius R (analytic tests).
 std::shared_ptr<PiecewiseProfile> makeCircleRail(double R, double halfWidth = 0.036);
+/// Points of a profile file: two columns (y z) or four (index y z flag); '#' comments,
+/// commas/semicolons allowed as separators. Throws std::invalid_argument on bad data.
+std::vector<std::pair<double, double>> readProfilePoints(const std::string& path, int& columns);
+
 /// Two-column text file (x z in mm, '#' comments); spline through the points.
 /// Throws std::invalid_argument for non-numeric, too short or non-monotonic data.
 std::shared_ptr<SplineProfile> loadProfileFile(const std::string& path, double scale = 1e-3,

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "wrisees/DofMap.h"
+#include "wrisees/Element.h"
 
 namespace wrisees {
 
@@ -54,7 +55,14 @@ class Assembler {
                  std::vector<std::vector<int>>* columns);
 
   const DofMap* map_ = nullptr;
-  std::vector<Item> items_;
+  std::vector<Item> items_;          ///< element segments first, then nodes
+  struct ElementItems {
+    Element* element;
+    int first;  ///< index of segment 0's item
+  };
+  std::vector<ElementItems> elementItems_;
+  std::size_t firstNodeItem_ = 0;
+  Item& activeItem(const ElementItems& e) { return items_[e.first + e.element->activeSegment()]; }
   std::vector<MatScatter> penaltyMat_;
   Eigen::SparseMatrix<double> A_;
   std::vector<int> transposeIndex_;

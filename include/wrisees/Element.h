@@ -49,6 +49,18 @@ class Element {
   virtual void revertToLastCommit() {}
   virtual void revertToStart() {}
 
+  /// Elements whose active connectivity moves during an analysis (the WRI element's active
+  /// portion) expose segments: node subsets of which one is active. tangent(), damping(),
+  /// mass() and the resisting forces are then over the active segment's DOFs.
+  virtual int numSegments() const { return 1; }
+  virtual int activeSegment() const { return 0; }
+  /// Indices into nodeTags() of a segment's nodes (default: all nodes).
+  virtual std::vector<int> segmentNodes(int seg) const;
+  /// Node pointers of the active segment (default: all nodes).
+  virtual const std::vector<Node*>& activeNodes() const { return nodes_; }
+  /// Called at the start of every analyze command with the kind of analysis and the time.
+  virtual void startAnalysis(bool /*transient*/, double /*time*/) {}
+
   /// Named response for recorders and eleResponse; false when the name is unknown.
   virtual bool response(const std::vector<std::string>& args, std::vector<double>& out);
 

@@ -1,0 +1,165 @@
+#include "WRIElement.h"
+
+#include <cmath>
+#include <string>
+
+#include "wrisees/Domain.h"
+#include "wrisees/Error.h"
+
+namespace wrisees {
+
+namespace {
+
+std::vector<int> joinNodes(int wheel, const std::vector<int>& rails) {
+  std::vector<int> v{wheel};
+  v.insert(v.end(), rails.begin(), rails.end());
+  return v;
+}
+
+}  // namespace
+
+WRIElement::WRIElement(int tag, int wheelNode, std::vector<int> railNodes, WRIOptions opt)
+    : Element(tag, joinNodes(wheelNode, railNodes)), opt_(std::move(opt)) {}
+
+void WRIElement::setUp(Domain& d) {
+  const std::string who = "element WRI " + std::to_string(tag());
+  domain_ = &d;
+  for (Node* n : nodes_)
+    if (n->ndf() != 6 || n->ndm() != 3)
+      throw InputError(who + ": node " + std::to_string(n->tag()) + " needs ndm 3 and 6 DOFs");
+  if (nodes_.size() < 3) throw InputError(who + ": -rail needs at least two rail nodes");
+  railX_.clear();
+  for (std::size_t k = 1; k < nodes_.size(); ++k) {
+    const double x = nodes_[k]->crd().x();
+    if (!railX_.empty() && !(x > railX_.back()))
+      throw InputError(who + ": rail nodes must be listed in increasing x (node " +
+                       std::to_string(nodes_[k]->tag()) + " at x = " + std::to_string(x) + ")");
+    railX_.push_back(x);
+  }
+  wheelRef_ = nodes_[0]->crd();
+  // Nominal lateral position (docs/wri-element.md): the wheel node is the tread datum; the
+  // rail-profile origin sits where the gauge rule puts it relative to the datum.
+  wri::ContactSetup s = opt_.setup;
+  const double side = s.side;
+  double dNominal = 0.0;
+  if (opt_.railOffsetGiven) dNominal = opt_.railOffset;
+  else if (opt_.standardGauge) dNominal = wri::railOriginForGauge(*s.rail, s.cant) - 0.75;
+  const double relative = side * (nodes_[1]->crd().y() - wheelRef_.y());
+  s.railOffset = dNominal - relative;
+  kernel_ = std::make_unique<wri::ContactKernel>(s);
+  R_.setZero(18, 1);
+  K_.setZero(18, 18);
+  C_.setZero(18, 18);
+  u_.setZero();
+  v_.setZero();
+  station_ = wheelRef_.x();
+  locate(station_);
+  update();
+}
+
+void WRIElement::startAnalysis(bool transient, double time) {
+  moving_ = transient;
+  if (transient && !t0Set_) {
+    t0_ = time;
+    t0Set_ = true;
+  }
+}
+
+void WRIElement::locate(double x) {
+  const int nseg = numSegments();
+  if (x < railX_.front() - 1e-12 || x > railX_.back() + 1e-12)
+    throw InputError("element WRI " + std::to_string(tag()) + ": the wheel at x = " +
+                     std::to_string(x) + " left the rail (rail nodes from x = " +
+                     std::to_string(railX_.front()) + " to " + std::to_string(railX_.back()) + ")");
+  int k = seg_;
+  while (k > 0 && x < railX_[k]) --k;
+  while (k < nseg - 1 && x >= railX_[k + 1]) ++k;
+  seg_ = k;
+  active_ = {nodes_[0], nodes_[k + 1], nodes_[k + 2]};
+  geom_.wheel = wheelRef_;
+  geom_.railI = nodes_[k + 1]->crd();
+  geom_.railJ = nodes_[k + 2]->crd();
+}
+
+void WRIElement::update() {
+  // Station: x = x_wheel + V (t - t0) during transient analyses (the wheel's own ux is added
+  // by the kernel so that the shape-function dependence is in the tangent).
+  const double t = domain_ ? domain_->time : 0.0;
+  station_ = wheelRef_.x() + ((moving_ && t0Set_) ? opt_.setup.V * (t - t0_) : 0.0);
+  locate(station_ + nodes_[0]->trialDisp[0]);
+  geom_.xStation = station_;
+  for (int a = 0; a < 3; ++a) {
+    u_.segment<6>(6 * a) = active_[a]->trialDisp;
+    v_.segment<6>(6 * a) = active_[a]->trialVel;
+  }
+  result_ = kernel_->evaluate(geom_, u_, v_);
+  if (!result_.R.allFinite())
+    throw NumericalError("element WRI " + std::to_string(tag()) + ": non-finite contact force");
+  R_ = result_.R;
+  tangentValid_ = false;
+}
+
+void WRIElement::ensureTangent() {
+  if (tangentValid_) return;
+  kernel_->evaluate(geom_, u_, v_, opt_.tangent, tan_, opt_.perturbStep);
+  K_ = tan_.K;
+  C_ = tan_.C;
+  tangentValid_ = true;
+}
+
+MatRef WRIElement::tangent() {
+  ensureTangent();
+  return K_;
+}
+
+MatRef WRIElement::damping() {
+  ensureTangent();
+  return C_;
+}
+
+bool WRIElement::response(const std::vector<std::string>& args, std::vector<double>& out) {
+  if (args.empty()) return false;
+  const std::string& a = args[0];
+  const wri::ContactResult& r = result_;
+  const bool c = r.nPatches > 0;
+  const wri::PatchInfo& p = r.patch[0];
+  out.clear();
+  if (a == "contactForce") {
+    // N, Fx, Fy, Mz of each patch (the second patch is zero when there is none).
+    for (int k = 0; k < 2; ++k) {
+      const wri::PatchInfo& q = r.patch[k];
+      const bool on = k < r.nPatches;
+      out.insert(out.end(), {on ? q.N : 0.0, on ? q.Fx : 0.0, on ? q.Fy : 0.0, on ? q.Mz : 0.0});
+    }
+  } else if (a == "globalForce" || a == "force") {
+    // Force and moment exerted on the wheel node by the rail (= -R_w).
+    for (int i = 0; i < 6; ++i) out.push_back(-r.Rw[i]);
+  } else if (a == "penetration") {
+    out = {c ? p.penetration : 0.0, c ? p.normalApproach : 0.0};
+  } else if (a == "contactPoint") {
+    out = {c ? p.sWheel : 0.0, c ? p.uRail : 0.0, c ? p.contactAngle : 0.0,
+           c ? p.rollingRadius : 0.0};
+  } else if (a == "creepage") {
+    out = {c ? p.xi_x : 0.0, c ? p.xi_y : 0.0, c ? p.spin : 0.0};
+  } else if (a == "QP") {
+    // P: vertical wheel load; Q: lateral force of the wheel on the rail, + towards the
+    // field side (flange pushing the rail outwards). Q/P is the derailment quotient.
+    const double P = r.Rr[2];
+    const double Q = -opt_.setup.side * r.Rr[1];
+    out = {P > 0.0 ? Q / P : 0.0, P};
+  } else if (a == "segment") {
+    out = {static_cast<double>(seg_), r.xi};
+  } else if (a == "patches") {
+    out = {static_cast<double>(r.nPatches)};
+  } else if (a == "tangent" || a == "damping") {
+    ensureTangent();
+    const wri::Mat18& M = a == "tangent" ? tan_.K : tan_.C;
+    for (int i = 0; i < 18; ++i)
+      for (int j = 0; j < 18; ++j) out.push_back(M(i, j));
+  } else {
+    return false;
+  }
+  return true;
+}
+
+}  // namespace wrisees

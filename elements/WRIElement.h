@@ -1,0 +1,72 @@
+// The wheel-rail interaction element: a wheel node and the rail nodes it may pass; only the
+// active portion (wheel + two rail nodes, 18 DOFs) is assembled, via the shared contact kernel.
+#pragma once
+#include <Eigen/Dense>
+#include <memory>
+#include <vector>
+
+#include "wri/ContactKernel.h"
+#include "wrisees/Element.h"
+
+namespace wrisees {
+
+struct WRIOptions {
+  wri::ContactSetup setup;
+  wri::TangentMode tangent = wri::TangentMode::CTS;
+  double perturbStep = 0.0;  ///< 0: the kernel's step rule
+  bool railOffsetGiven = false;
+  double railOffset = 0.0;   ///< rail-profile origin offset from the nominal position [m]
+  bool standardGauge = false;  ///< nominal lateral position from the gauge rule (S1002/UIC60 style)
+};
+
+class WRIElement : public Element {
+ public:
+  WRIElement(int tag, int wheelNode, std::vector<int> railNodes, WRIOptions opt);
+  const char* typeName() const override { return "WRI"; }
+
+  void update() override;
+  MatRef tangent() override;
+  MatRef damping() override;
+  VecRef resistingForce() override { return R_; }
+  VecRef resistingForceIncInertia() override { return R_; }
+  bool isLinear() const override { return false; }
+  bool hasElementDamping() const override { return opt_.setup.V > 0.0 && opt_.setup.creep != wri::CreepLaw::None; }
+  bool takesRayleigh() const override { return false; }
+
+  int numSegments() const override { return static_cast<int>(railX_.size()) - 1; }
+  int activeSegment() const override { return seg_; }
+  std::vector<int> segmentNodes(int seg) const override { return {0, seg + 1, seg + 2}; }
+  const std::vector<Node*>& activeNodes() const override { return active_; }
+  void startAnalysis(bool transient, double time) override;
+  bool response(const std::vector<std::string>& args, std::vector<double>& out) override;
+
+  const wri::ContactResult& contact() const { return result_; }
+  double station() const { return station_; }
+
+ protected:
+  void setUp(Domain& d) override;
+
+ private:
+  void locate(double x);
+  void ensureTangent();
+
+  WRIOptions opt_;
+  std::unique_ptr<wri::ContactKernel> kernel_;
+  Domain* domain_ = nullptr;
+  std::vector<double> railX_;
+  Eigen::Vector3d wheelRef_;
+  bool moving_ = false;
+  double t0_ = 0.0;
+  bool t0Set_ = false;
+  double station_ = 0.0;  ///< reference station x of the contact (without the wheel's ux)
+  int seg_ = 0;
+  std::vector<Node*> active_;
+  wri::SegmentGeometry geom_;
+  wri::Vec18 u_, v_;
+  wri::ContactResult result_;
+  wri::ContactTangent tan_;
+  bool tangentValid_ = false;
+  Eigen::MatrixXd R_, K_, C_;  // R_ is 18x1
+};
+
+}  // namespace wrisees

@@ -1,0 +1,155 @@
+// `element WRI tag wheelNode -rail n1 ... nN -v V -side left|right [options]`: the
+// wheel-rail interaction element (docs/commands.md §WRI, docs/wri-element.md).
+#include <cmath>
+
+#include "CommandRegistry.h"
+#include "Session.h"
+#include "WRIElement.h"
+
+namespace wrisees {
+
+namespace {
+
+/// Profile from a file: 2 columns y z (default mm) or the 4-column OpenSees WRI example
+/// layout (index y z flag, metres, z from the wheel centre or from the rail node).
+std::shared_ptr<wri::Profile> profileFromFile(Args& a, const std::string& path, bool wheel,
+                                              double r0, double railTop, const std::string& units,
+                                              bool flipY) {
+  int columns = 0;
+  std::vector<std::pair<double, double>> pts;
+  try {
+    pts = wri::readProfilePoints(path, columns);
+  } catch (const std::invalid_argument& e) {
+    a.fail(e.what());
+  }
+  double scale = columns == 4 ? 1.0 : 1e-3;
+  if (units == "m") scale = 1.0;
+  else if (units == "mm") scale = 1e-3;
+  else if (!units.empty()) a.fail("-fileUnits: expected mm or m, got '" + units + "'");
+  for (auto& [y, z] : pts) {
+    y *= flipY ? -scale : scale;
+    z *= scale;
+    // 4-column files: the wheel's z is measured from its centre (negative below), the
+    // rail's z from the rail node; convert to radius increase / height above the origin.
+    if (columns == 4) z = wheel ? -z - r0 : z - railTop;
+  }
+  if (flipY) std::reverse(pts.begin(), pts.end());
+  std::vector<double> x, f;
+  for (auto& [y, z] : pts) {
+    x.push_back(y);
+    f.push_back(z);
+  }
+  try {
+    auto p = std::make_shared<wri::SplineProfile>(x, f);
+    p->name = path;
+    return p;
+  } catch (const std::invalid_argument& e) {
+    a.fail("profile file '" + path + "': " + e.what());
+  }
+}
+
+std::unique_ptr<Element> makeWRI(Session& s, Args& a, int tag) {
+  if (s.ndm != 3 || s.ndf != 6) a.fail("needs model BasicBuilder -ndm 3 -ndf 6");
+  const int wheel = a.integer("wheelNode");
+  std::vector<int> rails;
+  WRIOptions o;
+  wri::ContactSetup& st = o.setup;
+  st.cant = std::atan(1.0 / 40);
+  bool haveV = false, haveSide = false;
+  std::string wheelKind = "S1002", railKind = "UIC60", wheelFile, railFile, units;
+  double tanGamma = 0, railRadius = 0;
+  bool flipY = false;
+  while (a.more()) {
+    const std::string f = a.str("option");
+    if (f == "-rail") {
+      rails = a.integerList("-rail node tags");
+    } else if (f == "-v") {
+      st.V = a.number("-v");
+      if (st.V < 0) a.fail("-v must be >= 0 (the train speed in m/s)");
+      haveV = true;
+    } else if (f == "-side") {
+      const std::string v = a.str("-side (left or right)");
+      if (v == "left") st.side = +1;
+      else if (v == "right") st.side = -1;
+      else a.fail("-side: expected left or right, got '" + v + "'");
+      haveSide = true;
+    } else if (f == "-wheel") {
+      wheelKind = a.str("-wheel (S1002, conical or file)");
+      if (wheelKind == "conical") tanGamma = a.number("-wheel conical tanGamma");
+      else if (wheelKind == "file") wheelFile = a.str("-wheel file path");
+      else if (wheelKind != "S1002") a.fail("-wheel: expected S1002, conical tanGamma or file path, got '" + wheelKind + "'");
+    } else if (f == "-railProfile") {
+      railKind = a.str("-railProfile (UIC60, circle or file)");
+      if (railKind == "circle") railRadius = a.number("-railProfile circle radius");
+      else if (railKind == "file") railFile = a.str("-railProfile file path");
+      else if (railKind != "UIC60") a.fail("-railProfile: expected UIC60, circle radius or file path, got '" + railKind + "'");
+    } else if (f == "-cant") {
+      const double c = a.number("-cant (1:n inclination, 0 for none)");
+      if (c < 0) a.fail("-cant must be >= 0 (e.g. 40 for 1:40, 0 for an upright rail)");
+      st.cant = c == 0 ? 0.0 : std::atan(1.0 / c);
+    } else if (f == "-r0") {
+      st.r0 = a.number("-r0");
+      if (!(st.r0 > 0)) a.fail("-r0 must be > 0");
+    } else if (f == "-E") {
+      st.E = a.number("-E");
+      if (!(st.E > 0)) a.fail("-E must be > 0");
+    } else if (f == "-nu") {
+      st.nu = a.number("-nu");
+      if (!(st.nu >= 0 && st.nu < 0.5)) a.fail("-nu must be in [0, 0.5)");
+    } else if (f == "-mu") {
+      st.mu = a.number("-mu");
+      if (!(st.mu > 0)) a.fail("-mu must be > 0");
+    } else if (f == "-railTop") {
+      st.railTop = a.number("-railTop");
+    } else if (f == "-railOffset") {
+      o.railOffset = a.number("-railOffset");
+      o.railOffsetGiven = true;
+    } else if (f == "-normal") {
+      const std::string v = a.str("-normal (hertz or zhai)");
+      if (v == "hertz") st.normal = wri::NormalLaw::Hertz;
+      else if (v == "zhai") st.normal = wri::NormalLaw::Zhai;
+      else a.fail("-normal: expected hertz or zhai, got '" + v + "'");
+    } else if (f == "-creep") {
+      const std::string v = a.str("-creep (kalker, polach, polach2005 or none)");
+      if (v == "kalker") st.creep = wri::CreepLaw::Kalker;
+      else if (v == "polach") st.creep = wri::CreepLaw::Polach;
+      else if (v == "polach2005") st.creep = wri::CreepLaw::Polach2005;
+      else if (v == "none") st.creep = wri::CreepLaw::None;
+      else a.fail("-creep: expected kalker, polach, polach2005 or none, got '" + v + "'");
+    } else if (f == "-tangent") {
+      const std::string v = a.str("-tangent (CTS or perturb)");
+      if (v == "CTS" || v == "cts") o.tangent = wri::TangentMode::CTS;
+      else if (v == "perturb") o.tangent = wri::TangentMode::PerturbCentral;
+      else if (v == "perturbForward") o.tangent = wri::TangentMode::PerturbForward;
+      else a.fail("-tangent: expected CTS, perturb or perturbForward, got '" + v + "'");
+    } else if (f == "-perturbStep") {
+      o.perturbStep = a.number("-perturbStep");
+      if (!(o.perturbStep > 0)) a.fail("-perturbStep must be > 0");
+    } else if (f == "-fileUnits") {
+      units = a.str("-fileUnits (mm or m)");
+    } else if (f == "-fileFlipY") {
+      flipY = true;
+    } else {
+      a.fail("unknown option '" + f + "'");
+    }
+  }
+  if (rails.size() < 2) a.fail("-rail needs at least two rail node tags, in increasing x");
+  if (!haveV) a.fail("missing -v V (the train speed in m/s; 0 for static use)");
+  if (!haveSide) a.fail("missing -side left|right");
+  if (wheelKind == "S1002") st.wheel = wri::makeS1002();
+  else if (wheelKind == "conical") st.wheel = wri::makeConicalWheel(tanGamma);
+  else st.wheel = profileFromFile(a, wheelFile, true, st.r0, st.railTop, units, flipY);
+  if (railKind == "UIC60") st.rail = wri::makeUIC60();
+  else if (railKind == "circle") {
+    if (!(railRadius > 0)) a.fail("-railProfile circle radius must be > 0");
+    st.rail = wri::makeCircleRail(railRadius);
+  } else st.rail = profileFromFile(a, railFile, false, st.r0, st.railTop, units, flipY);
+  o.standardGauge = wheelKind == "S1002" && railKind == "UIC60";
+  return std::make_unique<WRIElement>(tag, wheel, rails, o);
+}
+
+}  // namespace
+
+void registerWRICommands(CommandRegistry& r) { r.addElement("WRI", makeWRI); }
+
+}  // namespace wrisees

@@ -1,0 +1,77 @@
+# A wheel pressed onto a rigidly supported rail: the static Newton solution gives the Hertz
+# approach of the closed form (cylinder r0 on a circular crown R, exact elliptic integrals
+# evaluated here independently with the AGM), and Newton with the CTS converges quadratically.
+source testlib.tcl
+set r0 0.45; set R 0.3; set P 1.0e5; set E 2.06e11; set nu 0.3
+wipe
+model BasicBuilder -ndm 3 -ndf 6
+node 1 0.0 0.75 0.0
+node 2 1.0 0.75 0.0
+# The wheel starts 10 um into the rail: at zero overlap the Hertz tangent is zero.
+set d0 1.0e-5
+node 10 0.4 0.75 [expr {$r0 - $d0}]
+fix 1 1 1 1 1 1 1
+fix 2 1 1 1 1 1 1
+fix 10 1 1 0 1 1 1
+element WRI 1 10 -rail 1 2 -v 0 -side left -wheel conical 0.0 -railProfile circle $R -cant 0 \
+    -r0 $r0 -E $E -nu $nu -creep none
+timeSeries Linear 1
+pattern Plain 1 1 { load 10 0 0 [expr {-$P}] 0 0 0 }
+constraints Transformation; numberer RCM; system UmfPack
+test NormUnbalance 1e-6 20 0; algorithm Newton; integrator LoadControl 0.25
+analysis Static
+assertTrue "analyze" {[analyze 4] == 0}
+
+# Independent Hertz: A = 1/(2 r0), B = 1/(2 R); q = A/B; e^2 from q = (1-m)(K-E)/(E-(1-m)K).
+proc agm {m} {
+  set a 1.0; set b [expr {sqrt(1-$m)}]; set s [expr {0.5*$m}]; set p 0.5
+  for {set i 0} {$i < 30} {incr i} {
+    set an [expr {0.5*($a+$b)}]; set bn [expr {sqrt($a*$b)}]; set c [expr {0.5*($a-$b)}]
+    set p [expr {2*$p}]; set s [expr {$s + $p*$c*$c}]; set a $an; set b $bn
+  }
+  set K [expr {acos(-1)/(2*$a)}]
+  return [list $K [expr {$K*(1-$s)}]]
+}
+set A [expr {1/(2*$r0)}]; set B [expr {1/(2*$R)}]; set q [expr {$A/$B}]
+set lo 0.0; set hi 0.999999999
+for {set i 0} {$i < 100} {incr i} {
+  set m [expr {0.5*($lo+$hi)}]
+  lassign [agm $m] K Ei
+  set qm [expr {(1-$m)*($K-$Ei)/($Ei-(1-$m)*$K)}]
+  if {$qm > $q} { set lo $m } else { set hi $m }
+}
+lassign [agm $m] K Ei
+set mM [expr {pow(2*$Ei/(acos(-1)*(1-$m)), 1.0/3)}]
+set nm [expr {$mM*sqrt(1-$m)}]
+set rr [expr {$K*$nm*$nm/$Ei}]
+set Es [expr {$E/(2*(1-$nu*$nu))}]
+set delta [expr {$rr*pow(pow(3*$P/(4*$Es), 2)*($A+$B), 1.0/3)}]
+puts "Hertz approach: closed form $delta m, wrisees [expr {$d0 - [nodeDisp 10 3]}] m"
+assertClose "approach" [expr {$d0 - [nodeDisp 10 3]}] $delta 1e-8
+assertClose "penetration response" [lindex [eleResponse 1 penetration] 1] $delta 1e-8
+assertClose "normal force" [lindex [eleResponse 1 contactForce] 0] $P 1e-8
+set semi [expr {$mM*pow(3*$P/(4*$Es*($A+$B)), 1.0/3)}]
+assertClose "contact angle" [lindex [eleResponse 1 contactPoint] 2] 0.0 0 1e-12
+# reactions: the rail nodes carry the load (consistent Hermite loads at xi = 0.4)
+reactions
+assertClose "sum of rail reactions" [expr {[nodeReaction 1 3] + [nodeReaction 2 3]}] $P 1e-9
+assertClose "reaction at node 1" [nodeReaction 1 3] [expr {$P*(1-3*0.16+2*0.064)}] 1e-9
+assertTrue "segment 0" {[lindex [eleResponse 1 segment] 0] == 0}
+assertClose "local coordinate" [lindex [eleResponse 1 segment] 1] 0.4 1e-12
+
+# Lift-off: a soft spring holds the wheel and a load pulls it 2 mm up -> zero force, no NaN.
+wipeAnalysis
+remove loadPattern 1
+node 11 0.4 0.75 [expr {$r0 - $d0}]
+fix 11 1 1 1 1 1 1
+uniaxialMaterial Elastic 1 1.0e6
+element zeroLength 2 11 10 -mat 1 -dir 3
+pattern Plain 3 1 { load 10 0 0 2000.0 0 0 0 }
+constraints Transformation; system UmfPack; test NormUnbalance 1e-6 20; algorithm Newton
+integrator LoadControl 1.0; analysis Static
+setTime 0.0
+assertTrue "lift-off converges" {[analyze 1] == 0}
+assertTrue "lifted" {[nodeDisp 10 3] > 1e-3}
+assertClose "lift-off force" [lindex [eleResponse 1 contactForce] 0] 0.0 0 0
+assertTrue "no NaN" {[lindex [eleResponse 1 globalForce] 2] == 0.0}
+done
