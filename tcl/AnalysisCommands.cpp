@@ -285,6 +285,21 @@ void cmdEigen(Session& s, Args& a) {
   setResult(a, lam);
 }
 
+// OpenSees' testNorms / testIter: the norms and iteration count of the last step's test.
+void cmdTestNorms(Session& s, Args& a) {
+  noMore(a);
+  ConvergenceTest* t = s.analysis ? s.analysis->test() : nullptr;
+  if (!t) a.fail("no analysis with a convergence test");
+  setResult(a, t->norms());
+}
+
+void cmdTestIter(Session& s, Args& a) {
+  noMore(a);
+  ConvergenceTest* t = s.analysis ? s.analysis->test() : nullptr;
+  if (!t) a.fail("no analysis with a convergence test");
+  setResult(a, static_cast<int>(t->norms().size()));
+}
+
 void cmdLoadConst(Session& s, Args& a) {
   s.domain.setLoadConst();
   if (a.more()) {
@@ -363,6 +378,8 @@ void registerAnalysisCommands(CommandRegistry& r) {
   r.add("analyze", cmdAnalyze);
   r.add("eigen", cmdEigen);
   r.add("loadConst", cmdLoadConst);
+  r.add("testNorms", cmdTestNorms);
+  r.add("testIter", cmdTestIter);
   r.add("setTime", cmdSetTime);
   r.add("getTime", cmdGetTime);
   r.add("wipe", cmdWipe);

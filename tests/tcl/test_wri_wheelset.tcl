@@ -1,0 +1,116 @@
+# A conical wheelset on rigidly supported straight rails, released from a lateral offset at
+# low speed: (b) the lateral motion has Klingel's kinematic wavelength 2 pi sqrt(r e0 / tan g);
+# (c) Newton with the CTS converges quadratically; (d) the perturbation tangent gives the
+# same history to the convergence tolerance.
+source testlib.tcl
+set tanG 0.05; set r0 0.43; set V 5.0; set dt 0.004; set Rc 0.3
+set axleLoad 1.0e5; set y0 2.0e-3
+
+proc build {tangent} {
+  global tanG r0 V Rc axleLoad y0
+  wipe
+  model BasicBuilder -ndm 3 -ndf 6
+  set rails {}
+  foreach side {1 -1} base {1000 2000} {
+    set list {}
+    for {set i 0} {$i <= 45} {incr i} {
+      node [expr {$base + $i}] [expr {1.0 * $i}] [expr {$side * 0.75}] 0.0
+      fix [expr {$base + $i}] 1 1 1 1 1 1
+      lappend list [expr {$base + $i}]
+    }
+    lappend rails $list
+  }
+  set z [expr {$r0 - 2.0e-5}]
+  node 100 2.0 0.0 $z -mass 933 933 933 461.4 61.6 461.4
+  node 101 2.0 0.75 $z
+  node 102 2.0 -0.75 $z
+  geomTransf Linear 1 0 0 1
+  element elasticBeamColumn 1 100 101 0.0314 2.06e11 7.9e10 1.57e-4 7.85e-5 7.85e-5 1
+  element elasticBeamColumn 2 100 102 0.0314 2.06e11 7.9e10 1.57e-4 7.85e-5 7.85e-5 1
+  foreach tag {11 12} wheel {101 102} side {left right} list $rails {
+    element WRI $tag $wheel -rail {*}$list -v $V -side $side -wheel conical $tanG \
+        -railProfile circle $Rc -cant 0 -r0 $r0 -creep kalker -tangent $tangent
+  }
+  fix 100 1 0 0 0 0 0   ;# the wheelset runs at the prescribed speed
+  timeSeries Constant 1
+  pattern Plain 1 1 { load 100 0 0 [expr {-$axleLoad}] 0 0 0 }
+  # static: gravity with the lateral offset, yaw and spin held by sp constraints
+  pattern Plain 2 1 { sp 100 2 $y0; sp 100 5 0.0; sp 100 6 0.0 }
+  constraints Transformation; numberer RCM; system UmfPack
+  test NormUnbalance 1e-6 30; algorithm Newton; integrator LoadControl 1.0
+  analysis Static
+  if {[analyze 1] != 0} { error "static preload failed" }
+  loadConst -time 0.0
+  remove loadPattern 2
+  wipeAnalysis
+  constraints Transformation; numberer RCM; system UmfPack
+  test NormUnbalance 1e-4 20; algorithm Newton; integrator Newmark 0.5 0.25
+  analysis Transient
+}
+
+proc run {tangent nSteps} {
+  global dt
+  build $tangent
+  set h {}; set its {}; set norms {}
+  for {set i 0} {$i < $nSteps} {incr i} {
+    if {[analyze 1 $dt] != 0} { error "step $i failed ($tangent)" }
+    lappend h [nodeDisp 100 2]
+    lappend its [testIter]
+    if {$i == 0} { set norms [testNorms] }
+  }
+  return [list $h $its $norms]
+}
+
+lassign [run CTS 2000] h its norms
+# (b) wavelength from the downward zero crossings of the lateral displacement
+set crossings {}
+for {set i 1} {$i < [llength $h]} {incr i} {
+  set a [lindex $h [expr {$i-1}]]; set b [lindex $h $i]
+  if {$a > 0 && $b <= 0} { lappend crossings [expr {($i - 1 + $a/($a-$b)) * $dt}] }
+}
+assertTrue "at least two periods" {[llength $crossings] >= 3}
+set T [expr {([lindex $crossings end] - [lindex $crossings 0]) / ([llength $crossings] - 1)}]
+set lambda [expr {$V * $T}]
+# e0 and r from the centred contact (the crown contact sits where its slope is the cone's)
+build CTS
+set cp [eleResponse 11 contactPoint]
+set r [lindex $cp 3]
+set e0 [expr {0.75 + [lindex $cp 0]}]
+set klingel [expr {2*acos(-1)*sqrt($r*$e0/$tanG)}]
+puts "Klingel: wavelength $lambda m, closed form $klingel m (r $r, e0 $e0)"
+assertClose "Klingel wavelength" $lambda $klingel 0.03
+
+# (c) quadratic convergence of the CTS: each norm <= C * previous^2 once in the basin
+puts "CTS unbalance norms of the first step after the release: $norms"
+assertTrue "converges in a few iterations" {[llength $norms] <= 6}
+set avg [expr {[tcl::mathop::+ {*}$its] / double([llength $its])}]
+puts "CTS: average [format %.2f $avg] iterations per step"
+# Above the round-off floor (~1e-9 of the axle load) every iteration gains at least three
+# orders of magnitude and e_{k+1} <= C e_k^2 with C < 1/N: the quadratic rate of Newton.
+set floor [expr {1e-9 * $axleLoad}]
+set quad 0
+for {set k 1} {$k < [llength $norms]} {incr k} {
+  set e1 [lindex $norms [expr {$k-1}]]; set e2 [lindex $norms $k]
+  if {$e2 > $floor} {
+    assertTrue "superlinear ($e1 -> $e2)" {$e2 < 1e-3 * $e1}
+    assertTrue "quadratic constant ($e1 -> $e2)" {$e2 < $e1 * $e1}
+    incr quad
+  }
+}
+assertTrue "a quadratic pair was checked" {$quad >= 1}
+# ModifiedNewton on the same step converges only linearly: more iterations.
+build CTS
+algorithm ModifiedNewton
+analyze 1 $dt
+set modIters [testIter]
+puts "first step: Newton/CTS [llength $norms] iterations, ModifiedNewton $modIters"
+assertTrue "Newton needs fewer iterations than ModifiedNewton" {[llength $norms] < $modIters}
+
+# (d) perturbation tangent: same history to the tolerance
+lassign [run perturb 400] hp itsp
+set maxd 0.0
+for {set i 0} {$i < 400} {incr i} { set maxd [expr {max($maxd, abs([lindex $hp $i] - [lindex $h $i]))}] }
+puts "CTS vs perturbation: max lateral difference $maxd m over 400 steps"
+assertTrue "same history" {$maxd < 1e-9}
+assertTrue "same iteration counts" {[tcl::mathop::+ {*}$itsp] <= [tcl::mathop::+ {*}[lrange $its 0 399]] + 40}
+done
