@@ -24,6 +24,9 @@ find_path(SUITESPARSE_INCLUDE_DIR umfpack.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(UMFPACK_LIB umfpack REQUIRED)
 find_library(CHOLMOD_LIB cholmod REQUIRED)
 find_library(AMD_LIB amd REQUIRED)
+find_library(KLU_LIB klu REQUIRED)
+find_library(BTF_LIB btf REQUIRED)
+find_library(COLAMD_LIB colamd REQUIRED)
 find_library(SSCONFIG_LIB suitesparseconfig REQUIRED)
 find_path(SPECTRA_INCLUDE_DIR Spectra/SymGEigsShiftSolver.h REQUIRED)
 
@@ -33,7 +36,7 @@ file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp elements/*.cpp elements/wri/*
 add_library(wricore STATIC ${CORE_SOURCES})
 target_include_directories(wricore PUBLIC include elements
   ${SUITESPARSE_INCLUDE_DIR} ${SPECTRA_INCLUDE_DIR})
-target_link_libraries(wricore PUBLIC Eigen3::Eigen ${UMFPACK_LIB} ${CHOLMOD_LIB} ${AMD_LIB} ${SSCONFIG_LIB})
+target_link_libraries(wricore PUBLIC Eigen3::Eigen ${UMFPACK_LIB} ${CHOLMOD_LIB} ${KLU_LIB} ${BTF_LIB} ${COLAMD_LIB} ${AMD_LIB} ${SSCONFIG_LIB})
 target_compile_definitions(wricore PUBLIC EIGEN_MPL2_ONLY)
 
 # The Tcl command layer.

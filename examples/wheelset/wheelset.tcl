@@ -1,0 +1,84 @@
+# A single ML95 wheelset running over the seven-span bridge (Gu et al. 2022, Sections
+# 3.2-3.3, Table 3): Newmark-Newton with the WRI element's own tangent.
+#
+#   wrisees examples/wheelset/wheelset.tcl ?tangent? ?nSteps? ?outDir? ?railElementLength?
+#
+# tangent  CTS (default) | perturb | perturbForward
+# nSteps   transient steps of 1 ms (default 3000, the paper's)
+# outDir   recorder output (default results/wheelset_<tangent>)
+#
+# Model reading (beyond the bridge, see examples/bridge/seven_span.tcl):
+#  * Table 3: M_w = 933 kg, J_xx / J_yy / J_zz = 461.4 / 61.6 / 461.4 kg m^2 (roll, spin,
+#    yaw), R0 = 0.43 m, W_r = 1.505 m (rail nodes at y = +-0.7525), W_w = 1.5046 m (wheel nodes
+#    at y = +-0.7523), E = 2.06e11, nu = 0.296. Two point masses at the wheels cannot carry
+#    J_xx = 461.4 (they alone would give 528 kg m^2), so the mass and the inertias sit on an
+#    axle-centre node, joined to the two wheel nodes by an elastic axle (steel, 0.2 m solid).
+#  * Profiles S1002 / UIC60 1:40 (the paper's "UIC50" is not available, see docs), Polach creep,
+#    mu = 0.3; rail nodes on the running surface (-railTop 0).
+#  * The wheelset runs at V = 20 m/s: its longitudinal DOF is fixed (the speed is prescribed
+#    through the moving contact station). Static stage: gravity of the wheelset, the lateral
+#    1 mm misalignment imposed by an sp (its reaction is the lateral force of the paper),
+#    yaw and spin held; all three are released at the start of the transient.
+#  * Newmark gamma 0.5, beta 0.25, dt 0.001 s, algorithm Newton, test NormUnbalance 0.1 N.
+set tangent [expr {$argc > 0 ? [lindex $argv 0] : "CTS"}]
+set nSteps  [expr {$argc > 1 ? [lindex $argv 1] : 3000}]
+set outDir  [expr {$argc > 2 ? [lindex $argv 2] : "results/wheelset_$tangent"}]
+set le0     [expr {$argc > 3 ? [lindex $argv 3] : 0.6}]
+file mkdir $outDir
+
+source [file join [file dirname [info script]] .. bridge seven_span_model.tcl]
+wipe
+buildSevenSpan $le0
+
+set V 20.0; set r0 0.43; set x0 3.0; set yw 0.7523; set g 9.81
+# Centred, S1002 on UIC60 1:40 rolls on r0 - 0.0936 mm (docs/contact-geometry.md): place the
+# wheel 20 um into the rail there, since the Hertz tangent is zero at first touch.
+set zw [expr {$zRail + $r0 - 0.0936e-3 - 2.0e-5}]
+node 100 $x0 0.0 $zw -mass 933 933 933 461.4 61.6 461.4
+node 101 $x0 $yw $zw
+node 102 $x0 [expr {-$yw}] $zw
+geomTransf Linear 90 0 0 1
+element elasticBeamColumn 90001 100 101 0.0314 2.06e11 7.9e10 1.57e-4 7.85e-5 7.85e-5 90
+element elasticBeamColumn 90002 100 102 0.0314 2.06e11 7.9e10 1.57e-4 7.85e-5 7.85e-5 90
+element WRI 90011 101 -rail {*}$leftRail -v $V -side left -r0 $r0 -E 2.06e11 -nu 0.296 -mu 0.3 \
+    -creep polach -tangent $tangent
+element WRI 90012 102 -rail {*}$rightRail -v $V -side right -r0 $r0 -E 2.06e11 -nu 0.296 -mu 0.3 \
+    -creep polach -tangent $tangent
+fix 100 1 0 0 0 0 0
+
+# --- static stage ---
+timeSeries Linear 1
+pattern Plain 1 1 { load 100 0 0 [expr {-933 * $g}] 0 0 0 }
+pattern Plain 2 1 { sp 100 2 1.0e-3; sp 100 5 0.0; sp 100 6 0.0 }
+constraints Transformation; numberer RCM; system UmfPack
+test NormUnbalance 0.1 30; algorithm Newton; integrator LoadControl 0.1
+analysis Static
+if {[analyze 10] != 0} { error "wheelset: static preload failed" }
+reactions
+puts "wheelset: static lateral force for the 1 mm misalignment [format %.1f [nodeReaction 100 2]] N, wheel loads [format %.1f [lindex [eleResponse 90011 contactForce] 0]] / [format %.1f [lindex [eleResponse 90012 contactForce] 0]] N"
+loadConst -time 0.0
+remove loadPattern 2
+wipeAnalysis
+
+# --- transient ---
+recorder Node -file $outDir/left_wheel_disp.out -time -node 101 -dof 2 3 disp
+recorder Node -file $outDir/left_wheel_accel.out -time -node 101 -dof 2 3 accel
+recorder Element -file $outDir/contact_left.out -time -ele 90011 contactForce
+recorder Element -file $outDir/contact_right.out -time -ele 90012 contactForce
+recorder Element -file $outDir/creepage_left.out -time -ele 90011 creepage
+constraints Transformation; numberer RCM; system SparseGeneral   ;# KLU: refactorisation per iteration
+test NormUnbalance 0.1 20; algorithm Newton; integrator Newmark 0.5 0.25
+analysis Transient
+set fn [open $outDir/unbalance_norms.out w]
+set iters 0; set t0 [clock milliseconds]; set failed 0
+for {set i 1} {$i <= $nSteps} {incr i} {
+  if {[analyze 1 0.001] != 0} { set failed $i; break }
+  set n [testNorms]
+  incr iters [llength $n]
+  puts $fn "[format %.3f [getTime]] $n"
+}
+close $fn
+set wall [expr {([clock milliseconds] - $t0) / 1000.0}]
+set done [expr {$failed ? $failed - 1 : $nSteps}]
+puts "wheelset ($tangent): $done steps, $iters iterations, [format %.2f [expr {double($iters)/max(1,$done)}]] per step, wall time [format %.1f $wall] s[expr {$failed ? " -- step $failed did not converge" : ""}]"
+puts "wheelset: left wheel lateral displacement at t = [getTime %.3f] s: [format %.4e [nodeDisp 101 2]] m"
