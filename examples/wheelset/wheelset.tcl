@@ -70,9 +70,17 @@ constraints Transformation; numberer RCM; system SparseGeneral   ;# KLU: refacto
 test NormUnbalance 0.1 20; algorithm Newton; integrator Newmark 0.5 0.25
 analysis Transient
 set fn [open $outDir/unbalance_norms.out w]
-set iters 0; set t0 [clock milliseconds]; set failed 0
+# Newton as in the paper; a step where Newton cycles (the S1002/UIC60 contact point jumps
+# near the centred position, docs/wri-element.md) is retried once with a line search.
+set iters 0; set t0 [clock milliseconds]; set failed 0; set retries 0
 for {set i 1} {$i <= $nSteps} {incr i} {
-  if {[analyze 1 0.001] != 0} { set failed $i; break }
+  if {[analyze 1 0.001] != 0} {
+    incr retries
+    algorithm NewtonLineSearch
+    set rc [analyze 1 0.001]
+    algorithm Newton
+    if {$rc != 0} { set failed $i; break }
+  }
   set n [testNorms]
   incr iters [llength $n]
   puts $fn "[format %.3f [getTime]] $n"
@@ -80,5 +88,5 @@ for {set i 1} {$i <= $nSteps} {incr i} {
 close $fn
 set wall [expr {([clock milliseconds] - $t0) / 1000.0}]
 set done [expr {$failed ? $failed - 1 : $nSteps}]
-puts "wheelset ($tangent): $done steps, $iters iterations, [format %.2f [expr {double($iters)/max(1,$done)}]] per step, wall time [format %.1f $wall] s[expr {$failed ? " -- step $failed did not converge" : ""}]"
+puts "wheelset ($tangent): $done steps, $iters iterations, [format %.2f [expr {double($iters)/max(1,$done)}]] per step, $retries steps retried with a line search, wall time [format %.1f $wall] s[expr {$failed ? " -- step $failed did not converge" : ""}]"
 puts "wheelset: left wheel lateral displacement at t = [getTime %.3f] s: [format %.4e [nodeDisp 101 2]] m"
