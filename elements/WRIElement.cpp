@@ -47,6 +47,13 @@ void WRIElement::setUp(Domain& d) {
   const double relative = side * (nodes_[1]->crd().y() - wheelRef_.y());
   s.railOffset = dNominal - relative;
   kernel_ = std::make_unique<wri::ContactKernel>(s);
+  if (!opt_.recordFile.empty()) {
+    try {
+      recorder_ = std::make_unique<wri::SampleWriter>(opt_.recordFile, opt_.tangent, s.side);
+    } catch (const std::exception& e) {
+      throw InputError(who + ": -record: " + e.what());
+    }
+  }
   R_.setZero(18, 1);
   K_.setZero(18, 18);
   C_.setZero(18, 18);
@@ -105,6 +112,20 @@ void WRIElement::ensureTangent() {
   K_ = tan_.K;
   C_ = tan_.C;
   tangentValid_ = true;
+  if (recorder_ && result_.nPatches > 0) {
+    // One sample per Newton iteration (paper §2.2 step 1): X = [u; v], Y = the blocks of Eq. (4).
+    wri::Sample smp;
+    smp.time = domain_ ? domain_->time : 0.0;
+    smp.xi = result_.xi;
+    smp.segment = seg_;
+    smp.u = u_;
+    smp.v = v_;
+    smp.dRw_du = tan_.dRw_du;
+    smp.dRr_du = tan_.dRr_du;
+    smp.dRw_dv = tan_.dRw_dv;
+    smp.dRr_dv = tan_.dRr_dv;
+    recorder_->write(smp);
+  }
 }
 
 MatRef WRIElement::tangent() {
@@ -149,6 +170,8 @@ bool WRIElement::response(const std::vector<std::string>& args, std::vector<doub
     out = {P > 0.0 ? Q / P : 0.0, P};
   } else if (a == "segment") {
     out = {static_cast<double>(seg_), r.xi};
+  } else if (a == "samples") {
+    out = {static_cast<double>(recordedSamples())};
   } else if (a == "patches") {
     out = {static_cast<double>(r.nPatches)};
   } else if (a == "tangent" || a == "damping") {

@@ -3,9 +3,11 @@
 #pragma once
 #include <Eigen/Dense>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "wri/ContactKernel.h"
+#include "wri/SampleFile.h"
 #include "wrisees/Element.h"
 
 namespace wrisees {
@@ -17,6 +19,7 @@ struct WRIOptions {
   bool railOffsetGiven = false;
   double railOffset = 0.0;   ///< rail-profile origin offset from the nominal position [m]
   bool standardGauge = false;  ///< nominal lateral position from the gauge rule (S1002/UIC60 style)
+  std::string recordFile;      ///< BPTS samples at every tangent evaluation (empty: off)
 };
 
 class WRIElement : public Element {
@@ -41,6 +44,8 @@ class WRIElement : public Element {
   bool response(const std::vector<std::string>& args, std::vector<double>& out) override;
 
   const wri::ContactResult& contact() const { return result_; }
+  /// Samples written so far (0 when not recording).
+  long recordedSamples() const { return recorder_ ? static_cast<long>(recorder_->count()) : 0; }
   double station() const { return station_; }
 
  protected:
@@ -52,6 +57,7 @@ class WRIElement : public Element {
 
   WRIOptions opt_;
   std::unique_ptr<wri::ContactKernel> kernel_;
+  std::unique_ptr<wri::SampleWriter> recorder_;
   Domain* domain_ = nullptr;
   std::vector<double> railX_;
   Eigen::Vector3d wheelRef_;

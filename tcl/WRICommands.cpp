@@ -127,6 +127,8 @@ std::unique_ptr<Element> makeWRI(Session& s, Args& a, int tag) {
       if (!(o.perturbStep > 0)) a.fail("-perturbStep must be > 0");
     } else if (f == "-fileUnits") {
       units = a.str("-fileUnits (mm or m)");
+    } else if (f == "-record") {
+      o.recordFile = a.str("-record file");
     } else if (f == "-fileFlipY") {
       flipY = true;
     } else {

@@ -6,7 +6,7 @@ source testlib.tcl
 set tanG 0.05; set r0 0.43; set V 5.0; set dt 0.004; set Rc 0.3
 set axleLoad 1.0e5; set y0 2.0e-3
 
-proc build {tangent} {
+proc build {tangent {record ""}} {
   global tanG r0 V Rc axleLoad y0
   wipe
   model BasicBuilder -ndm 3 -ndf 6
@@ -29,7 +29,8 @@ proc build {tangent} {
   element elasticBeamColumn 2 100 102 0.0314 2.06e11 7.9e10 1.57e-4 7.85e-5 7.85e-5 1
   foreach tag {11 12} wheel {101 102} side {left right} list $rails {
     element WRI $tag $wheel -rail {*}$list -v $V -side $side -wheel conical $tanG \
-        -railProfile circle $Rc -cant 0 -r0 $r0 -creep kalker -tangent $tangent
+        -railProfile circle $Rc -cant 0 -r0 $r0 -creep kalker -tangent $tangent \
+        {*}[expr {$record eq "" ? "" : "-record $record.$tag"}]
   }
   fix 100 1 0 0 0 0 0   ;# the wheelset runs at the prescribed speed
   timeSeries Constant 1
@@ -40,6 +41,7 @@ proc build {tangent} {
   test NormUnbalance 1e-6 30; algorithm Newton; integrator LoadControl 1.0
   analysis Static
   if {[analyze 1] != 0} { error "static preload failed" }
+  set ::staticIters [testIter]
   loadConst -time 0.0
   remove loadPattern 2
   wipeAnalysis
@@ -48,9 +50,9 @@ proc build {tangent} {
   analysis Transient
 }
 
-proc run {tangent nSteps} {
+proc run {tangent nSteps {record ""}} {
   global dt
-  build $tangent
+  build $tangent $record
   set h {}; set its {}; set norms {}
   for {set i 0} {$i < $nSteps} {incr i} {
     if {[analyze 1 $dt] != 0} { error "step $i failed ($tangent)" }
@@ -113,4 +115,15 @@ for {set i 0} {$i < 400} {incr i} { set maxd [expr {max($maxd, abs([lindex $hp $
 puts "CTS vs perturbation: max lateral difference $maxd m over 400 steps"
 assertTrue "same history" {$maxd < 1e-9}
 assertTrue "same iteration counts" {[tcl::mathop::+ {*}$itsp] <= [tcl::mathop::+ {*}[lrange $its 0 399]] + 40}
+
+# BPTS sample recording: one sample per tangent evaluation, and it does not change the answer.
+set rec $::outDir/wheelset_samples
+lassign [run CTS 100 $rec] hr itsr
+set maxr 0.0
+for {set i 0} {$i < 100} {incr i} { set maxr [expr {max($maxr, abs([lindex $hr $i] - [lindex $h $i]))}] }
+assertTrue "recording does not change the solution" {$maxr == 0.0}
+set nS [lindex [eleResponse 11 samples] 0]
+puts "recorded $nS samples in 100 steps ([tcl::mathop::+ {*}$itsr] iterations)"
+assertTrue "one sample per iteration (static preload included)" {$nS == [tcl::mathop::+ {*}$itsr] + $::staticIters}
+assertTrue "sample file written" {[file size $rec.11] > 36 + 8 * 471 * $nS - 1}
 done

@@ -1,0 +1,91 @@
+#include "SampleFile.h"
+
+#include <cstring>
+#include <stdexcept>
+
+namespace wri {
+
+namespace {
+
+constexpr char kMagic[8] = {'W', 'R', 'I', 'S', 'M', 'P', 'L', '\0'};
+constexpr int kRecordDoubles = 3 + 36 + 4 * 108;  // time, xi, segment, X, four 6x18 blocks
+
+}  // namespace
+
+SampleWriter::SampleWriter(const std::string& path, TangentMode mode, int side) : path_(path) {
+  f_ = std::fopen(path.c_str(), "wb");
+  if (!f_) throw std::runtime_error("cannot open sample file '" + path + "' for writing");
+  header_.tangentMode = mode == TangentMode::CTS ? 0 : mode == TangentMode::PerturbCentral ? 1 : 2;
+  header_.side = side > 0 ? 1 : 2;
+  writeHeader();
+}
+
+SampleWriter::~SampleWriter() {
+  if (f_) {
+    writeHeader();  // final count
+    std::fclose(f_);
+  }
+}
+
+void SampleWriter::writeHeader() {
+  std::fseek(f_, 0, SEEK_SET);
+  std::fwrite(kMagic, 1, 8, f_);
+  std::fwrite(&header_, sizeof header_, 1, f_);
+  std::fseek(f_, 0, SEEK_END);
+}
+
+void SampleWriter::write(const Sample& s) {
+  double rec[kRecordDoubles];
+  int k = 0;
+  rec[k++] = s.time;
+  rec[k++] = s.xi;
+  rec[k++] = s.segment;
+  for (int i = 0; i < 18; ++i) rec[k++] = s.u[i];
+  for (int i = 0; i < 18; ++i) rec[k++] = s.v[i];
+  for (const Mat6x18* m : {&s.dRw_du, &s.dRr_du, &s.dRw_dv, &s.dRr_dv})
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 18; ++j) rec[k++] = (*m)(i, j);  // row-major
+  std::fwrite(rec, sizeof(double), kRecordDoubles, f_);
+  ++header_.count;
+  writeHeader();  // keep the count right even if the process ends without closing
+}
+
+std::vector<Sample> readSamples(const std::string& path, SampleHeader* header) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) throw std::runtime_error("cannot open sample file '" + path + "'");
+  char magic[8];
+  SampleHeader h;
+  if (std::fread(magic, 1, 8, f) != 8 || std::memcmp(magic, kMagic, 8) != 0 ||
+      std::fread(&h, sizeof h, 1, f) != 1) {
+    std::fclose(f);
+    throw std::runtime_error("'" + path + "' is not a wrisees sample file");
+  }
+  if (h.version != 1 || h.nInputs != 36 || h.nOutputsK != 216 || h.nOutputsC != 216) {
+    std::fclose(f);
+    throw std::runtime_error("'" + path + "': unsupported sample file version or layout");
+  }
+  std::vector<Sample> out;
+  out.reserve(h.count);
+  double rec[kRecordDoubles];
+  while (std::fread(rec, sizeof(double), kRecordDoubles, f) == static_cast<std::size_t>(kRecordDoubles)) {
+    Sample s;
+    int k = 0;
+    s.time = rec[k++];
+    s.xi = rec[k++];
+    s.segment = static_cast<int>(rec[k++]);
+    for (int i = 0; i < 18; ++i) s.u[i] = rec[k++];
+    for (int i = 0; i < 18; ++i) s.v[i] = rec[k++];
+    for (Mat6x18* m : {&s.dRw_du, &s.dRr_du, &s.dRw_dv, &s.dRr_dv})
+      for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 18; ++j) (*m)(i, j) = rec[k++];
+    out.push_back(s);
+  }
+  std::fclose(f);
+  if (out.size() != h.count)
+    throw std::runtime_error("'" + path + "': header says " + std::to_string(h.count) +
+                             " samples, file holds " + std::to_string(out.size()));
+  if (header) *header = h;
+  return out;
+}
+
+}  // namespace wri
