@@ -47,6 +47,15 @@ void WRIElement::setUp(Domain& d) {
   const double relative = side * (nodes_[1]->crd().y() - wheelRef_.y());
   s.railOffset = dNominal - relative;
   kernel_ = std::make_unique<wri::ContactKernel>(s);
+  if (opt_.useBP) {
+    if (!opt_.bp) throw InputError(who + ": -tangent BP needs -bp networkFile");
+    if (opt_.bp->inputs() != 36 && opt_.bp->inputs() != 37)
+      throw InputError(who + ": the network has " + std::to_string(opt_.bp->inputs()) +
+                       " inputs; expected 36 (u, v) or 37 (with the local coordinate)");
+    if (opt_.bp->outputs() != 216 && opt_.bp->outputs() != 432)
+      throw InputError(who + ": the network has " + std::to_string(opt_.bp->outputs()) +
+                       " outputs; expected 216 (dR/du) or 432 (dR/du and dR/dv)");
+  }
   if (!opt_.recordFile.empty()) {
     try {
       recorder_ = std::make_unique<wri::SampleWriter>(opt_.recordFile, opt_.tangent, s.side);
@@ -108,6 +117,42 @@ void WRIElement::update() {
 
 void WRIElement::ensureTangent() {
   if (tangentValid_) return;
+  if (opt_.useBP && moving_) {
+    // BPTS (paper Eq. 4) in transient analyses (the network is trained on them; static
+    // stages such as the gravity preload use the CTS): the network gives dR_w/du and dR_r/du (and /dv); the rail-node
+    // rows follow from the shape functions, R_b = S^T R_r. R itself stays the kernel's.
+    const int nin = opt_.bp->inputs();
+    bpIn_.resize(nin);
+    bpIn_.head<18>() = u_;
+    bpIn_.segment<18>(18) = v_;
+    if (nin == 37) bpIn_[36] = result_.xi;
+    opt_.bp->evaluate(bpIn_, bpOut_);
+    const Eigen::Matrix<double, 6, 12> S = kernel_->shapeMatrix(geom_, u_);
+    auto block = [&](int offset) {
+      wri::Mat6x18 m;
+      for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 18; ++j) m(i, j) = bpOut_[offset + 18 * i + j];
+      return m;
+    };
+    tan_.dRw_du = block(0);
+    tan_.dRr_du = block(108);
+    K_.topRows(6) = tan_.dRw_du;
+    K_.bottomRows(12) = S.transpose() * tan_.dRr_du;
+    if (opt_.bp->outputs() >= 432) {
+      tan_.dRw_dv = block(216);
+      tan_.dRr_dv = block(324);
+      C_.topRows(6) = tan_.dRw_dv;
+      C_.bottomRows(12) = S.transpose() * tan_.dRr_dv;
+    } else {
+      C_.setZero();
+    }
+    if (result_.nPatches == 0) {  // lift-off: exactly zero, whatever the network says
+      K_.setZero();
+      C_.setZero();
+    }
+    tangentValid_ = true;
+    return;
+  }
   kernel_->evaluate(geom_, u_, v_, opt_.tangent, tan_, opt_.perturbStep);
   K_ = tan_.K;
   C_ = tan_.C;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "wri/BPNetwork.h"
 #include "wri/ContactKernel.h"
 #include "wri/SampleFile.h"
 #include "wrisees/Element.h"
@@ -20,6 +21,8 @@ struct WRIOptions {
   double railOffset = 0.0;   ///< rail-profile origin offset from the nominal position [m]
   bool standardGauge = false;  ///< nominal lateral position from the gauge rule (S1002/UIC60 style)
   std::string recordFile;      ///< BPTS samples at every tangent evaluation (empty: off)
+  bool useBP = false;          ///< BPTS: the network's tangent instead of the CTS
+  std::shared_ptr<const wri::BPNetwork> bp;
 };
 
 class WRIElement : public Element {
@@ -58,6 +61,7 @@ class WRIElement : public Element {
   WRIOptions opt_;
   std::unique_ptr<wri::ContactKernel> kernel_;
   std::unique_ptr<wri::SampleWriter> recorder_;
+  Eigen::VectorXd bpIn_, bpOut_;
   Domain* domain_ = nullptr;
   std::vector<double> railX_;
   Eigen::Vector3d wheelRef_;

@@ -60,6 +60,7 @@ CommandRegistry& theRegistry() {
     registerAnalysisCommands(r);
     registerOutputCommands(r);
     registerWRICommands(r);
+    registerBPTSCommands(r);
     filled = true;
   }
   return r;

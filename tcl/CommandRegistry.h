@@ -37,6 +37,7 @@ void registerElementCommands(CommandRegistry& r);
 void registerAnalysisCommands(CommandRegistry& r);
 void registerOutputCommands(CommandRegistry& r);
 void registerWRICommands(CommandRegistry& r);
+void registerBPTSCommands(CommandRegistry& r);
 
 CommandRegistry& commandRegistry();
 

@@ -118,15 +118,23 @@ std::unique_ptr<Element> makeWRI(Session& s, Args& a, int tag) {
       else a.fail("-creep: expected kalker, polach, polach2005 or none, got '" + v + "'");
     } else if (f == "-tangent") {
       const std::string v = a.str("-tangent (CTS or perturb)");
-      if (v == "CTS" || v == "cts") o.tangent = wri::TangentMode::CTS;
+      if (v == "BP" || v == "bp") o.useBP = true;
+      else if (v == "CTS" || v == "cts") o.tangent = wri::TangentMode::CTS;
       else if (v == "perturb") o.tangent = wri::TangentMode::PerturbCentral;
       else if (v == "perturbForward") o.tangent = wri::TangentMode::PerturbForward;
-      else a.fail("-tangent: expected CTS, perturb or perturbForward, got '" + v + "'");
+      else a.fail("-tangent: expected CTS, perturb, perturbForward or BP, got '" + v + "'");
     } else if (f == "-perturbStep") {
       o.perturbStep = a.number("-perturbStep");
       if (!(o.perturbStep > 0)) a.fail("-perturbStep must be > 0");
     } else if (f == "-fileUnits") {
       units = a.str("-fileUnits (mm or m)");
+    } else if (f == "-bp") {
+      const std::string path = a.str("-bp network file");
+      try {
+        o.bp = std::make_shared<wri::BPNetwork>(wri::BPNetwork::load(path));
+      } catch (const std::exception& e) {
+        a.fail(std::string("-bp: ") + e.what());
+      }
     } else if (f == "-record") {
       o.recordFile = a.str("-record file");
     } else if (f == "-fileFlipY") {

@@ -138,6 +138,10 @@ ContactKernel::ContactKernel(ContactSetup s) : s_(std::move(s)), kalker_(s_.nu) 
   G_ = s_.E / (2.0 * (1.0 + s_.nu));
 }
 
+Eigen::Matrix<double, 6, 12> ContactKernel::shapeMatrix(const SegmentGeometry& g, const Vec18& u) const {
+  return makePose<double>(s_, g, u, Vec18::Zero()).S;
+}
+
 int ContactKernel::search(const SegmentGeometry& g, const Vec18& u, double sStar[2]) const {
   const Vec18 zero = Vec18::Zero();
   const Pose<double> p = makePose<double>(s_, g, u, zero);

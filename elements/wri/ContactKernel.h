@@ -83,6 +83,9 @@ class ContactKernel {
   ContactResult evaluate(const SegmentGeometry& g, const Vec18& u, const Vec18& v, TangentMode mode,
                          ContactTangent& t, double h = 0.0) const;
 
+  /// Virtual-rail-node DOFs from the two rail nodes' DOFs (paper Eq. 1), at the station.
+  Eigen::Matrix<double, 6, 12> shapeMatrix(const SegmentGeometry& g, const Vec18& u) const;
+
   /// Candidate contact parameters s* (at most 2 patches) for a state; exposed for tests.
   int search(const SegmentGeometry& g, const Vec18& u, double sStar[2]) const;
 

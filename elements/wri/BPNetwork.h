@@ -1,0 +1,55 @@
+// The BP (backpropagation) network of the BPTS (paper Eq. 6-8): groups of one-hidden-layer
+// tanh networks with min-max normalisation, L-BFGS training and a versioned text file.
+#pragma once
+#include <Eigen/Dense>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace wri {
+
+struct BPGroup {
+  Eigen::MatrixXd W;  ///< hidden x inputs
+  Eigen::VectorXd b;  ///< hidden
+  Eigen::MatrixXd V;  ///< outputs x hidden
+  Eigen::VectorXd d;  ///< outputs
+};
+
+/// Maps a normalised input x to outputs y; each group predicts a contiguous slice of y.
+class BPNetwork {
+ public:
+  int inputs() const { return static_cast<int>(xmin_.size()); }
+  int outputs() const { return static_cast<int>(ymin_.size()); }
+  int hidden() const { return groups_.empty() ? 0 : static_cast<int>(groups_[0].b.size()); }
+  int groups() const { return static_cast<int>(groups_.size()); }
+
+  /// y = network(x) in physical units; no allocation once `work` is sized.
+  void evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
+
+  void save(const std::string& path) const;
+  /// Throws std::runtime_error with a clear message for a bad or wrong-shape file.
+  static BPNetwork load(const std::string& path);
+
+  struct TrainOptions {
+    int hidden = 20, groups = 12;
+    double targetMSE = 1e-3;  ///< on normalised outputs (paper Eq. 9)
+    int maxEpochs = 2000;
+    double validation = 0.15;
+    unsigned seed = 1;
+  };
+  struct GroupReport {
+    double trainMSE, validationMSE;
+    int epochs;
+  };
+  /// X: samples x inputs, Y: samples x outputs (physical units).
+  static BPNetwork train(const Eigen::MatrixXd& X, const Eigen::MatrixXd& Y,
+                         const TrainOptions& o, std::vector<GroupReport>* report = nullptr);
+
+ private:
+  Eigen::VectorXd xmin_, xmax_, ymin_, ymax_;
+  std::vector<BPGroup> groups_;
+  std::vector<int> groupStart_;
+  mutable Eigen::VectorXd xn_, h_;
+};
+
+}  // namespace wri

@@ -1,0 +1,67 @@
+// BP network: training on a smooth synthetic function reaches the target MSE; a saved and
+// reloaded network gives bit-identical outputs; wrong-shape files are refused clearly.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <random>
+
+#include "BPNetwork.h"
+
+using namespace wri;
+
+TEST(BPNetwork, LearnsASmoothFunctionAndRoundTrips) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> U(-1, 1);
+  const int n = 800;
+  Eigen::MatrixXd X(n, 3), Y(n, 4);
+  for (int i = 0; i < n; ++i) {
+    double a = 2 * U(rng), b = U(rng), c = 1e-3 * U(rng);  // mixed scales (normalisation)
+    X.row(i) << a, b, c;
+    Y.row(i) << std::sin(a) * b, 1e6 * std::cos(a + b), a * a + 1e3 * c, std::tanh(2 * b) - a;
+  }
+  BPNetwork::TrainOptions o;
+  o.hidden = 12;
+  o.groups = 2;
+  o.targetMSE = 1e-3;
+  o.maxEpochs = 3000;
+  o.seed = 5;
+  std::vector<BPNetwork::GroupReport> rep;
+  BPNetwork net = BPNetwork::train(X, Y, o, &rep);
+  ASSERT_EQ(rep.size(), 2u);
+  for (auto& r : rep) {
+    EXPECT_LT(r.trainMSE, 2e-3);
+    EXPECT_LT(r.validationMSE, 5e-3);
+  }
+  // Deterministic for a given seed.
+  BPNetwork again = BPNetwork::train(X, Y, o);
+  Eigen::VectorXd y1, y2, y3;
+  Eigen::VectorXd x = X.row(7).transpose();
+  net.evaluate(x, y1);
+  again.evaluate(x, y2);
+  EXPECT_TRUE(y1 == y2);
+  // Save and reload: bit-identical.
+  const std::string path = ::testing::TempDir() + "/net.txt";
+  net.save(path);
+  BPNetwork back = BPNetwork::load(path);
+  for (int i = 0; i < 50; ++i) {
+    x = X.row(i).transpose();
+    net.evaluate(x, y1);
+    back.evaluate(x, y3);
+    EXPECT_TRUE(y1 == y3);
+  }
+  EXPECT_EQ(back.inputs(), 3);
+  EXPECT_EQ(back.outputs(), 4);
+  // Wrong shapes and bad files.
+  {
+    std::ofstream f(path);
+    f << "WRISEES-BPNET 1\ninputs 3 outputs 4 hidden 12 groups 2\nxmin 1 2\n";
+  }
+  EXPECT_THROW(BPNetwork::load(path), std::runtime_error);
+  {
+    std::ofstream f(path);
+    f << "SOMETHING-ELSE 3\n";
+  }
+  EXPECT_THROW(BPNetwork::load(path), std::runtime_error);
+  EXPECT_THROW(BPNetwork::train(X, Y, BPNetwork::TrainOptions{12, 3, 1e-3, 10, 0.1, 1}), std::runtime_error);
+}
