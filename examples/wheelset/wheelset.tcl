@@ -10,9 +10,11 @@
 # Model reading (beyond the bridge, see examples/bridge/seven_span.tcl):
 #  * Table 3: M_w = 933 kg, J_xx / J_yy / J_zz = 461.4 / 61.6 / 461.4 kg m^2 (roll, spin,
 #    yaw), R0 = 0.43 m, W_r = 1.505 m (rail nodes at y = +-0.7525), W_w = 1.5046 m (wheel nodes
-#    at y = +-0.7523), E = 2.06e11, nu = 0.296. Two point masses at the wheels cannot carry
-#    J_xx = 461.4 (they alone would give 528 kg m^2), so the mass and the inertias sit on an
-#    axle-centre node, joined to the two wheel nodes by an elastic axle (steel, 0.2 m solid).
+#    at y = +-0.7523), E = 2.06e11, nu = 0.296. Two wheel nodes and an axle-centre node, joined
+#    by an elastic axle (steel, 0.2 m solid). 407.7 kg on each wheel node gives exactly
+#    J_xx = J_zz = 2 * 407.7 * 0.7523^2 = 461.4 kg m^2; the remaining 117.6 kg and the spin
+#    inertia J_yy = 61.6 sit on the centre node. (Massless wheel nodes would make Newmark's
+#    accelerations of those DOFs saw-tooth every step.)
 #  * Profiles S1002 / UIC60 1:40 (the paper's "UIC50" is not available, see docs), Polach creep,
 #    mu = 0.3; rail nodes on the running surface (-railTop 0).
 #  * The wheelset runs at V = 20 m/s: its longitudinal DOF is fixed (the speed is prescribed
@@ -34,9 +36,9 @@ set V 20.0; set r0 0.43; set x0 3.0; set yw 0.7523; set g 9.81
 # Centred, S1002 on UIC60 1:40 rolls on r0 - 0.0936 mm (docs/contact-geometry.md): place the
 # wheel 20 um into the rail there, since the Hertz tangent is zero at first touch.
 set zw [expr {$zRail + $r0 - 0.0936e-3 - 2.0e-5}]
-node 100 $x0 0.0 $zw -mass 933 933 933 461.4 61.6 461.4
-node 101 $x0 $yw $zw
-node 102 $x0 [expr {-$yw}] $zw
+node 100 $x0 0.0 $zw -mass 117.6 117.6 117.6 0.0 61.6 0.0
+node 101 $x0 $yw $zw -mass 407.7 407.7 407.7 0.0 0.0 0.0
+node 102 $x0 [expr {-$yw}] $zw -mass 407.7 407.7 407.7 0.0 0.0 0.0
 geomTransf Linear 90 0 0 1
 element elasticBeamColumn 90001 100 101 0.0314 2.06e11 7.9e10 1.57e-4 7.85e-5 7.85e-5 90
 element elasticBeamColumn 90002 100 102 0.0314 2.06e11 7.9e10 1.57e-4 7.85e-5 7.85e-5 90
@@ -48,7 +50,11 @@ fix 100 1 0 0 0 0 0
 
 # --- static stage ---
 timeSeries Linear 1
-pattern Plain 1 1 { load 100 0 0 [expr {-933 * $g}] 0 0 0 }
+pattern Plain 1 1 {
+  load 100 0 0 [expr {-117.6 * $g}] 0 0 0
+  load 101 0 0 [expr {-407.7 * $g}] 0 0 0
+  load 102 0 0 [expr {-407.7 * $g}] 0 0 0
+}
 pattern Plain 2 1 { sp 100 2 1.0e-3; sp 100 5 0.0; sp 100 6 0.0 }
 constraints Transformation; numberer RCM; system UmfPack
 test NormUnbalance 0.1 30; algorithm Newton; integrator LoadControl 0.1
