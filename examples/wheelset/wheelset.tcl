@@ -6,6 +6,8 @@
 # tangent  CTS (default) | perturb | perturbForward
 # nSteps   transient steps of 1 ms (default 3000, the paper's)
 # outDir   recorder output (default results/wheelset_<tangent>)
+# extra    with tangent BP: the prefix of the network files (<prefix>.left, <prefix>.right);
+#          otherwise a prefix for BPTS sample files recorded at every iteration
 #
 # Model reading (beyond the bridge, see examples/bridge/seven_span.tcl):
 #  * Table 3: M_w = 933 kg, J_xx / J_yy / J_zz = 461.4 / 61.6 / 461.4 kg m^2 (roll, spin,
@@ -26,6 +28,7 @@ set tangent [expr {$argc > 0 ? [lindex $argv 0] : "CTS"}]
 set nSteps  [expr {$argc > 1 ? [lindex $argv 1] : 3000}]
 set outDir  [expr {$argc > 2 ? [lindex $argv 2] : "results/wheelset_$tangent"}]
 set le0     [expr {$argc > 3 ? [lindex $argv 3] : 0.6}]
+set extra   [expr {$argc > 4 ? [lindex $argv 4] : ""}]
 file mkdir $outDir
 
 source [file join [file dirname [info script]] .. bridge seven_span_model.tcl]
@@ -42,10 +45,16 @@ node 102 $x0 [expr {-$yw}] $zw -mass 407.7 407.7 407.7 0.0 0.0 0.0
 geomTransf Linear 90 0 0 1
 element elasticBeamColumn 90001 100 101 0.0314 2.06e11 7.9e10 1.57e-4 7.85e-5 7.85e-5 90
 element elasticBeamColumn 90002 100 102 0.0314 2.06e11 7.9e10 1.57e-4 7.85e-5 7.85e-5 90
+proc extraOptions {side} {
+  global tangent extra
+  if {$extra eq ""} { return {} }
+  if {$tangent eq "BP"} { return [list -bp $extra.$side] }
+  return [list -record $extra.$side]
+}
 element WRI 90011 101 -rail {*}$leftRail -v $V -side left -r0 $r0 -E 2.06e11 -nu 0.296 -mu 0.3 \
-    -creep polach -tangent $tangent
+    -creep polach -tangent $tangent {*}[extraOptions left]
 element WRI 90012 102 -rail {*}$rightRail -v $V -side right -r0 $r0 -E 2.06e11 -nu 0.296 -mu 0.3 \
-    -creep polach -tangent $tangent
+    -creep polach -tangent $tangent {*}[extraOptions right]
 fix 100 1 0 0 0 0 0
 
 # --- static stage ---
