@@ -82,7 +82,8 @@ recorder Element -file $outDir/contact_left.out -time -ele 90011 contactForce
 recorder Element -file $outDir/contact_right.out -time -ele 90012 contactForce
 recorder Element -file $outDir/creepage_left.out -time -ele 90011 creepage
 constraints Transformation; numberer RCM; system SparseGeneral   ;# KLU: refactorisation per iteration
-test NormUnbalance 0.1 20; algorithm Newton; integrator Newmark 0.5 0.25
+# The BP tangent is an approximation: Newton converges linearly near the end, so allow more.
+test NormUnbalance 0.1 [expr {$tangent eq "BP" ? 60 : 20}]; algorithm Newton; integrator Newmark 0.5 0.25
 analysis Transient
 set fn [open $outDir/unbalance_norms.out w]
 # Newton as in the paper; a step where Newton cycles (the S1002/UIC60 contact point jumps
