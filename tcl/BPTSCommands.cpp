@@ -117,8 +117,51 @@ void cmdWriTrain(Session&, Args& a) {
   Tcl_SetObjResult(a.interp(), res);
 }
 
+/// `wriPredict -samples f -bp net -out file <-every 50>`: true and predicted values of
+/// dRw1/du1, dRr2/du2, dRr4/du16 (paper Figs. 9-11), one line per kept sample.
+void cmdWriPredict(Session&, Args& a) {
+  std::string samples, netFile, out;
+  int every = 50;
+  while (a.more()) {
+    const std::string f = a.str("option");
+    if (f == "-samples") samples = a.str("-samples file");
+    else if (f == "-bp") netFile = a.str("-bp network file");
+    else if (f == "-out") out = a.str("-out file");
+    else if (f == "-every") every = a.integer("-every");
+    else a.fail("unknown option '" + f + "'");
+  }
+  if (samples.empty() || netFile.empty() || out.empty()) a.fail("needs -samples, -bp and -out");
+  if (every < 1) a.fail("-every must be >= 1");
+  std::vector<wri::Sample> all;
+  wri::BPNetwork net;
+  try {
+    all = wri::readSamples(samples);
+    net = wri::BPNetwork::load(netFile);
+  } catch (const std::exception& e) {
+    a.fail(e.what());
+  }
+  std::FILE* f = std::fopen(out.c_str(), "w");
+  if (!f) a.fail("cannot write '" + out + "'");
+  std::fprintf(f, "# sample true_dRw1du1 bp_dRw1du1 true_dRr2du2 bp_dRr2du2 true_dRr4du16 bp_dRr4du16\n");
+  Eigen::VectorXd x(net.inputs()), y;
+  for (std::size_t i = 0; i < all.size(); i += every) {
+    const wri::Sample& s = all[i];
+    x.head<18>() = s.u;
+    x.segment<18>(18) = s.v;
+    if (net.inputs() == 37) x[36] = s.xi;
+    net.evaluate(x, y);
+    std::fprintf(f, "%zu %.9g %.9g %.9g %.9g %.9g %.9g\n", i, s.dRw_du(0, 0), y[0], s.dRr_du(1, 1),
+                 y[108 + 19], s.dRr_du(3, 15), y[108 + 3 * 18 + 15]);
+  }
+  std::fclose(f);
+  setResult(a, static_cast<int>((all.size() + every - 1) / every));
+}
+
 }  // namespace
 
-void registerBPTSCommands(CommandRegistry& r) { r.add("wriTrain", cmdWriTrain); }
+void registerBPTSCommands(CommandRegistry& r) {
+  r.add("wriTrain", cmdWriTrain);
+  r.add("wriPredict", cmdWriPredict);
+}
 
 }  // namespace wrisees
