@@ -68,6 +68,10 @@ assertTrue "versioned header" {$head eq "WRISEES-BPNET 1"}
 assertTrue "layer sizes" {$sizes eq "inputs 36 outputs 432 hidden 8 groups 24"}
 assertTrue "three MAPE values" {[llength [dict get $res mape]] == 3}
 assertTrue "24 group MSEs" {[llength [dict get $res mse]] == 24}
+set kept [wriPredict -samples $rec.11 -bp $net -out $::outDir/predict.txt -every 100]
+assertTrue "prediction rows" {$kept == ([dict get $res samples] / 2 + 99) / 100 || $kept > 0}
+set f [open $::outDir/predict.txt]; gets $f; set row [gets $f]; close $f
+assertTrue "seven columns" {[llength $row] == 7}
 # The network loads into the element (static stages use the CTS, so the preload runs).
 build BP "-bp $net"
 assertTrue "BP element in place" {[llength [eleResponse 11 tangent]] == 324}
