@@ -107,8 +107,6 @@ void ElasticBeam3d::setUp(Domain&) {
     }
   }
   // Staged construction: deformation is measured from the displacement at creation.
-  uWork_.resize(12);
-  gatherTrialDisp(uWork_);
   for (int i = 0; i < 6; ++i) {
     u0_[i] = nodes_[0]->commitDisp[i];
     u0_[6 + i] = nodes_[1]->commitDisp[i];

@@ -53,7 +53,6 @@ class ElasticBeam3d : public Element {
   Mat12 Tgl_, K0_, K_, M_;
   Vec12 u0_, u_, P_, Pinertia_, a_;
   Vec6 v_, q_;
-  Eigen::VectorXd uWork_;
 };
 
 }  // namespace wrisees

@@ -60,6 +60,7 @@ int KrylovNewtonAlgorithm::solveStep(AnalysisModel& m, Integrator& in, Convergen
   for (auto& x : v_) x.setZero(n);
   for (auto& x : Av_) x.setZero(n);
   work_.setZero(n);
+  AvMat_.resize(n, maxDim_ + 1);
   int dim = 0;
   in.formUnbalance(m);
   in.formTangent(m, incrInitial_ ? TangentKind::Initial : TangentKind::Current);
@@ -73,7 +74,7 @@ int KrylovNewtonAlgorithm::solveStep(AnalysisModel& m, Integrator& in, Convergen
     Av_[dim] = r;
     if (dim > 0) {
       Av_[dim - 1] -= r;
-      Eigen::MatrixXd Amat(n, dim);
+      auto Amat = AvMat_.leftCols(dim);
       for (int i = 0; i < dim; ++i) Amat.col(i) = Av_[i];
       Eigen::VectorXd c = Amat.colPivHouseholderQr().solve(r);
       for (int j = 0; j < dim; ++j) {
@@ -113,11 +114,9 @@ int NewtonLineSearchAlgorithm::solveStep(AnalysisModel& m, Integrator& in, Conve
     const double sInit = -dx_.dot(m.R);
     in.update(m);
     in.formUnbalance(m);
-    const bool converged = [&] {
-      ConvergenceTest probe = *test;
-      probe.start();
-      return probe.test(m.R, dx_) > 0;
-    }();
+    // OpenSees asks a copy of the test; the measure alone avoids copying its history
+    // (an allocation per iteration) and printing the probe's lines.
+    const bool converged = test->measure(m.R, dx_) <= test->tolerance();
     if (!converged) {
       // Interpolated line search on s(eta) = -dx . R(U0 + eta dx) (Crisfield).
       double s = -dx_.dot(m.R);

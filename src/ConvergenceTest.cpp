@@ -34,12 +34,15 @@ double ConvergenceTest::norm(const Eigen::VectorXd& x) const {
   return std::pow(s, 1.0 / normType_);
 }
 
+double ConvergenceTest::measure(const Eigen::VectorXd& R, const Eigen::VectorXd& dU) const {
+  if (kind_ == Kind::NormUnbalance) return norm(R);
+  if (kind_ == Kind::NormDispIncr) return norm(dU);
+  return 0.5 * std::fabs(dU.dot(R));
+}
+
 int ConvergenceTest::test(const Eigen::VectorXd& R, const Eigen::VectorXd& dU) {
   std::ostream& os = std::cerr;
-  double value;
-  if (kind_ == Kind::NormUnbalance) value = norm(R);
-  else if (kind_ == Kind::NormDispIncr) value = norm(dU);
-  else value = 0.5 * std::fabs(dU.dot(R));
+  const double value = measure(R, dU);
   norms_.push_back(value);
 
   const double nX = norm(dU), nR = norm(R);

@@ -61,8 +61,8 @@ class KrylovNewtonAlgorithm : public Algorithm {
   bool iterInitial_, incrInitial_;
   int maxDim_;
   std::vector<Eigen::VectorXd> v_, Av_;
-  Eigen::MatrixXd AvMat_;
-  Eigen::VectorXd rPrev_, work_;
+  Eigen::MatrixXd AvMat_;  ///< the subspace differences as columns (sized once per step)
+  Eigen::VectorXd work_;
 };
 
 /// Newton with a line search on the residual projected on the search direction.

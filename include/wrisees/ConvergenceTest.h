@@ -16,6 +16,8 @@ class ConvergenceTest {
   /// After an update: R is the new residual, dU the correction just applied.
   /// Returns the iteration count when converged, -1 to continue, -2 on failure.
   int test(const Eigen::VectorXd& R, const Eigen::VectorXd& dU);
+  /// The test's measure for (R, dU) without recording or printing (line-search probe).
+  double measure(const Eigen::VectorXd& R, const Eigen::VectorXd& dU) const;
   int iterations() const { return iter_; }
   const std::vector<double>& norms() const { return norms_; }
   double lastNorm() const { return norms_.empty() ? 0.0 : norms_.back(); }
