@@ -29,6 +29,7 @@ find_library(BTF_LIB btf REQUIRED)
 find_library(COLAMD_LIB colamd REQUIRED)
 find_library(SSCONFIG_LIB suitesparseconfig REQUIRED)
 find_path(SPECTRA_INCLUDE_DIR Spectra/SymGEigsShiftSolver.h REQUIRED)
+find_package(Threads REQUIRED)  # BP training runs its network groups on worker threads
 
 # The FE core and the elements: a library with no Tcl types, shared by the
 # interpreter, the tests and (later) the OpenSees plugin.
@@ -36,7 +37,7 @@ file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp elements/*.cpp elements/wri/*
 add_library(wricore STATIC ${CORE_SOURCES})
 target_include_directories(wricore PUBLIC include elements
   ${SUITESPARSE_INCLUDE_DIR} ${SPECTRA_INCLUDE_DIR})
-target_link_libraries(wricore PUBLIC Eigen3::Eigen ${UMFPACK_LIB} ${CHOLMOD_LIB} ${KLU_LIB} ${BTF_LIB} ${COLAMD_LIB} ${AMD_LIB} ${SSCONFIG_LIB})
+target_link_libraries(wricore PUBLIC Eigen3::Eigen ${UMFPACK_LIB} ${CHOLMOD_LIB} ${KLU_LIB} ${BTF_LIB} ${COLAMD_LIB} ${AMD_LIB} ${SSCONFIG_LIB} Threads::Threads)
 target_compile_definitions(wricore PUBLIC EIGEN_MPL2_ONLY)
 
 # The Tcl command layer.
@@ -65,3 +66,8 @@ endif()
 add_executable(wri_geometry tools/wri_geometry.cpp)
 target_include_directories(wri_geometry PRIVATE elements/wri)
 target_link_libraries(wri_geometry PRIVATE wricore)
+
+# The command-line BPTS trainer (same code and options as `wriTrain`).
+add_executable(wri_train tools/wri_train.cpp)
+target_link_libraries(wri_train PRIVATE wricore)
+set_target_properties(wri_train PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

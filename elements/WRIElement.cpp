@@ -1,10 +1,12 @@
 #include "WRIElement.h"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "wrisees/Domain.h"
 #include "wrisees/Error.h"
+#include "wri/BPTraining.h"
 
 namespace wrisees {
 
@@ -49,6 +51,7 @@ void WRIElement::setUp(Domain& d) {
   kernel_ = std::make_unique<wri::ContactKernel>(s);
   if (opt_.useBP) {
     if (!opt_.bp) throw InputError(who + ": -tangent BP needs -bp networkFile");
+    bp_ = opt_.bp;
     if (opt_.bp->inputs() != 36 && opt_.bp->inputs() != 37)
       throw InputError(who + ": the network has " + std::to_string(opt_.bp->inputs()) +
                        " inputs; expected 36 (u, v) or 37 (with the local coordinate)");
@@ -69,7 +72,7 @@ void WRIElement::setUp(Domain& d) {
   u_.setZero();
   v_.setZero();
   station_ = wheelRef_.x();
-  locate(station_);
+  locate(station_, 0.0);
   update();
 }
 
@@ -81,9 +84,14 @@ void WRIElement::startAnalysis(bool transient, double time) {
   }
 }
 
-void WRIElement::locate(double x) {
+void WRIElement::locate(double x, double ux) {
   const int nseg = numSegments();
-  if (x < railX_.front() - 1e-12 || x > railX_.back() + 1e-12)
+  auto off = [&](double p) { return p < railX_.front() - 1e-12 || p > railX_.back() + 1e-12; };
+  if (!off(x) && off(x + ux))  // the station is on the rail: a diverging iterate moved it off
+    throw StepFailure("element WRI " + std::to_string(tag()) + ": the trial wheel displacement ux = " +
+                      std::to_string(ux) + " m moves the contact off the rail (diverging iteration)");
+  x += ux;
+  if (off(x))
     throw InputError("element WRI " + std::to_string(tag()) + ": the wheel at x = " +
                      std::to_string(x) + " left the rail (rail nodes from x = " +
                      std::to_string(railX_.front()) + " to " + std::to_string(railX_.back()) + ")");
@@ -102,7 +110,7 @@ void WRIElement::update() {
   // by the kernel so that the shape-function dependence is in the tangent).
   const double t = domain_ ? domain_->time : 0.0;
   station_ = wheelRef_.x() + ((moving_ && t0Set_) ? opt_.setup.V * (t - t0_) : 0.0);
-  locate(station_ + nodes_[0]->trialDisp[0]);
+  locate(station_, nodes_[0]->trialDisp[0]);
   geom_.xStation = station_;
   for (int a = 0; a < 3; ++a) {
     u_.segment<6>(6 * a) = active_[a]->trialDisp;
@@ -110,46 +118,55 @@ void WRIElement::update() {
   }
   result_ = kernel_->evaluate(geom_, u_, v_);
   if (!result_.R.allFinite())
-    throw NumericalError("element WRI " + std::to_string(tag()) + ": non-finite contact force");
+    throw StepFailure("element WRI " + std::to_string(tag()) + ": non-finite contact force (diverging iteration)");
   R_ = result_.R;
   tangentValid_ = false;
 }
 
+void WRIElement::bpTangent() {
+  // BPTS (paper Eq. 4) in transient analyses (the network is trained on them; static stages
+  // such as the gravity preload use the reference tangent): the network gives dR_w/du and
+  // dR_r/du (and /dv); the rail-node rows follow from the shape functions, R_b = S^T R_r.
+  // R itself stays the kernel's, so converged answers are exact.
+  if (opt_.fallbackIter > 0 && bpFormsThisStep_ >= opt_.fallbackIter) {
+    ++abandonedForms_;
+    throw StepFailure("element WRI " + std::to_string(tag()) + ": the BP tangent did not converge in " +
+                              std::to_string(opt_.fallbackIter) + " iterations");
+  }
+  ++bpFormsThisStep_;
+  ++bpForms_;
+  const int nin = bp_->inputs();
+  if (bpIn_.size() != nin) bpIn_.resize(nin);
+  wri::fillNetworkInput(u_, v_, result_.xi, bpIn_);
+  bp_->evaluate(bpIn_, bpOut_);
+  const Eigen::Matrix<double, 6, 12> S = kernel_->shapeMatrix(geom_, u_);
+  auto block = [&](int offset, wri::Mat6x18& m) {
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 18; ++j) m(i, j) = bpOut_[offset + 18 * i + j];
+  };
+  block(0, tan_.dRw_du);
+  block(108, tan_.dRr_du);
+  K_.topRows(6) = tan_.dRw_du;
+  K_.bottomRows(12).noalias() = S.transpose() * tan_.dRr_du;
+  if (bp_->outputs() >= 432) {
+    block(216, tan_.dRw_dv);
+    block(324, tan_.dRr_dv);
+    C_.topRows(6) = tan_.dRw_dv;
+    C_.bottomRows(12).noalias() = S.transpose() * tan_.dRr_dv;
+  } else {
+    C_.setZero();
+  }
+  if (result_.nPatches == 0) {  // lift-off: exactly zero, whatever the network says
+    K_.setZero();
+    C_.setZero();
+  }
+}
+
 void WRIElement::ensureTangent() {
   if (tangentValid_) return;
-  if (opt_.useBP && moving_) {
-    // BPTS (paper Eq. 4) in transient analyses (the network is trained on them; static
-    // stages such as the gravity preload use the CTS): the network gives dR_w/du and dR_r/du (and /dv); the rail-node
-    // rows follow from the shape functions, R_b = S^T R_r. R itself stays the kernel's.
-    const int nin = opt_.bp->inputs();
-    bpIn_.resize(nin);
-    bpIn_.head<18>() = u_;
-    bpIn_.segment<18>(18) = v_;
-    if (nin == 37) bpIn_[36] = result_.xi;
-    opt_.bp->evaluate(bpIn_, bpOut_);
-    const Eigen::Matrix<double, 6, 12> S = kernel_->shapeMatrix(geom_, u_);
-    auto block = [&](int offset) {
-      wri::Mat6x18 m;
-      for (int i = 0; i < 6; ++i)
-        for (int j = 0; j < 18; ++j) m(i, j) = bpOut_[offset + 18 * i + j];
-      return m;
-    };
-    tan_.dRw_du = block(0);
-    tan_.dRr_du = block(108);
-    K_.topRows(6) = tan_.dRw_du;
-    K_.bottomRows(12) = S.transpose() * tan_.dRr_du;
-    if (opt_.bp->outputs() >= 432) {
-      tan_.dRw_dv = block(216);
-      tan_.dRr_dv = block(324);
-      C_.topRows(6) = tan_.dRw_dv;
-      C_.bottomRows(12) = S.transpose() * tan_.dRr_dv;
-    } else {
-      C_.setZero();
-    }
-    if (result_.nPatches == 0) {  // lift-off: exactly zero, whatever the network says
-      K_.setZero();
-      C_.setZero();
-    }
+  if (trainPending_ && moving_) trainNow();
+  if (usingBP()) {
+    bpTangent();
     tangentValid_ = true;
     return;
   }
@@ -157,7 +174,8 @@ void WRIElement::ensureTangent() {
   K_ = tan_.K;
   C_ = tan_.C;
   tangentValid_ = true;
-  if (recorder_ && result_.nPatches > 0) {
+  const bool collect = opt_.autoBP && !bp_ && moving_;
+  if ((recorder_ || collect) && result_.nPatches > 0) {
     // One sample per Newton iteration (paper §2.2 step 1): X = [u; v], Y = the blocks of Eq. (4).
     wri::Sample smp;
     smp.time = domain_ ? domain_->time : 0.0;
@@ -169,8 +187,54 @@ void WRIElement::ensureTangent() {
     smp.dRr_du = tan_.dRr_du;
     smp.dRw_dv = tan_.dRw_dv;
     smp.dRr_dv = tan_.dRr_dv;
-    recorder_->write(smp);
+    if (recorder_) recorder_->write(smp);
+    if (collect) memory_.push_back(smp);
   }
+}
+
+void WRIElement::commit() {
+  Element::commit();
+  bpFormsThisStep_ = 0;
+  if (!moving_) return;
+  ++transientSteps_;
+  // Train at the next tangent formation (inside the analysis' error handling, not here).
+  if (opt_.autoBP && !bp_ && transientSteps_ >= opt_.trainAfter) trainPending_ = true;
+}
+
+void WRIElement::trainNow() {
+  // Paper §2.2, end: train once enough samples exist, then continue with the network.
+  const std::string who = "element WRI " + std::to_string(tag());
+  wri::TrainingSummary sum;
+  std::shared_ptr<wri::BPNetwork> net;
+  try {
+    net = std::make_shared<wri::BPNetwork>(wri::trainFromSamples(memory_, opt_.trainInputs, opt_.train, &sum));
+    if (!opt_.bpOut.empty()) net->save(opt_.bpOut);
+  } catch (const std::exception& e) {
+    throw NumericalError(who + ": -tangent auto: training after " + std::to_string(transientSteps_) +
+                         " steps failed: " + e.what());
+  }
+  trainSeconds_ = sum.seconds;
+  std::fprintf(stderr,
+               "%s: trained the BP tangent on %d samples after %ld steps in %.1f s (validation MSE K %.2e-%.2e, "
+               "C %.2e-%.2e); continuing with the BPTS\n",
+               who.c_str(), sum.samples, transientSteps_, sum.seconds, sum.mseK[0], sum.mseK[1], sum.mseC[0],
+               sum.mseC[1]);
+  bp_ = net;
+  trainPending_ = false;
+  memory_.clear();
+  memory_.shrink_to_fit();
+}
+
+bool WRIElement::useReferenceTangent(bool on) {
+  if (!on) {
+    reference_ = false;
+    return false;
+  }
+  if (opt_.fallbackIter < 0 || !usingBP()) return false;
+  reference_ = true;
+  bpFormsThisStep_ = 0;
+  ++fallbackSteps_;
+  return true;
 }
 
 MatRef WRIElement::tangent() {
@@ -217,11 +281,16 @@ bool WRIElement::response(const std::vector<std::string>& args, std::vector<doub
     out = {static_cast<double>(seg_), r.xi};
   } else if (a == "samples") {
     out = {static_cast<double>(recordedSamples())};
+  } else if (a == "fallbacks" || a == "bpStats") {
+    // steps redone with the reference tangent, BP tangent formations (all, abandoned),
+    // whether the network is in use, training time [s]
+    out = {static_cast<double>(fallbackSteps_), static_cast<double>(bpForms_),
+           static_cast<double>(abandonedForms_), bp_ ? 1.0 : 0.0, trainSeconds_};
   } else if (a == "patches") {
     out = {static_cast<double>(r.nPatches)};
   } else if (a == "tangent" || a == "damping") {
-    ensureTangent();
-    const wri::Mat18& M = a == "tangent" ? tan_.K : tan_.C;
+    ensureTangent();  // the matrices the element assembles (CTS, perturbation or BP)
+    const Eigen::MatrixXd& M = a == "tangent" ? K_ : C_;
     for (int i = 0; i < 18; ++i)
       for (int j = 0; j < 18; ++j) out.push_back(M(i, j));
   } else {

@@ -23,6 +23,16 @@ struct WRIOptions {
   std::string recordFile;      ///< BPTS samples at every tangent evaluation (empty: off)
   bool useBP = false;          ///< BPTS: the network's tangent instead of the CTS
   std::shared_ptr<const wri::BPNetwork> bp;
+  /// Train-then-switch (-tangent auto): record in memory with the reference tangent for
+  /// `trainAfter` transient steps, train, then continue with the BPTS.
+  bool autoBP = false;
+  int trainAfter = 0;
+  std::string bpOut;  ///< auto: where the trained network is written (empty: not written)
+  int trainInputs = 36;
+  wri::BPNetwork::TrainOptions train;
+  /// Fallback to the reference tangent: -1 off; 0 redo a step that fails; n > 0 also
+  /// abandon (and redo) a step after n BP tangent formations.
+  int fallbackIter = -1;
 };
 
 class WRIElement : public Element {
@@ -45,6 +55,13 @@ class WRIElement : public Element {
   const std::vector<Node*>& activeNodes() const override { return active_; }
   void startAnalysis(bool transient, double time) override;
   bool response(const std::vector<std::string>& args, std::vector<double>& out) override;
+  void commit() override;
+  void revertToLastCommit() override { bpFormsThisStep_ = 0; }
+  bool useReferenceTangent(bool on) override;
+
+  /// True while the network's tangent is in use (BP mode, or auto mode once trained).
+  bool usingBP() const { return bp_ && moving_ && !reference_; }
+  long fallbackSteps() const { return fallbackSteps_; }
 
   const wri::ContactResult& contact() const { return result_; }
   /// Samples written so far (0 when not recording).
@@ -55,13 +72,24 @@ class WRIElement : public Element {
   void setUp(Domain& d) override;
 
  private:
-  void locate(double x);
+  /// Active segment for the station x moved by the wheel's trial ux.
+  void locate(double x, double ux);
   void ensureTangent();
+  void bpTangent();
+  void trainNow();
 
   WRIOptions opt_;
   std::unique_ptr<wri::ContactKernel> kernel_;
   std::unique_ptr<wri::SampleWriter> recorder_;
   Eigen::VectorXd bpIn_, bpOut_;
+  std::shared_ptr<const wri::BPNetwork> bp_;  ///< the network in use (null until trained)
+  std::vector<wri::Sample> memory_;           ///< auto mode: samples until training
+  long transientSteps_ = 0;                   ///< committed transient steps
+  int bpFormsThisStep_ = 0;
+  bool trainPending_ = false;
+  bool reference_ = false;  ///< the analysis asked for the reference tangent (fallback)
+  long fallbackSteps_ = 0, abandonedForms_ = 0, bpForms_ = 0;
+  double trainSeconds_ = 0.0;
   Domain* domain_ = nullptr;
   std::vector<double> railX_;
   Eigen::Vector3d wheelRef_;

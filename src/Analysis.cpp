@@ -1,5 +1,6 @@
 #include "wrisees/Analysis.h"
 
+#include <algorithm>
 #include <iostream>
 
 #include "wrisees/Domain.h"
@@ -39,29 +40,57 @@ int Analysis::analyze(int n, double dt) {
     throw InputError("analyze: the static analysis has a transient integrator (use LoadControl)");
   for (auto& [tag, e] : domain_.elements()) e->startAnalysis(transient_, domain_.committedTime);
   integrator_->start(model_);
+  // Switch every element to (or back from) its reference tangent; true if any has one.
+  auto useReference = [&](bool on) {
+    bool any = false;
+    for (Element* e : model_.elements) any = e->useReferenceTangent(on) || any;
+    return any;
+  };
   for (int step = 0; step < n; ++step) {
     int rc;
-    try {
-      integrator_->newStep(model_, dt);
-      rc = algorithm_->solveStep(model_, *integrator_, test_.get());
-    } catch (...) {
-      domain_.revertToLastCommit();
-      integrator_->start(model_);
-      domain_.flushRecorders();
-      throw;
+    bool redone = false;
+    std::string why;
+    for (;;) {
+      try {
+        integrator_->newStep(model_, dt);
+        rc = algorithm_->solveStep(model_, *integrator_, test_.get());
+      } catch (const StepFailure& e) {
+        rc = -3;
+        why = e.what();
+      } catch (...) {
+        if (redone) useReference(false);
+        domain_.revertToLastCommit();
+        integrator_->start(model_);
+        domain_.flushRecorders();
+        throw;
+      }
+      if (rc < 0 && !redone && useReference(true)) {
+        // Redo the step from the committed state with the reference tangent.
+        ++stats_.fallbackSteps;
+        stats_.abandonedIterations += std::max(0, test_->iterations() - 1);  // the test counts one ahead
+        domain_.revertToLastCommit();
+        integrator_->start(model_);
+        redone = true;
+        continue;
+      }
+      break;
     }
     if (rc < 0) {
+      if (redone) useReference(false);
       domain_.revertToLastCommit();
       integrator_->start(model_);
       domain_.flushRecorders();
       std::cerr << "WARNING: analyze - the algorithm failed at step " << step + 1 << " of " << n
                 << " (time " << domain_.committedTime + (transient_ ? dt : 0.0)
                 << "); the domain is back at the last committed state (time "
-                << domain_.committedTime << ")\n";
+                << domain_.committedTime << ")"
+                << (redone ? ", also with the reference tangent" : "")
+                << (why.empty() ? "" : " -- " + why) << "\n";
       return -3;
     }
     integrator_->lastIterations = algorithm_->lastIterations;
     integrator_->commit(model_);
+    if (redone) useReference(false);
     ++stats_.steps;
     stats_.iterations += algorithm_->lastIterations;
   }

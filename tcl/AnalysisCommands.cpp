@@ -293,6 +293,24 @@ void cmdTestNorms(Session& s, Args& a) {
   setResult(a, t->norms());
 }
 
+/// wrisees extension `analysisStats`: a dict of the current analysis' counters (steps,
+/// iterations, factorizations, fallbackSteps, abandonedIterations) since it was defined.
+void cmdAnalysisStats(Session& s, Args& a) {
+  noMore(a);
+  if (!s.analysis) a.fail("no analysis defined");
+  const AnalysisStats& st = s.analysis->stats();
+  Tcl_Obj* d = Tcl_NewDictObj();
+  auto put = [&](const char* k, long v) {
+    Tcl_DictObjPut(a.interp(), d, Tcl_NewStringObj(k, -1), Tcl_NewLongObj(v));
+  };
+  put("steps", st.steps);
+  put("iterations", st.iterations);
+  put("factorizations", s.analysis->model().factorizations());
+  put("fallbackSteps", st.fallbackSteps);
+  put("abandonedIterations", st.abandonedIterations);
+  Tcl_SetObjResult(a.interp(), d);
+}
+
 void cmdTestIter(Session& s, Args& a) {
   noMore(a);
   ConvergenceTest* t = s.analysis ? s.analysis->test() : nullptr;
@@ -380,6 +398,7 @@ void registerAnalysisCommands(CommandRegistry& r) {
   r.add("loadConst", cmdLoadConst);
   r.add("testNorms", cmdTestNorms);
   r.add("testIter", cmdTestIter);
+  r.add("analysisStats", cmdAnalysisStats);
   r.add("setTime", cmdSetTime);
   r.add("getTime", cmdGetTime);
   r.add("wipe", cmdWipe);

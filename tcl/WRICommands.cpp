@@ -1,10 +1,12 @@
 // `element WRI tag wheelNode -rail n1 ... nN -v V -side left|right [options]`: the
 // wheel-rail interaction element (docs/commands.md §WRI, docs/wri-element.md).
 #include <cmath>
+#include <cstdlib>
 
 #include "CommandRegistry.h"
 #include "Session.h"
 #include "WRIElement.h"
+#include "wri/BPTraining.h"
 
 namespace wrisees {
 
@@ -48,6 +50,14 @@ std::shared_ptr<wri::Profile> profileFromFile(Args& a, const std::string& path, 
   }
 }
 
+bool referenceMode(const std::string& v, wri::TangentMode& m) {
+  if (v == "CTS" || v == "cts") m = wri::TangentMode::CTS;
+  else if (v == "perturb") m = wri::TangentMode::PerturbCentral;
+  else if (v == "perturbForward") m = wri::TangentMode::PerturbForward;
+  else return false;
+  return true;
+}
+
 std::unique_ptr<Element> makeWRI(Session& s, Args& a, int tag) {
   if (s.ndm != 3 || s.ndf != 6) a.fail("needs model BasicBuilder -ndm 3 -ndf 6");
   const int wheel = a.integer("wheelNode");
@@ -58,7 +68,8 @@ std::unique_ptr<Element> makeWRI(Session& s, Args& a, int tag) {
   bool haveV = false, haveSide = false;
   std::string wheelKind = "S1002", railKind = "UIC60", wheelFile, railFile, units;
   double tanGamma = 0, railRadius = 0;
-  bool flipY = false;
+  bool flipY = false, haveTrainAfter = false, haveFallback = false;
+  std::string bpPath;
   while (a.more()) {
     const std::string f = a.str("option");
     if (f == "-rail") {
@@ -117,24 +128,54 @@ std::unique_ptr<Element> makeWRI(Session& s, Args& a, int tag) {
       else if (v == "none") st.creep = wri::CreepLaw::None;
       else a.fail("-creep: expected kalker, polach, polach2005 or none, got '" + v + "'");
     } else if (f == "-tangent") {
-      const std::string v = a.str("-tangent (CTS or perturb)");
+      const std::string v = a.str("-tangent (CTS, perturb, perturbForward, BP or auto)");
       if (v == "BP" || v == "bp") o.useBP = true;
-      else if (v == "CTS" || v == "cts") o.tangent = wri::TangentMode::CTS;
-      else if (v == "perturb") o.tangent = wri::TangentMode::PerturbCentral;
-      else if (v == "perturbForward") o.tangent = wri::TangentMode::PerturbForward;
-      else a.fail("-tangent: expected CTS, perturb, perturbForward or BP, got '" + v + "'");
+      else if (v == "auto") o.autoBP = true;
+      else if (!referenceMode(v, o.tangent))
+        a.fail("-tangent: expected CTS, perturb, perturbForward, BP or auto, got '" + v + "'");
+    } else if (f == "-reference") {
+      const std::string v = a.str("-reference (CTS, perturb or perturbForward)");
+      if (!referenceMode(v, o.tangent))
+        a.fail("-reference: expected CTS, perturb or perturbForward, got '" + v + "'");
+    } else if (f == "-trainAfter") {
+      o.trainAfter = a.integer("-trainAfter (transient steps before training)");
+      if (o.trainAfter < 1) a.fail("-trainAfter must be >= 1 (transient steps recorded before training)");
+      haveTrainAfter = true;
+    } else if (f == "-train") {
+      const std::string v = a.str("-train {wriTrain options}");
+      int n = 0;
+      const char** words = nullptr;
+      if (Tcl_SplitList(a.interp(), v.c_str(), &n, &words) != TCL_OK)
+        a.fail("-train: expected a list of wriTrain options, got '" + v + "'");
+      std::vector<std::string> w(words, words + n);
+      Tcl_Free(reinterpret_cast<char*>(words));
+      try {
+        const wri::TrainRequest r = wri::parseTrainRequest(w, false);
+        if (!r.sampleFiles.empty() || !r.out.empty())
+          a.fail("-train: -samples and -out are not used here (samples come from the run, -bp names the output)");
+        o.train = r.options;
+        o.trainInputs = r.inputs;
+      } catch (const std::invalid_argument& e) {
+        a.fail(std::string("-train: ") + e.what());
+      }
+    } else if (f == "-fallback") {
+      const std::string v = a.str("-fallback (nIter or off)");
+      if (v == "off") o.fallbackIter = -1;
+      else {
+        char* end = nullptr;
+        const long n = std::strtol(v.c_str(), &end, 10);
+        if (v.empty() || *end != '\0' || n < 0 || n > 1000000)
+          a.fail("-fallback: expected off or an iteration count >= 0 (0: redo only failed steps), got '" + v + "'");
+        o.fallbackIter = static_cast<int>(n);
+      }
+      haveFallback = true;
     } else if (f == "-perturbStep") {
       o.perturbStep = a.number("-perturbStep");
       if (!(o.perturbStep > 0)) a.fail("-perturbStep must be > 0");
     } else if (f == "-fileUnits") {
       units = a.str("-fileUnits (mm or m)");
     } else if (f == "-bp") {
-      const std::string path = a.str("-bp network file");
-      try {
-        o.bp = std::make_shared<wri::BPNetwork>(wri::BPNetwork::load(path));
-      } catch (const std::exception& e) {
-        a.fail(std::string("-bp: ") + e.what());
-      }
+      bpPath = a.str("-bp network file");
     } else if (f == "-record") {
       o.recordFile = a.str("-record file");
     } else if (f == "-fileFlipY") {
@@ -144,6 +185,22 @@ std::unique_ptr<Element> makeWRI(Session& s, Args& a, int tag) {
     }
   }
   if (rails.size() < 2) a.fail("-rail needs at least two rail node tags, in increasing x");
+  if (o.useBP) {
+    if (bpPath.empty()) a.fail("-tangent BP needs -bp networkFile");
+    try {
+      o.bp = std::make_shared<wri::BPNetwork>(wri::BPNetwork::load(bpPath));
+    } catch (const std::exception& e) {
+      a.fail(std::string("-bp: ") + e.what());
+    }
+  } else if (o.autoBP) {
+    if (!haveTrainAfter) a.fail("-tangent auto needs -trainAfter nSteps");
+    o.bpOut = bpPath;  // where the trained network is written (optional)
+    if (!haveFallback) o.fallbackIter = 0;  // redo failed BP steps with the reference tangent
+  } else {
+    if (!bpPath.empty()) a.fail("-bp is used with -tangent BP or -tangent auto");
+    if (haveTrainAfter) a.fail("-trainAfter is used with -tangent auto");
+    if (haveFallback) a.fail("-fallback is used with -tangent BP or -tangent auto");
+  }
   if (!haveV) a.fail("missing -v V (the train speed in m/s; 0 for static use)");
   if (!haveSide) a.fail("missing -side left|right");
   if (wheelKind == "S1002") st.wheel = wri::makeS1002();

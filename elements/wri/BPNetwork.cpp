@@ -1,6 +1,10 @@
 #include "BPNetwork.h"
 
 #include <algorithm>
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <thread>
 #include <cmath>
 #include <fstream>
 #include <numeric>
@@ -21,16 +25,21 @@ inline double unscale(double v, double lo, double hi) {
 
 /// Parameters of one group packed in a vector (W, b, V, d) and their gradient.
 struct GroupProblem {
+  /// weights: per-sample loss weights of this group (empty: all 1).
   GroupProblem(const Eigen::MatrixXd& Xn, const Eigen::MatrixXd& Yn, const std::vector<int>& rows,
-               int nin_, int H_, int nout_)
-      : nin(nin_), H(H_), nout(nout_), Xb(nin_, rows.size()), Yb(nout_, rows.size()) {
+               int nin_, int H_, int nout_, const Eigen::VectorXd& weights)
+      : nin(nin_), H(H_), nout(nout_), Xb(nin_, rows.size()), Yb(nout_, rows.size()), w(rows.size()) {
     for (std::size_t i = 0; i < rows.size(); ++i) {
       Xb.col(i) = Xn.row(rows[i]).transpose();
       Yb.col(i) = Yn.row(rows[i]).transpose();
+      w[i] = weights.size() ? weights[rows[i]] : 1.0;
     }
+    wsum = w.sum();
   }
   int nin, H, nout;
   Eigen::MatrixXd Xb, Yb;  // columns = samples (normalised)
+  Eigen::VectorXd w;       // per-sample weights
+  double wsum = 0;
   int size() const { return H * nin + H + nout * H + nout; }
 
   void unpack(const Eigen::VectorXd& p, BPGroup& g) const {
@@ -52,10 +61,12 @@ struct GroupProblem {
     Eigen::MatrixXd Z = (g.W * Xb).colwise() + g.b;
     Eigen::MatrixXd Hh = Z.array().tanh().matrix();
     Eigen::MatrixXd E = ((g.V * Hh).colwise() + g.d) - Yb;
-    const double denom = static_cast<double>(n) * nout;
-    const double mse = E.squaredNorm() / denom;
+    // Weighted mean squared error (Eq. 9 when every weight is 1).
+    const double denom = wsum * nout;
+    const double mse = (E.colwise().squaredNorm().transpose().array() * w.array()).sum() / denom;
+    (void)n;
     if (grad) {
-      Eigen::MatrixXd dE = (2.0 / denom) * E;                       // nout x n
+      Eigen::MatrixXd dE = (2.0 / denom) * (E * w.asDiagonal());  // nout x n
       Eigen::MatrixXd gV = dE * Hh.transpose();                     // nout x H
       Eigen::VectorXd gd = dE.rowwise().sum();
       Eigen::MatrixXd dH = (g.V.transpose() * dE).array() * (1.0 - Hh.array().square());
@@ -175,12 +186,14 @@ void BPNetwork::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
 }
 
 BPNetwork BPNetwork::train(const Eigen::MatrixXd& X, const Eigen::MatrixXd& Y, const TrainOptions& o,
-                           std::vector<GroupReport>* report) {
+                           std::vector<GroupReport>* report, const std::vector<Eigen::VectorXd>* weights) {
   const int n = static_cast<int>(X.rows()), nin = static_cast<int>(X.cols()), nout = static_cast<int>(Y.cols());
   if (n < 10) throw std::runtime_error("training needs at least 10 samples");
   if (o.groups < 1 || nout % o.groups != 0)
     throw std::runtime_error("the " + std::to_string(nout) + " outputs cannot be split into " +
                              std::to_string(o.groups) + " equal groups");
+  if (weights && static_cast<int>(weights->size()) != o.groups)
+    throw std::runtime_error("training weights: one vector per group expected");
   BPNetwork net;
   net.xmin_ = X.colwise().minCoeff().transpose();
   net.xmax_ = X.colwise().maxCoeff().transpose();
@@ -198,24 +211,48 @@ BPNetwork BPNetwork::train(const Eigen::MatrixXd& X, const Eigen::MatrixXd& Y, c
   const int nVal = o.validation > 0 ? std::max(1, static_cast<int>(o.validation * n)) : 0;
   std::vector<int> valRows(perm.begin(), perm.begin() + nVal), trRows(perm.begin() + nVal, perm.end());
   const int per = nout / o.groups;
-  if (report) report->clear();
+  // Groups are independent: train them on worker threads. Each group draws its start from
+  // its own generator (seed, group), so the result does not depend on the thread count.
+  std::vector<BPGroup> trained(o.groups);
+  std::vector<GroupReport> reps(o.groups);
+  std::atomic<int> next{0};
+  std::exception_ptr failure;
+  std::mutex failureLock;
+  auto worker = [&] {
+    for (int gi = next++; gi < o.groups; gi = next++) {
+      try {
+        Eigen::MatrixXd Yg = Yn.middleCols(gi * per, per);
+        const Eigen::VectorXd none;
+        const Eigen::VectorXd& wg = weights ? (*weights)[gi] : none;
+        GroupProblem tr(Xn, Yg, trRows, nin, o.hidden, per, wg);
+        GroupProblem va(Xn, Yg, valRows, nin, o.hidden, per, wg);
+        std::mt19937 grng(o.seed * 1000003u + static_cast<unsigned>(gi));
+        std::normal_distribution<double> N01(0.0, 1.0);
+        Eigen::VectorXd p(tr.size());
+        for (int k = 0; k < p.size(); ++k) p[k] = N01(grng) * (k < o.hidden * nin ? 1.0 / std::sqrt(nin) : 0.1);
+        double trM, vaM;
+        int its;
+        p = lbfgs(tr, nVal ? &va : nullptr, p, o.targetMSE, o.maxEpochs, trM, vaM, its);
+        tr.unpack(p, trained[gi]);
+        reps[gi] = {trM, vaM, its};
+      } catch (...) {
+        std::lock_guard<std::mutex> l(failureLock);
+        failure = std::current_exception();
+      }
+    }
+  };
+  int nThreads = o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency());
+  nThreads = std::max(1, std::min(nThreads, o.groups));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < nThreads; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
   for (int gi = 0; gi < o.groups; ++gi) {
-    Eigen::MatrixXd Yg = Yn.middleCols(gi * per, per);
-    GroupProblem tr(Xn, Yg, trRows, nin, o.hidden, per);
-    GroupProblem va(Xn, Yg, valRows, nin, o.hidden, per);
-    // Nguyen-Widrow-like small random start, deterministic for the seed.
-    std::normal_distribution<double> N01(0.0, 1.0);
-    Eigen::VectorXd p(tr.size());
-    for (int k = 0; k < p.size(); ++k) p[k] = N01(rng) * (k < o.hidden * nin ? 1.0 / std::sqrt(nin) : 0.1);
-    double trM, vaM;
-    int its;
-    p = lbfgs(tr, nVal ? &va : nullptr, p, o.targetMSE, o.maxEpochs, trM, vaM, its);
-    BPGroup g;
-    tr.unpack(p, g);
-    net.groups_.push_back(g);
+    net.groups_.push_back(trained[gi]);
     net.groupStart_.push_back(gi * per);
-    if (report) report->push_back({trM, vaM, its});
   }
+  if (report) *report = reps;
   return net;
 }
 

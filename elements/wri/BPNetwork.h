@@ -36,14 +36,20 @@ class BPNetwork {
     int maxEpochs = 2000;
     double validation = 0.15;
     unsigned seed = 1;
+    int threads = 0;  ///< worker threads over the groups; 0: one per core
+    /// Loss: false, the MSE of Eq. (9); true, each sample weighted by the inverse square of
+    /// its tangent block's norm (relative accuracy for light tread and heavy flange contact).
+    bool relativeLoss = false;
   };
   struct GroupReport {
     double trainMSE, validationMSE;
     int epochs;
   };
-  /// X: samples x inputs, Y: samples x outputs (physical units).
+  /// X: samples x inputs, Y: samples x outputs (physical units). `weights`: optional per-group
+  /// per-sample loss weights (groups vectors of X.rows() values); reported MSEs are weighted.
   static BPNetwork train(const Eigen::MatrixXd& X, const Eigen::MatrixXd& Y,
-                         const TrainOptions& o, std::vector<GroupReport>* report = nullptr);
+                         const TrainOptions& o, std::vector<GroupReport>* report = nullptr,
+                         const std::vector<Eigen::VectorXd>* weights = nullptr);
 
  private:
   Eigen::VectorXd xmin_, xmax_, ymin_, ymax_;

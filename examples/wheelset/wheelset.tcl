@@ -1,13 +1,16 @@
 # A single ML95 wheelset running over the seven-span bridge (Gu et al. 2022, Sections
 # 3.2-3.3, Table 3): Newmark-Newton with the WRI element's own tangent.
 #
-#   wrisees examples/wheelset/wheelset.tcl ?tangent? ?nSteps? ?outDir? ?railElementLength?
+#   wrisees examples/wheelset/wheelset.tcl ?tangent? ?nSteps? ?outDir? ?railElementLength? ?extra? ?options?
 #
-# tangent  CTS (default) | perturb | perturbForward
+# tangent  CTS (default) | perturb | perturbForward | BP | auto
 # nSteps   transient steps of 1 ms (default 3000, the paper's)
 # outDir   recorder output (default results/wheelset_<tangent>)
 # extra    with tangent BP: the prefix of the network files (<prefix>.left, <prefix>.right);
+#          with auto: the prefix the trained networks are written to;
 #          otherwise a prefix for BPTS sample files recorded at every iteration
+# options  more WRI options for both wheels, e.g. "-fallback 25" (BP) or
+#          "-trainAfter 1000 -train {-inputs 37}" (auto)
 #
 # Model reading (beyond the bridge, see examples/bridge/seven_span.tcl):
 #  * Table 3: M_w = 933 kg, J_xx / J_yy / J_zz = 461.4 / 61.6 / 461.4 kg m^2 (roll, spin,
@@ -29,6 +32,7 @@ set nSteps  [expr {$argc > 1 ? [lindex $argv 1] : 3000}]
 set outDir  [expr {$argc > 2 ? [lindex $argv 2] : "results/wheelset_$tangent"}]
 set le0     [expr {$argc > 3 ? [lindex $argv 3] : 0.6}]
 set extra   [expr {$argc > 4 ? [lindex $argv 4] : ""}]
+set more    [expr {$argc > 5 ? [lindex $argv 5] : ""}]
 file mkdir $outDir
 
 source [file join [file dirname [info script]] .. bridge seven_span_model.tcl]
@@ -46,10 +50,11 @@ geomTransf Linear 90 0 0 1
 element elasticBeamColumn 90001 100 101 0.0314 2.06e11 7.9e10 1.57e-4 7.85e-5 7.85e-5 90
 element elasticBeamColumn 90002 100 102 0.0314 2.06e11 7.9e10 1.57e-4 7.85e-5 7.85e-5 90
 proc extraOptions {side} {
-  global tangent extra
-  if {$extra eq ""} { return {} }
-  if {$tangent eq "BP"} { return [list -bp $extra.$side] }
-  return [list -record $extra.$side]
+  global tangent extra more
+  set o $more
+  if {$extra eq ""} { return $o }
+  if {$tangent eq "BP" || $tangent eq "auto"} { return [list -bp $extra.$side {*}$o] }
+  return [list -record $extra.$side {*}$o]
 }
 element WRI 90011 101 -rail {*}$leftRail -v $V -side left -r0 $r0 -E 2.06e11 -nu 0.296 -mu 0.3 \
     -creep polach -tangent $tangent {*}[extraOptions left]
@@ -83,7 +88,7 @@ recorder Element -file $outDir/contact_right.out -time -ele 90012 contactForce
 recorder Element -file $outDir/creepage_left.out -time -ele 90011 creepage
 constraints Transformation; numberer RCM; system SparseGeneral   ;# KLU: refactorisation per iteration
 # The BP tangent is an approximation: Newton converges linearly near the end, so allow more.
-test NormUnbalance 0.1 [expr {$tangent eq "BP" ? 60 : 20}]; algorithm Newton; integrator Newmark 0.5 0.25
+test NormUnbalance 0.1 [expr {$tangent in {BP auto} ? 60 : 20}]; algorithm Newton; integrator Newmark 0.5 0.25
 analysis Transient
 set fn [open $outDir/unbalance_norms.out w]
 # Newton as in the paper; a step where Newton cycles (the S1002/UIC60 contact point jumps
@@ -105,4 +110,7 @@ close $fn
 set wall [expr {([clock milliseconds] - $t0) / 1000.0}]
 set done [expr {$failed ? $failed - 1 : $nSteps}]
 puts "wheelset ($tangent): $done steps, $iters iterations, [format %.2f [expr {double($iters)/max(1,$done)}]] per step, $retries steps retried with a line search, wall time [format %.1f $wall] s[expr {$failed ? " -- step $failed did not converge" : ""}]"
+set st [analysisStats]
+set bp [eleResponse 90011 bpStats]
+puts "wheelset: steps redone with the CTS [dict get $st fallbackSteps] (their abandoned iterations [dict get $st abandonedIterations]), BP tangent formations [expr {int([lindex $bp 1])}] (left wheel), training [format %.1f [expr {[lindex $bp 4] + [lindex [eleResponse 90012 bpStats] 4]}]] s"
 puts "wheelset: left wheel lateral displacement at t = [getTime %.3f] s: [format %.4e [nodeDisp 101 2]] m"

@@ -16,6 +16,8 @@ class Domain;
 
 struct AnalysisStats {
   long steps = 0, iterations = 0, factorizations = 0;
+  long fallbackSteps = 0;        ///< steps redone with the reference tangent
+  long abandonedIterations = 0;  ///< iterations of the attempts that were redone
 };
 
 class Analysis {
@@ -31,7 +33,9 @@ class Analysis {
   Integrator* integrator() { return integrator_.get(); }
 
   /// Run n steps. Returns 0, or the OpenSees failure code (-2 newStep, -3 algorithm,
-  /// -4 commit); the domain is then back at the last committed state. Modelling
+  /// -4 commit); the domain is then back at the last committed state. A step that fails
+  /// (or is abandoned) while an element uses an approximate tangent is redone once from the
+  /// committed state with the elements' reference tangents before it counts as failed. Modelling
   /// errors (singular system, bad constraints) throw InputError / NumericalError.
   int analyze(int n, double dt);
   /// Generalised eigenvalues K phi = lambda M phi (lowest n); stores node eigenvectors.

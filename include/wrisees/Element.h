@@ -61,6 +61,11 @@ class Element {
   /// Called at the start of every analyze command with the kind of analysis and the time.
   virtual void startAnalysis(bool /*transient*/, double /*time*/) {}
 
+  /// Elements with an approximate tangent (the WRI element's BPTS) switch to their reference
+  /// tangent (CTS) while `on`; true when the element has one to switch to in this step.
+  /// The analysis uses this to redo a failed or abandoned step (docs/fe-core.md §Fallback).
+  virtual bool useReferenceTangent(bool /*on*/) { return false; }
+
   /// Named response for recorders and eleResponse; false when the name is unknown.
   virtual bool response(const std::vector<std::string>& args, std::vector<double>& out);
 

@@ -16,4 +16,12 @@ struct NumericalError : std::runtime_error {
   explicit NumericalError(const std::string& msg) : std::runtime_error(msg) {}
 };
 
+/// Thrown by an element when the current step cannot succeed: a diverging iterate left the
+/// element's range, or its approximate tangent (the WRI element's BPTS) used up its iteration
+/// budget. The analysis treats it as a failed step (OpenSees code -3, state reverted); it first
+/// redoes the step with the elements' reference tangent (Element::useReferenceTangent).
+struct StepFailure : std::runtime_error {
+  explicit StepFailure(const std::string& msg) : std::runtime_error(msg) {}
+};
+
 }  // namespace wrisees

@@ -1,6 +1,7 @@
 # The BPTS pipeline on the conical wheelset on rigid rails: record samples with the CTS,
 # train the BP network (small network, few epochs to keep the suite fast), load it with
-# -tangent BP. (BP-driven runs are not asserted yet: see the issue 5 note.)
+# run with -tangent BP and compare with the CTS; train-then-switch (-tangent auto); and the
+# fallback that redoes a step with the CTS when the network's tangent does not converge.
 source testlib.tcl
 source conical_wheelset.tcl
 set tanG 0.05; set r0 0.43; set V 5.0; set dt 0.004; set Rc 0.3; set axleLoad 1.0e5; set y0 2.0e-3
@@ -18,17 +19,22 @@ proc run {tangent nSteps {extra {}}} {
   }
   return [list $h $its]
 }
+proc maxDiff {a b} {
+  set m 0.0
+  foreach x $a y $b { set m [expr {max($m, abs($x - $y))}] }
+  return $m
+}
 set rec $::outDir/bpts_samples
 lassign [run CTS 400 "-record $rec.%TAG%"] hC itC
 set net $::outDir/bpts_net.txt
 set t0 [clock milliseconds]
-set res [wriTrain -samples $rec.11 $rec.12 -out $net -hidden 8 -groups 12 -maxEpochs 150 -seed 7]
+set res [wriTrain -samples $rec.11 $rec.12 -out $net -hidden 20 -groups 12 -maxEpochs 400 -seed 7]
 puts "training: [expr {([clock milliseconds] - $t0) / 1000.0}] s, [dict get $res samples] samples, MAPE [dict get $res mape]"
 assertTrue "samples" {[dict get $res samples] > 400}
 assertTrue "network file" {[file exists $net]}
 set f [open $net]; set head [gets $f]; set sizes [gets $f]; close $f
 assertTrue "versioned header" {$head eq "WRISEES-BPNET 1"}
-assertTrue "layer sizes" {$sizes eq "inputs 36 outputs 432 hidden 8 groups 24"}
+assertTrue "layer sizes" {$sizes eq "inputs 36 outputs 432 hidden 20 groups 24"}
 assertTrue "three MAPE values" {[llength [dict get $res mape]] == 3}
 assertTrue "24 group MSEs" {[llength [dict get $res mse]] == 24}
 set kept [wriPredict -samples $rec.11 -bp $net -out $::outDir/predict.txt -every 100]
@@ -38,6 +44,44 @@ assertTrue "seven columns" {[llength $row] == 7}
 # The network loads into the element (static stages use the CTS, so the preload runs).
 build BP "-bp $net"
 assertTrue "BP element in place" {[llength [eleResponse 11 tangent]] == 324}
+# BP-driven run: R is exact, so it converges to the CTS answer (NormUnbalance 1e-3 N; the
+# lateral contact stiffness is ~1e6 N/m, so 1e-3 N is ~1e-9 m). Steps where this small
+# network does not converge in 10 iterations are redone with the CTS (-fallback 10).
+lassign [run BP 400 "-bp $net -fallback 10"] hB itB
+set dB [maxDiff $hC $hB]
+set st [eleResponse 11 bpStats]
+puts "BP run: max |y_BP - y_CTS| = $dB m, iterations CTS $itC, BP $itB, bpStats $st"
+assertTrue "BP history equals the CTS history" {$dB < 1e-8}
+assertTrue "most steps driven by the BP tangent" {[lindex $st 0] < 40}
+# Train-then-switch: CTS for 150 steps, train in the run, then the BPTS.
+lassign [run auto 400 "-trainAfter 150 -train {-hidden 8 -maxEpochs 150 -seed 7} -bp $::outDir/auto_net.%TAG%"] hA itA
+set st [eleResponse 11 bpStats]
+puts "auto run: max diff [maxDiff $hC $hA] m, iterations $itA, bpStats $st"
+assertTrue "auto: the network is in use" {[lindex $st 3] == 1.0}
+assertTrue "auto: BP tangents formed after training" {[lindex $st 1] > 250}
+assertTrue "auto: network written" {[file exists $::outDir/auto_net.11] && [file exists $::outDir/auto_net.12]}
+assertTrue "auto history equals the CTS history" {[maxDiff $hC $hA] < 1e-8}
+# Fallback: a network that predicts a zero contact tangent cannot converge within 2
+# iterations; every such step is redone with the CTS and counted.
+set f [open $::outDir/zero_net.txt w]
+puts $f "WRISEES-BPNET 1\ninputs 36 outputs 432 hidden 1 groups 1"
+foreach {key n} {xmin 36 xmax 36 ymin 432 ymax 432} { puts $f "$key [lrepeat $n 0]" }
+puts $f "group 0 start 0 outputs 432\nW [lrepeat 36 0]\nb 0\nV [lrepeat 432 0]\nd [lrepeat 432 0]"
+close $f
+lassign [run BP 60 "-bp $::outDir/zero_net.txt -fallback 2"] hF itF
+set st [eleResponse 11 bpStats]
+puts "fallback run: bpStats $st, max diff [maxDiff [lrange $hC 0 59] $hF] m"
+assertTrue "fallback: steps redone with the CTS" {[lindex $st 0] > 30}
+assertTrue "fallback: abandoned BP attempts counted" {[lindex $st 2] == [lindex $st 0]}
+set as [analysisStats]; puts "analysisStats $as"
+assertTrue "analysisStats counts the redone steps" {[dict get $as fallbackSteps] == [lindex $st 0]}
+assertTrue "analysisStats counts the abandoned iterations" {[dict get $as abandonedIterations] == 2 * [lindex $st 0]}
+assertTrue "analysisStats steps" {[dict get $as steps] == 60}
+assertTrue "fallback history equals the CTS history" {[maxDiff [lrange $hC 0 59] $hF] < 1e-8}
+expectError "-fallback without BP" {element WRI 98 101 -rail 1000 1001 -v 5 -side left -fallback 3} "*-fallback is used with -tangent BP or -tangent auto*"
+expectError "auto without -trainAfter" {element WRI 98 101 -rail 1000 1001 -v 5 -side left -tangent auto} "*-tangent auto needs -trainAfter nSteps*"
+expectError "bad -train option" {element WRI 98 101 -rail 1000 1001 -v 5 -side left -tangent auto -trainAfter 5 -train {-hidden x}} "*-train: -hidden: expected an integer, got 'x'*"
+expectError "bad -fallback" {element WRI 98 101 -rail 1000 1001 -v 5 -side left -tangent BP -bp $net -fallback -2} "*-fallback: expected off or an iteration count*"
 expectError "wrong-shape network" {
   set f [open $::outDir/bad_net.txt w]; puts $f "WRISEES-BPNET 1\ninputs 5 outputs 3 hidden 2 groups 1"; close $f
   element WRI 99 101 -rail 1000 1001 -v 5 -side left -tangent BP -bp $::outDir/bad_net.txt

@@ -13,7 +13,7 @@ expectError "rail order" {element WRI 1 10 -rail 2 1 3 -v 10 -side left} "*rail 
 expectError "unknown rail node" {element WRI 1 10 -rail 1 2 99 -v 10 -side left} "*node 99 does not exist*"
 expectError "bad wheel" {element WRI 1 10 -rail 1 2 3 -v 10 -side left -wheel S1003} "*-wheel: expected S1002, conical tanGamma or file path*"
 expectError "bad creep" {element WRI 1 10 -rail 1 2 3 -v 10 -side left -creep fastsim} "*-creep: expected kalker, polach, polach2005 or none*"
-expectError "bad tangent" {element WRI 1 10 -rail 1 2 3 -v 10 -side left -tangent Bayes} "*-tangent: expected CTS, perturb, perturbForward or BP*"
+expectError "bad tangent" {element WRI 1 10 -rail 1 2 3 -v 10 -side left -tangent Bayes} "*-tangent: expected CTS, perturb, perturbForward, BP or auto*"
 expectError "negative speed" {element WRI 1 10 -rail 1 2 3 -v -1 -side left} "*-v must be >= 0*"
 expectError "bad nu" {element WRI 1 10 -rail 1 2 3 -v 10 -side left -nu 0.7} {*-nu must be in ?0, 0.5)*}
 expectError "non-numeric r0" {element WRI 1 10 -rail 1 2 3 -v 10 -side left -r0 big} "*-r0: expected a number, got 'big'"

@@ -65,3 +65,29 @@ TEST(BPNetwork, LearnsASmoothFunctionAndRoundTrips) {
   EXPECT_THROW(BPNetwork::load(path), std::runtime_error);
   EXPECT_THROW(BPNetwork::train(X, Y, BPNetwork::TrainOptions{12, 3, 1e-3, 10, 0.1, 1}), std::runtime_error);
 }
+
+TEST(BPNetwork, GroupsOnThreadsGiveTheSameNetworkAsOneThread) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> U(-1, 1);
+  const int n = 300;
+  Eigen::MatrixXd X(n, 4), Y(n, 6);
+  for (int i = 0; i < n; ++i) {
+    X.row(i) << U(rng), U(rng), U(rng), U(rng);
+    for (int j = 0; j < 6; ++j) Y(i, j) = std::sin((j + 1) * X(i, j % 4)) + X(i, (j + 1) % 4);
+  }
+  BPNetwork::TrainOptions o;
+  o.hidden = 6;
+  o.groups = 3;
+  o.maxEpochs = 200;
+  o.threads = 1;
+  const BPNetwork one = BPNetwork::train(X, Y, o);
+  o.threads = 3;
+  const BPNetwork three = BPNetwork::train(X, Y, o);
+  Eigen::VectorXd y1, y3;
+  for (int i = 0; i < 20; ++i) {
+    Eigen::VectorXd x = X.row(i).transpose();
+    one.evaluate(x, y1);
+    three.evaluate(x, y3);
+    EXPECT_TRUE(y1 == y3);
+  }
+}
