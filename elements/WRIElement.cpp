@@ -52,12 +52,11 @@ void WRIElement::setUp(Domain& d) {
   if (opt_.useBP) {
     if (!opt_.bp) throw InputError(who + ": -tangent BP needs -bp networkFile");
     bp_ = opt_.bp;
-    if (opt_.bp->inputs() != 36 && opt_.bp->inputs() != 37)
-      throw InputError(who + ": the network has " + std::to_string(opt_.bp->inputs()) +
-                       " inputs; expected 36 (u, v) or 37 (with the local coordinate)");
-    if (opt_.bp->outputs() != 216 && opt_.bp->outputs() != 432)
-      throw InputError(who + ": the network has " + std::to_string(opt_.bp->outputs()) +
-                       " outputs; expected 216 (dR/du) or 432 (dR/du and dR/dv)");
+    try {
+      wri::layoutOf(*opt_.bp);
+    } catch (const std::exception& e) {
+      throw InputError(who + ": -bp: " + e.what());
+    }
   }
   if (!opt_.recordFile.empty()) {
     try {
@@ -135,27 +134,13 @@ void WRIElement::bpTangent() {
   }
   ++bpFormsThisStep_;
   ++bpForms_;
-  const int nin = bp_->inputs();
-  if (bpIn_.size() != nin) bpIn_.resize(nin);
-  wri::fillNetworkInput(u_, v_, result_.xi, bpIn_);
-  bp_->evaluate(bpIn_, bpOut_);
-  const Eigen::Matrix<double, 6, 12> S = kernel_->shapeMatrix(geom_, u_);
-  auto block = [&](int offset, wri::Mat6x18& m) {
-    for (int i = 0; i < 6; ++i)
-      for (int j = 0; j < 18; ++j) m(i, j) = bpOut_[offset + 18 * i + j];
-  };
-  block(0, tan_.dRw_du);
-  block(108, tan_.dRr_du);
+  const wri::Mat6x12 S = kernel_->shapeMatrix(geom_, u_);
+  wri::predictTangentBlocks(*bp_, u_, v_, result_.xi, S, bpWork_, tan_.dRw_du, tan_.dRr_du, tan_.dRw_dv,
+                            tan_.dRr_dv);
   K_.topRows(6) = tan_.dRw_du;
   K_.bottomRows(12).noalias() = S.transpose() * tan_.dRr_du;
-  if (bp_->outputs() >= 432) {
-    block(216, tan_.dRw_dv);
-    block(324, tan_.dRr_dv);
-    C_.topRows(6) = tan_.dRw_dv;
-    C_.bottomRows(12).noalias() = S.transpose() * tan_.dRr_dv;
-  } else {
-    C_.setZero();
-  }
+  C_.topRows(6) = tan_.dRw_dv;
+  C_.bottomRows(12).noalias() = S.transpose() * tan_.dRr_dv;
   if (result_.nPatches == 0) {  // lift-off: exactly zero, whatever the network says
     K_.setZero();
     C_.setZero();
@@ -181,6 +166,7 @@ void WRIElement::ensureTangent() {
     smp.time = domain_ ? domain_->time : 0.0;
     smp.xi = result_.xi;
     smp.segment = seg_;
+    smp.L = geom_.railJ.x() - geom_.railI.x();
     smp.u = u_;
     smp.v = v_;
     smp.dRw_du = tan_.dRw_du;

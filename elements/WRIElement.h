@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "wri/BPNetwork.h"
+#include "wri/BPTraining.h"
 #include "wri/ContactKernel.h"
 #include "wri/SampleFile.h"
 #include "wrisees/Element.h"
@@ -81,7 +82,7 @@ class WRIElement : public Element {
   WRIOptions opt_;
   std::unique_ptr<wri::ContactKernel> kernel_;
   std::unique_ptr<wri::SampleWriter> recorder_;
-  Eigen::VectorXd bpIn_, bpOut_;
+  wri::BPWorkspace bpWork_;
   std::shared_ptr<const wri::BPNetwork> bp_;  ///< the network in use (null until trained)
   std::vector<wri::Sample> memory_;           ///< auto mode: samples until training
   long transientSteps_ = 0;                   ///< committed transient steps

@@ -87,13 +87,24 @@ void cmdWriPredict(Session&, Args& a) {
   std::FILE* f = std::fopen(out.c_str(), "w");
   if (!f) a.fail("cannot write '" + out + "'");
   std::fprintf(f, "# sample true_dRw1du1 bp_dRw1du1 true_dRr2du2 bp_dRr2du2 true_dRr4du16 bp_dRr4du16\n");
-  Eigen::VectorXd x(net.inputs()), y;
-  for (std::size_t i = 0; i < all.size(); i += every) {
-    const wri::Sample& s = all[i];
-    wri::fillNetworkInput(s.u, s.v, s.xi, x);
-    net.evaluate(x, y);
-    std::fprintf(f, "%zu %.9g %.9g %.9g %.9g %.9g %.9g\n", i, s.dRw_du(0, 0), y[wri::kReportedIndex[0]],
-                 s.dRr_du(1, 1), y[wri::kReportedIndex[1]], s.dRr_du(3, 15), y[wri::kReportedIndex[2]]);
+  wri::BPWorkspace w;
+  wri::Mat6x18 pw, pr, cw, cr;
+  wri::Mat6x12 S = wri::Mat6x12::Zero();
+  try {
+    const bool virt = wri::layoutOf(net) == wri::NetworkLayout::Virtual;
+    for (std::size_t i = 0; i < all.size(); i += every) {
+      const wri::Sample& s = all[i];
+      if (virt) {
+        if (!(s.L > 0)) throw std::runtime_error("the virtual layout needs version-2 samples (segment length)");
+        wri::fillRailShape<double>(s.xi, s.L, S);
+      }
+      wri::predictTangentBlocks(net, s.u, s.v, s.xi, S, w, pw, pr, cw, cr);
+      std::fprintf(f, "%zu %.9g %.9g %.9g %.9g %.9g %.9g\n", i, s.dRw_du(0, 0), pw(0, 0), s.dRr_du(1, 1), pr(1, 1),
+                   s.dRr_du(3, 15), pr(3, 15));
+    }
+  } catch (const std::exception& e) {
+    std::fclose(f);
+    a.fail(e.what());
   }
   std::fclose(f);
   setResult(a, static_cast<int>((all.size() + every - 1) / every));

@@ -12,27 +12,116 @@ namespace wri {
 const char* const kReportedNames[3] = {"dRw1/du1", "dRr2/du2", "dRr4/du16"};
 const int kReportedIndex[3] = {0 * 18 + 0, 108 + 1 * 18 + 1, 108 + 3 * 18 + 15};
 
+NetworkLayout layoutOf(const BPNetwork& net) {
+  const int i = net.inputs(), o = net.outputs();
+  if ((i == 36 || i == 37) && (o == 216 || o == 432)) return NetworkLayout::Nodal;
+  if (i == kVirtualInputs && (o == 144 || o == 288)) return NetworkLayout::Virtual;
+  throw std::runtime_error("the network has " + std::to_string(i) + " inputs and " + std::to_string(o) +
+                           " outputs; expected 36 or 37 inputs with 216 or 432 outputs (nodal layout) or 24 "
+                           "inputs with 144 or 288 outputs (virtual layout)");
+}
+
+int layoutOutputs(NetworkLayout l) { return l == NetworkLayout::Nodal ? 432 : 288; }
+
 void fillNetworkInput(const Vec18& u, const Vec18& v, double xi, Eigen::VectorXd& x) {
   x.head<18>() = u;
   x.segment<18>(18) = v;
   if (x.size() == 37) x[36] = xi;
 }
 
+namespace {
+
+void fillVirtualInput(const Vec18& u, const Vec18& v, const Mat6x12& S, Eigen::VectorXd& x) {
+  x.segment<6>(0) = u.head<6>();
+  x.segment<6>(6).noalias() = S * u.tail<12>();
+  x.segment<6>(12) = v.head<6>();
+  x.segment<6>(18).noalias() = S * v.tail<12>();
+}
+
+/// Copy y[offset ..] (rows x cols, row-major) into m.
+template <class M>
+void unpackRowMajor(const Eigen::VectorXd& y, int offset, M& m) {
+  for (int i = 0; i < m.rows(); ++i)
+    for (int j = 0; j < m.cols(); ++j) m(i, j) = y[offset + m.cols() * i + j];
+}
+
+/// [A_w | A_r S]: a 6x18 block from the 6x12 block with respect to [u_w; u_r].
+void expand(const Mat6x12& A, const Mat6x12& S, Mat6x18& out) {
+  out.leftCols<6>() = A.leftCols<6>();
+  out.rightCols<12>().noalias() = A.rightCols<6>() * S;
+}
+
+}  // namespace
+
+void predictTangentBlocks(const BPNetwork& net, const Vec18& u, const Vec18& v, double xi,
+                          const Mat6x12& S, BPWorkspace& w, Mat6x18& dRw_du, Mat6x18& dRr_du,
+                          Mat6x18& dRw_dv, Mat6x18& dRr_dv) {
+  const NetworkLayout layout = layoutOf(net);
+  if (w.x.size() != net.inputs()) w.x.resize(net.inputs());
+  if (layout == NetworkLayout::Nodal) fillNetworkInput(u, v, xi, w.x);
+  else fillVirtualInput(u, v, S, w.x);
+  net.evaluate(w.x, w.y);
+  const bool withC = net.outputs() == layoutOutputs(layout);
+  if (layout == NetworkLayout::Nodal) {
+    unpackRowMajor(w.y, 0, dRw_du);
+    unpackRowMajor(w.y, 108, dRr_du);
+    if (withC) {
+      unpackRowMajor(w.y, 216, dRw_dv);
+      unpackRowMajor(w.y, 324, dRr_dv);
+    }
+  } else {
+    Mat6x12 A;
+    unpackRowMajor(w.y, 0, A);
+    expand(A, S, dRw_du);
+    unpackRowMajor(w.y, 72, A);
+    expand(A, S, dRr_du);
+    if (withC) {
+      unpackRowMajor(w.y, 144, A);
+      expand(A, S, dRw_dv);
+      unpackRowMajor(w.y, 216, A);
+      expand(A, S, dRr_dv);
+    }
+  }
+  if (!withC) {
+    dRw_dv.setZero();
+    dRr_dv.setZero();
+  }
+}
+
 void buildTrainingSet(const std::vector<Sample>& samples, int inputs, Eigen::MatrixXd& X,
                       Eigen::MatrixXd& Y) {
-  if (inputs != 36 && inputs != 37) throw std::runtime_error("inputs must be 36 or 37");
+  if (inputs != 36 && inputs != 37 && inputs != kVirtualInputs)
+    throw std::runtime_error("inputs must be 36 or 37 (nodal layout) or 24 (virtual layout)");
+  const bool virt = inputs == kVirtualInputs;
   const int n = static_cast<int>(samples.size());
   X.resize(n, inputs);
-  Y.resize(n, 432);
+  Y.resize(n, virt ? 288 : 432);
   Eigen::VectorXd x(inputs);
   for (int i = 0; i < n; ++i) {
     const Sample& s = samples[i];
-    fillNetworkInput(s.u, s.v, s.xi, x);
-    X.row(i) = x.transpose();
     int k = 0;
-    for (const Mat6x18* m : {&s.dRw_du, &s.dRr_du, &s.dRw_dv, &s.dRr_dv})
-      for (int r = 0; r < 6; ++r)
-        for (int c = 0; c < 18; ++c) Y(i, k++) = (*m)(r, c);
+    if (!virt) {
+      fillNetworkInput(s.u, s.v, s.xi, x);
+      for (const Mat6x18* m : {&s.dRw_du, &s.dRr_du, &s.dRw_dv, &s.dRr_dv})
+        for (int r = 0; r < 6; ++r)
+          for (int c = 0; c < 18; ++c) Y(i, k++) = (*m)(r, c);
+    } else {
+      if (!(s.L > 0))
+        throw std::runtime_error("the virtual layout needs the segment length of version-2 samples (re-record)");
+      Mat6x12 S;
+      fillRailShape<double>(s.xi, s.L, S);
+      fillVirtualInput(s.u, s.v, S, x);
+      // dR/du_rail = (dR/du_r) S with S of full row rank: dR/du_r = dR/du_rail S^T (S S^T)^-1.
+      const Eigen::Matrix<double, 12, 6> Spinv = S.transpose() * (S * S.transpose()).inverse();
+      for (const Mat6x18* m : {&s.dRw_du, &s.dRr_du, &s.dRw_dv, &s.dRr_dv}) {
+        Mat6x12 A;
+        A.leftCols<6>() = m->leftCols<6>();
+        A.rightCols<6>() = m->rightCols<12>() * Spinv;
+        for (int r = 0; r < 6; ++r)
+          for (int c = 0; c < 12; ++c) Y(i, k++) = A(r, c);
+      }
+    }
+    X.row(i) = x.transpose();
   }
 }
 
@@ -41,10 +130,11 @@ BPNetwork trainFromSamples(const std::vector<Sample>& samples, int inputs,
   const auto t0 = std::chrono::steady_clock::now();
   const int n = static_cast<int>(samples.size());
   if (n < 10) throw std::runtime_error("only " + std::to_string(n) + " samples; at least 10 are needed");
-  if (o.groups < 1 || 216 % o.groups != 0)
-    throw std::runtime_error("groups must divide 216 (e.g. 12), got " + std::to_string(o.groups));
   Eigen::MatrixXd X, Y;
   buildTrainingSet(samples, inputs, X, Y);
+  const int half = static_cast<int>(Y.cols()) / 2;
+  if (o.groups < 1 || half % o.groups != 0)
+    throw std::runtime_error("groups must divide " + std::to_string(half) + " (e.g. 12), got " + std::to_string(o.groups));
   BPNetwork::TrainOptions oo = o;
   oo.groups = 2 * o.groups;  // the same split for the K and the C blocks
   std::vector<BPNetwork::GroupReport> rep;
@@ -53,9 +143,9 @@ BPNetwork trainFromSamples(const std::vector<Sample>& samples, int inputs,
     // w_i = (median norm / norm_i)^2 of the sample's K block (K groups) or C block (C groups),
     // the norm floored at 1e-3 of the median so that lift-off-like samples stay bounded.
     Eigen::VectorXd wK(n), wC(n);
-    for (int half = 0; half < 2; ++half) {
-      Eigen::VectorXd& w = half ? wC : wK;
-      for (int i = 0; i < n; ++i) w[i] = Y.row(i).segment(216 * half, 216).norm();
+    for (int h = 0; h < 2; ++h) {
+      Eigen::VectorXd& w = h ? wC : wK;
+      for (int i = 0; i < n; ++i) w[i] = Y.row(i).segment(half * h, half).norm();
       std::vector<double> sorted(w.data(), w.data() + n);
       std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
       const double med = std::max(sorted[n / 2], 1e-300);
@@ -109,6 +199,7 @@ int toInteger(const std::string& opt, const std::string& w) {
 TrainRequest parseTrainRequest(const std::vector<std::string>& words, bool needFiles) {
   TrainRequest r;
   BPNetwork::TrainOptions& o = r.options;
+  bool layoutVirtual = false, inputsGiven = false;
   std::size_t i = 0;
   auto value = [&](const std::string& opt) -> const std::string& {
     if (i >= words.size()) throw std::invalid_argument(opt + ": missing value");
@@ -126,9 +217,16 @@ TrainRequest parseTrainRequest(const std::vector<std::string>& words, bool needF
     else if (f == "-maxEpochs") o.maxEpochs = toInteger(f, value(f));
     else if (f == "-validation") o.validation = toNumber(f, value(f));
     else if (f == "-seed") o.seed = static_cast<unsigned>(toInteger(f, value(f)));
-    else if (f == "-inputs") r.inputs = toInteger(f, value(f));
+    else if (f == "-inputs") {
+      r.inputs = toInteger(f, value(f));
+      inputsGiven = true;
+    }
     else if (f == "-threads") o.threads = toInteger(f, value(f));
-    else if (f == "-loss") {
+    else if (f == "-layout") {
+      const std::string v = value(f);
+      if (v == "virtual") layoutVirtual = true;
+      else if (v != "nodal") throw std::invalid_argument("-layout: expected nodal or virtual, got '" + v + "'");
+    } else if (f == "-loss") {
       const std::string v = value(f);
       if (v == "mse") o.relativeLoss = false;
       else if (v == "relative") o.relativeLoss = true;
@@ -139,8 +237,14 @@ TrainRequest parseTrainRequest(const std::vector<std::string>& words, bool needF
   if (needFiles && r.sampleFiles.empty()) throw std::invalid_argument("missing -samples file ...");
   if (needFiles && r.out.empty()) throw std::invalid_argument("missing -out network file");
   if (r.inputs != 36 && r.inputs != 37) throw std::invalid_argument("-inputs must be 36 or 37");
+  if (layoutVirtual) {
+    if (inputsGiven) throw std::invalid_argument("-inputs is for the nodal layout; -layout virtual has 24 inputs");
+    r.inputs = kVirtualInputs;
+  }
   if (o.hidden < 1) throw std::invalid_argument("-hidden must be >= 1");
-  if (o.groups < 1 || 216 % o.groups != 0) throw std::invalid_argument("-groups must divide 216 (e.g. 12)");
+  const int half = layoutVirtual ? 144 : 216;
+  if (o.groups < 1 || half % o.groups != 0)
+    throw std::invalid_argument("-groups must divide " + std::to_string(half) + " (e.g. 12)");
   if (o.maxEpochs < 0) throw std::invalid_argument("-maxEpochs must be >= 0");
   if (!(o.targetMSE >= 0)) throw std::invalid_argument("-targetMSE must be >= 0");
   if (o.validation < 0 || o.validation >= 0.9) throw std::invalid_argument("-validation must be in [0, 0.9)");
@@ -151,33 +255,42 @@ TrainRequest parseTrainRequest(const std::vector<std::string>& words, bool needF
 void measureNetwork(const BPNetwork& net, const std::vector<Sample>& samples, TrainingSummary& s) {
   const int n = static_cast<int>(samples.size());
   if (n == 0) throw std::runtime_error("no samples to measure the network on");
-  Eigen::MatrixXd X, Y;
-  buildTrainingSet(samples, net.inputs(), X, Y);
-  if (net.outputs() != 432) throw std::runtime_error("the network has " + std::to_string(net.outputs()) + " outputs; measuring needs 432");
+  const NetworkLayout layout = layoutOf(net);
   s.samples = n;
   s.inputs = net.inputs();
   for (int c = 0; c < 3; ++c) s.mapeUsed[c] = s.mapeSkipped[c] = 0;
-  const int inputs = net.inputs();
-  // MAPE (Eq. 10): true values near zero (below 1e-6 of the component's largest magnitude)
-  // are left out and counted, since |Y - Y'|/|Y| is unbounded there.
-  double maxAbs[3];
-  for (int c = 0; c < 3; ++c) maxAbs[c] = Y.col(kReportedIndex[c]).cwiseAbs().maxCoeff();
+  // Compare the full 6x18 blocks (whatever the layout) with the recorded ones.
+  auto comp = [](const Mat6x18& w, const Mat6x18& r, int c) {
+    return c == 0 ? w(0, 0) : c == 1 ? r(1, 1) : r(3, 15);  // dRw1/du1, dRr2/du2, dRr4/du16
+  };
+  double maxAbs[3] = {0, 0, 0};
+  for (const Sample& x : samples)
+    for (int c = 0; c < 3; ++c) maxAbs[c] = std::max(maxAbs[c], std::fabs(comp(x.dRw_du, x.dRr_du, c)));
   double sum[3] = {0, 0, 0};
-  Eigen::VectorXd x(inputs), y;
   std::vector<double> errK(n), errC(n);
+  BPWorkspace w;
+  Mat6x18 pw, pr, cw, cr;
+  Mat6x12 S = Mat6x12::Zero();
   for (int i = 0; i < n; ++i) {
-    x = X.row(i).transpose();
-    net.evaluate(x, y);
-    const double nk = Y.row(i).head(216).norm(), nc = Y.row(i).tail(216).norm();
-    errK[i] = nk > 0 ? (y.head(216) - Y.row(i).head(216).transpose()).norm() / nk : 0.0;
-    errC[i] = nc > 0 ? (y.tail(216) - Y.row(i).tail(216).transpose()).norm() / nc : 0.0;
+    const Sample& x = samples[i];
+    if (layout == NetworkLayout::Virtual) {
+      if (!(x.L > 0)) throw std::runtime_error("the virtual layout needs version-2 samples (segment length)");
+      fillRailShape<double>(x.xi, x.L, S);
+    }
+    predictTangentBlocks(net, x.u, x.v, x.xi, S, w, pw, pr, cw, cr);
+    const double nk = std::sqrt(x.dRw_du.squaredNorm() + x.dRr_du.squaredNorm());
+    const double nc = std::sqrt(x.dRw_dv.squaredNorm() + x.dRr_dv.squaredNorm());
+    errK[i] = nk > 0 ? std::sqrt((pw - x.dRw_du).squaredNorm() + (pr - x.dRr_du).squaredNorm()) / nk : 0.0;
+    errC[i] = nc > 0 ? std::sqrt((cw - x.dRw_dv).squaredNorm() + (cr - x.dRr_dv).squaredNorm()) / nc : 0.0;
+    // MAPE (Eq. 10): true values near zero (below 1e-6 of the component's largest magnitude)
+    // are left out and counted, since |Y - Y'|/|Y| is unbounded there.
     for (int c = 0; c < 3; ++c) {
-      const double t = Y(i, kReportedIndex[c]);
+      const double t = comp(x.dRw_du, x.dRr_du, c);
       if (std::fabs(t) <= 1e-6 * maxAbs[c]) {
         ++s.mapeSkipped[c];
         continue;
       }
-      sum[c] += std::fabs((t - y[kReportedIndex[c]]) / t);
+      sum[c] += std::fabs((t - comp(pw, pr, c)) / t);
       ++s.mapeUsed[c];
     }
   }
@@ -194,8 +307,8 @@ void measureNetwork(const BPNetwork& net, const std::vector<Sample>& samples, Tr
 std::string summaryText(const TrainingSummary& s) {
   std::string out;
   char line[256];
-  std::snprintf(line, sizeof line, "wriTrain: %d samples, %d inputs, %d hidden, %d groups (K) + %d (C), %.1f s\n",
-                s.samples, s.inputs, s.hidden, s.groupsK, s.groupsK, s.seconds);
+  std::snprintf(line, sizeof line, "wriTrain: %d samples, %d inputs (%s layout), %d hidden, %d groups (K) + %d (C), %.1f s\n",
+                s.samples, s.inputs, s.inputs == kVirtualInputs ? "virtual" : "nodal", s.hidden, s.groupsK, s.groupsK, s.seconds);
   out += line;
   for (std::size_t g = 0; g < s.groups.size(); ++g) {
     std::snprintf(line, sizeof line, "  group %2zu (%s): MSE train %.3e validation %.3e, %d iterations\n", g,

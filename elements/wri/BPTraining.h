@@ -10,11 +10,38 @@
 
 namespace wri {
 
-/// Network input of a state: [u; v] (36) or [u; v; xi] (37, the wheel's local coordinate
-/// along the active segment). `x` must have 36 or 37 rows.
+using Mat6x12 = Eigen::Matrix<double, 6, 12>;
+
+/// What the network maps (docs/wri-element.md §BPTS):
+/// * nodal (the paper's, §3.2): inputs [u; v] of the wheel and the two rail nodes (36), or
+///   with the wheel's local coordinate xi along the segment (37); outputs the four 6x18 blocks
+///   dRw/du, dRr/du, dRw/dv, dRr/dv (432; 216 without the /dv blocks).
+/// * virtual: inputs [u_w; u_r; v_w; v_r] with the virtual rail node u_r = S(xi) u_rail (24);
+///   outputs the 6x12 blocks with respect to [u_w; u_r] (288; 144 without /dv). The rail-node
+///   columns follow exactly as (dR/du_r) S, since the rail enters the contact only through u_r.
+enum class NetworkLayout { Nodal, Virtual };
+constexpr int kVirtualInputs = 24;
+/// Layout of a network from its sizes; throws std::runtime_error naming the sizes otherwise.
+NetworkLayout layoutOf(const BPNetwork& net);
+/// Inputs and outputs (with the /dv blocks) of a layout; inputs 36 or 37 for nodal.
+int layoutOutputs(NetworkLayout l);
+
+/// Network input of a state for a nodal network: [u; v] (36) or [u; v; xi] (37).
 void fillNetworkInput(const Vec18& u, const Vec18& v, double xi, Eigen::VectorXd& x);
 
-/// X: samples x inputs; Y: samples x 432 = [dRw/du, dRr/du, dRw/dv, dRr/dv], each 6x18 row-major.
+/// Scratch vectors of predictTangentBlocks (sized on first use, no allocation afterwards).
+struct BPWorkspace {
+  Eigen::VectorXd x, y;
+};
+/// The four 6x18 tangent blocks the network predicts at a state; S is the rail shape matrix
+/// at xi (used by the virtual layout). The /dv blocks are zero when the network has none.
+void predictTangentBlocks(const BPNetwork& net, const Vec18& u, const Vec18& v, double xi,
+                          const Mat6x12& S, BPWorkspace& w, Mat6x18& dRw_du, Mat6x18& dRr_du,
+                          Mat6x18& dRw_dv, Mat6x18& dRr_dv);
+
+/// X: samples x inputs; Y: samples x outputs in the layout given by `inputs` (36 or 37:
+/// nodal, 432 columns; 24: virtual, 288 columns), each block row-major. The virtual layout
+/// needs version-2 samples (segment length) and maps the rail columns through S^+.
 void buildTrainingSet(const std::vector<Sample>& samples, int inputs, Eigen::MatrixXd& X,
                       Eigen::MatrixXd& Y);
 
@@ -40,8 +67,8 @@ struct TrainingSummary {
 extern const char* const kReportedNames[3];
 extern const int kReportedIndex[3];
 
-/// Train with `o.groups` groups for the 216 K outputs and the same split for the 216 C
-/// outputs. Throws std::runtime_error on bad data.
+/// Train with `o.groups` groups for the K outputs (216 nodal, 144 virtual) and the same
+/// split for the C outputs. Throws std::runtime_error on bad data.
 BPNetwork trainFromSamples(const std::vector<Sample>& samples, int inputs,
                            const BPNetwork::TrainOptions& o, TrainingSummary* summary = nullptr);
 
@@ -50,7 +77,7 @@ BPNetwork trainFromSamples(const std::vector<Sample>& samples, int inputs,
 struct TrainRequest {
   std::vector<std::string> sampleFiles;
   std::string out;
-  int inputs = 36;
+  int inputs = 36;  ///< 36 or 37: nodal layout; 24: virtual layout (-layout virtual)
   BPNetwork::TrainOptions options;
 };
 /// `needFiles` false: -samples and -out are not required (the element's -train options).

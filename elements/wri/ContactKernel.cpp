@@ -56,21 +56,7 @@ Pose<T> makePose(const ContactSetup& s, const SegmentGeometry& g, const V18<T>& 
   p.x = g.xStation + u[0];
   p.xi = (p.x - XI) / (XJ - XI);
   const T& xi = p.xi;
-  const T L = p.L;
-  const T xi2 = xi * xi, xi3 = xi2 * xi;
-  const T N1 = 1.0 - 3.0 * xi2 + 2.0 * xi3, N2 = L * (xi - 2.0 * xi2 + xi3);
-  const T N3 = 3.0 * xi2 - 2.0 * xi3, N4 = L * (xi3 - xi2);
-  const T d1 = (6.0 * xi2 - 6.0 * xi) / L, d2 = 1.0 - 4.0 * xi + 3.0 * xi2;
-  const T d3 = (6.0 * xi - 6.0 * xi2) / L, d4 = 3.0 * xi2 - 2.0 * xi;
-  const T NL1 = 1.0 - xi, NL2 = xi;
-  p.S.setZero();
-  // ux, theta_x: linear; v (theta_z = dv/dx), w (theta_y = -dw/dx): cubic Hermite.
-  p.S(0, 0) = NL1; p.S(0, 6) = NL2;
-  p.S(1, 1) = N1; p.S(1, 5) = N2; p.S(1, 7) = N3; p.S(1, 11) = N4;
-  p.S(2, 2) = N1; p.S(2, 4) = -N2; p.S(2, 8) = N3; p.S(2, 10) = -N4;
-  p.S(3, 3) = NL1; p.S(3, 9) = NL2;
-  p.S(4, 2) = -d1; p.S(4, 4) = d2; p.S(4, 8) = -d3; p.S(4, 10) = d4;
-  p.S(5, 1) = d1; p.S(5, 5) = d2; p.S(5, 7) = d3; p.S(5, 11) = d4;
+  fillRailShape<T>(xi, p.L, p.S);
   p.ur = p.S * u.template segment<12>(6);
   p.vr = p.S * v.template segment<12>(6);
   const double m = s.side;

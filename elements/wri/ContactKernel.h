@@ -67,6 +67,26 @@ struct ContactTangent {
   Mat6x18 dRw_dv = Mat6x18::Zero(), dRr_dv = Mat6x18::Zero();
 };
 
+/// Rail-node DOFs (2 x 6) -> virtual rail node DOFs (6) at local coordinate xi of a segment
+/// of length L: ux, theta_x linear; v, w cubic Hermite with theta_z = dv/dx, theta_y = -dw/dx
+/// (docs/contact-theory.md §2). Templated for the AD tangent.
+template <class T>
+void fillRailShape(const T& xi, const T& L, Eigen::Matrix<T, 6, 12>& S) {
+  const T xi2 = xi * xi, xi3 = xi2 * xi;
+  const T N1 = 1.0 - 3.0 * xi2 + 2.0 * xi3, N2 = L * (xi - 2.0 * xi2 + xi3);
+  const T N3 = 3.0 * xi2 - 2.0 * xi3, N4 = L * (xi3 - xi2);
+  const T d1 = (6.0 * xi2 - 6.0 * xi) / L, d2 = 1.0 - 4.0 * xi + 3.0 * xi2;
+  const T d3 = (6.0 * xi - 6.0 * xi2) / L, d4 = 3.0 * xi2 - 2.0 * xi;
+  const T NL1 = 1.0 - xi, NL2 = xi;
+  S.setZero();
+  S(0, 0) = NL1; S(0, 6) = NL2;
+  S(1, 1) = N1; S(1, 5) = N2; S(1, 7) = N3; S(1, 11) = N4;
+  S(2, 2) = N1; S(2, 4) = -N2; S(2, 8) = N3; S(2, 10) = -N4;
+  S(3, 3) = NL1; S(3, 9) = NL2;
+  S(4, 2) = -d1; S(4, 4) = d2; S(4, 8) = -d3; S(4, 10) = d4;
+  S(5, 1) = d1; S(5, 5) = d2; S(5, 7) = d3; S(5, 11) = d4;
+}
+
 /// Lateral distance from the track centre to the rail-profile origin when the gauge points
 /// (depth below the highest point of the canted head, gauge side) are `gauge` apart.
 double railOriginForGauge(const Profile& rail, double cant, double gauge = 1.435,

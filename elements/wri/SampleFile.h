@@ -13,13 +13,14 @@ namespace wri {
 /// One sample: the state of the active portion and the tangent blocks of paper Eq. (4).
 struct Sample {
   double time = 0, xi = 0;
+  double L = 0;  ///< length of the active segment (version 2; 0 in version-1 files)
   int segment = 0;
   Vec18 u, v;                       ///< network input X = [u; v] (36 values)
   Mat6x18 dRw_du, dRr_du, dRw_dv, dRr_dv;  ///< outputs (216 + 216 values)
 };
 
 struct SampleHeader {
-  uint32_t version = 1;
+  uint32_t version = 2;  ///< 2 adds the segment length; version 1 files are still read
   uint32_t nInputs = 36, nOutputsK = 216, nOutputsC = 216;
   uint32_t tangentMode = 0;  ///< 0 CTS, 1 central perturbation, 2 forward perturbation
   uint32_t side = 1;
@@ -42,7 +43,8 @@ class SampleWriter {
   std::string path_;
 };
 
-/// Reads a whole sample file; throws std::runtime_error for a wrong magic or version.
+/// Reads a whole sample file (version 1 or 2); throws std::runtime_error for a wrong magic,
+/// version or layout.
 std::vector<Sample> readSamples(const std::string& path, SampleHeader* header = nullptr);
 
 }  // namespace wri

@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "wri/ContactKernel.h"
+
 using namespace wri;
 
 TEST(BPTraining, ParsesTheWriTrainOptions) {
@@ -66,4 +70,64 @@ TEST(BPTraining, TrainingSetRowsAreInputsAndTheFourTangentBlocks) {
   EXPECT_EQ(Y(0, 431), 4);
   EXPECT_EQ(Y(0, kReportedIndex[1]), 7);
   EXPECT_EQ(Y(0, kReportedIndex[2]), 8);
+}
+
+// The virtual layout's premise: the rail enters the contact only through the virtual rail
+// node u_r = S(xi) u_rail, so the CTS rail columns are exactly (dR/du_r) S and the 6x12
+// targets recover them. Checked on a flange state with rail displacements and velocities.
+TEST(BPTraining, VirtualLayoutRecoversTheRailColumnsOfTheCTS) {
+  ContactSetup st;
+  st.wheel = makeS1002();
+  st.rail = makeUIC60();
+  st.cant = std::atan(1.0 / 40);
+  st.V = 20.0;
+  ContactKernel k(st);
+  SegmentGeometry g;
+  g.railI = {0, 0.75304, 0};
+  g.railJ = {0.6, 0.75304, 0};
+  g.wheel = {0.25, 0.75, 0.43};
+  g.xStation = 0.17;
+  Vec18 u = Vec18::Zero(), v = Vec18::Zero();
+  u[1] = 6.5e-3;
+  u[2] = -0.02;
+  for (int i = 0; i < 6; ++i) {
+    u[6 + i] = 1e-5 * (i + 1);
+    u[12 + i] = -7e-6 * (i + 2);
+    v[6 + i] = 1e-3 * (i - 2);
+    v[12 + i] = 2e-3 * (3 - i);
+  }
+  for (int it = 0; it < 5; ++it) {  // about 0.1 mm penetration
+    ContactResult r = k.evaluate(g, u, v);
+    u[2] += r.patch[0].penetration - 1e-4;
+  }
+  v[1] = 0.02;
+  ContactTangent t;
+  const ContactResult r = k.evaluate(g, u, v, TangentMode::CTS, t);
+  ASSERT_GT(r.nPatches, 0);
+  Sample s;
+  s.u = u;
+  s.v = v;
+  s.xi = r.xi;
+  s.L = 0.6;
+  s.dRw_du = t.dRw_du;
+  s.dRr_du = t.dRr_du;
+  s.dRw_dv = t.dRw_dv;
+  s.dRr_dv = t.dRr_dv;
+  Eigen::MatrixXd X, Y;
+  buildTrainingSet({s}, kVirtualInputs, X, Y);
+  ASSERT_EQ(X.cols(), 24);
+  ASSERT_EQ(Y.cols(), 288);
+  const Eigen::Matrix<double, 6, 12> S = k.shapeMatrix(g, u);
+  EXPECT_LT((X.row(0).segment(6, 6).transpose() - S * u.tail<12>()).norm(), 1e-15);
+  int b = 0;
+  for (const Mat6x18* m : {&s.dRw_du, &s.dRr_du, &s.dRw_dv, &s.dRr_dv}) {
+    Eigen::Matrix<double, 6, 12> A;
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 12; ++j) A(i, j) = Y(0, 72 * b + 12 * i + j);
+    const Eigen::Matrix<double, 6, 12> rail = A.rightCols<6>() * S;
+    EXPECT_LT((rail - m->rightCols<12>()).norm(), 1e-9 * m->norm()) << "block " << b;
+    EXPECT_GT(m->rightCols<12>().norm(), 1e-3 * m->norm()) << "block " << b;  // not trivially zero
+    EXPECT_TRUE(A.leftCols<6>() == m->leftCols<6>());
+    ++b;
+  }
 }
