@@ -53,37 +53,39 @@ struct GroupProblem {
     g.d = p.segment(k, nout);
   }
 
-  /// Mean squared error over samples and outputs, and its gradient.
+  /// Weighted mean squared error over samples and outputs (Eq. 9 when every weight is 1)
+  /// and its gradient. The work matrices are kept between calls: allocating them (MBs each)
+  /// per evaluation cost as much as the arithmetic in page faults.
   double value(const Eigen::VectorXd& p, Eigen::VectorXd* grad) const {
-    BPGroup g;
-    unpack(p, g);
-    const int n = static_cast<int>(Xb.cols());
-    Eigen::MatrixXd Z = (g.W * Xb).colwise() + g.b;
-    Eigen::MatrixXd Hh = Z.array().tanh().matrix();
-    Eigen::MatrixXd E = ((g.V * Hh).colwise() + g.d) - Yb;
-    // Weighted mean squared error (Eq. 9 when every weight is 1).
+    const Eigen::Map<const Eigen::MatrixXd> W(p.data(), H, nin);
+    const Eigen::Map<const Eigen::VectorXd> b(p.data() + H * nin, H);
+    const Eigen::Map<const Eigen::MatrixXd> V(p.data() + H * nin + H, nout, H);
+    const Eigen::Map<const Eigen::VectorXd> d(p.data() + H * nin + H + nout * H, nout);
+    Hh.noalias() = W * Xb;
+    Hh.colwise() += b;
+    Hh = Hh.array().tanh();
+    E.noalias() = V * Hh;
+    E.colwise() += d;
+    E -= Yb;
     const double denom = wsum * nout;
     const double mse = (E.colwise().squaredNorm().transpose().array() * w.array()).sum() / denom;
-    (void)n;
     if (grad) {
-      Eigen::MatrixXd dE = (2.0 / denom) * (E * w.asDiagonal());  // nout x n
-      Eigen::MatrixXd gV = dE * Hh.transpose();                     // nout x H
-      Eigen::VectorXd gd = dE.rowwise().sum();
-      Eigen::MatrixXd dH = (g.V.transpose() * dE).array() * (1.0 - Hh.array().square());
-      Eigen::MatrixXd gW = dH * Xb.transpose();
-      Eigen::VectorXd gb = dH.rowwise().sum();
+      E = E * ((2.0 / denom) * w).asDiagonal();  // dMSE/dE, nout x n
       grad->resize(size());
-      int k = 0;
-      Eigen::Map<Eigen::MatrixXd>(grad->data() + k, H, nin) = gW;
-      k += H * nin;
-      grad->segment(k, H) = gb;
-      k += H;
-      Eigen::Map<Eigen::MatrixXd>(grad->data() + k, nout, H) = gV;
-      k += nout * H;
-      grad->segment(k, nout) = gd;
+      Eigen::Map<Eigen::MatrixXd> gW(grad->data(), H, nin);
+      Eigen::Map<Eigen::VectorXd> gb(grad->data() + H * nin, H);
+      Eigen::Map<Eigen::MatrixXd> gV(grad->data() + H * nin + H, nout, H);
+      Eigen::Map<Eigen::VectorXd> gd(grad->data() + H * nin + H + nout * H, nout);
+      gV.noalias() = E * Hh.transpose();
+      gd = E.rowwise().sum();
+      dH.noalias() = V.transpose() * E;
+      dH.array() *= 1.0 - Hh.array().square();
+      gW.noalias() = dH * Xb.transpose();
+      gb = dH.rowwise().sum();
     }
     return mse;
   }
+  mutable Eigen::MatrixXd Hh, E, dH;  // H x n, nout x n, H x n
 };
 
 /// L-BFGS (two-loop recursion, memory 10) with a backtracking Armijo line search; early

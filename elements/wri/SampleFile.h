@@ -1,5 +1,5 @@
 // BPTS training samples: a compact binary file with a self-describing header, written by
-// the WRI element at every tangent evaluation, and its reader (docs/bpts-samples.md).
+// the WRI element at every tangent evaluation, and its reader (docs/wri-element.md §BPTS).
 #pragma once
 #include <cstdint>
 #include <cstdio>

@@ -1,8 +1,11 @@
-# Report of compare_cts_bpts (arg: outDir): history differences, MAPE, unbalance norms at
-# t = 0.5, 1.5, 2.5 s, iterations and run times; PNG plots with gnuplot when available.
+# Report of compare_cts_bpts (args: outDir variant…): history differences, training metrics,
+# unbalance norms at t = 0.5, 1.5, 2.5 s, iterations, fallbacks and run times; PNG plots with
+# gnuplot when available.
 set out [lindex $argv 0]
+set variants [lrange $argv 1 end]
 proc readCols {file} {
   set rows {}
+  if {![file exists $file]} { return $rows }
   set f [open $file]
   while {[gets $f line] >= 0} { if {[string trim $line] ne "" && [string index $line 0] ne "#"} { lappend rows $line } }
   close $f
@@ -18,68 +21,108 @@ proc diffStats {a b col} {
   }
   return [list $n $mx [expr {$n ? sqrt($s / $n) : 0}] $peak]
 }
+# steps iterations perStep retried wall failure fallbacks abandoned training
 proc summary {log} {
+  set r {0 0 0 0 0 "no summary line" 0 0 0}
+  if {![file exists $log]} { return $r }
   set f [open $log]; set txt [read $f]; close $f
   if {[regexp {wheelset \((\w+)\): (\d+) steps, (\d+) iterations, ([\d.]+) per step, (\d+) steps retried with a line search, wall time ([\d.]+) s( -- step \d+ did not converge)?} $txt -> mode steps its per retr wall tail]} {
-    return [list $steps $its $per $retr $wall [string trim $tail " -"]]
+    set r [list $steps $its $per $retr $wall [string trim $tail " -"] 0 0 0]
   }
-  return {0 0 0 0 0 "no summary line"}
+  if {[regexp {steps redone with the CTS (\d+) \(their abandoned iterations (\d+)\), BP tangent formations \d+ \(left wheel\), training ([\d.]+) s} $txt -> fb ab tr]} {
+    lset r 6 $fb; lset r 7 $ab; lset r 8 $tr
+  }
+  return $r
+}
+proc label {v} {
+  return [dict get {nodal "BPTS nodal (paper, 36 inputs)" nodal37 "BPTS nodal, 37 inputs" virtual "BPTS virtual layout" auto "auto (train in the run)"} $v]
 }
 set md [open $out/report.md w]
 puts $md "# CTS vs BPTS: single wheelset over the seven-span bridge\n"
-puts $md "Produced by `examples/wheelset/compare_cts_bpts` ([clock format [clock seconds] -format %Y-%m-%d])."
-lassign [summary $out/cts.log] cs ci cp cr cw ct
-lassign [summary $out/bp.log] bs bi bp br bw bt
-puts $md "\n| | CTS | BPTS |\n|---|---|---|"
-puts $md "| steps | $cs | $bs |"
-puts $md "| Newton iterations | $ci | $bi |"
-puts $md "| iterations per step | $cp | $bp |"
-puts $md "| steps retried with a line search | $cr | $br |"
-puts $md "| wall time \[s\] | $cw | $bw |"
-set ratio [expr {$cs > 0 && $bs > 0 ? ($bw / $bs) / ($cw / $cs) : 0}]
-puts $md "| wall time per step, BPTS / CTS | | [format %.3f $ratio] |"
-if {$bt ne ""} { puts $md "\nBPTS run: $bt." }
-if {$ct ne ""} { puts $md "\nCTS run: $ct." }
-set dc [readCols $out/cts/left_wheel_disp.out]; set db [readCols $out/bp/left_wheel_disp.out]
-set ac [readCols $out/cts/left_wheel_accel.out]; set ab [readCols $out/bp/left_wheel_accel.out]
-lassign [diffStats $dc $db 1] n dmax drms dpeak
-lassign [diffStats $ac $ab 1] n2 amax arms apeak
-puts $md "\n## Left-wheel histories (paper Figs. 12-13), over the $n common steps\n"
-puts $md "| | max abs difference | RMS difference | peak (CTS) |\n|---|---|---|---|"
-puts $md "| lateral displacement \[m\] | [format %.3e $dmax] | [format %.3e $drms] | [format %.3e $dpeak] |"
-puts $md "| lateral acceleration \[m/s²\] | [format %.3e $amax] | [format %.3e $arms] | [format %.3e $apeak] |"
-puts $md "\n## Training (Eq. 9-10)\n"
-set f [open $out/training.txt]
-while {[gets $f line] >= 0} {
-  lassign $line side r
-  set mse [dict get $r mse]
-  set kmse [lrange $mse 0 11]; set cmse [lrange $mse 12 end]
-  puts $md "* $side wheel: [dict get $r samples] samples, [dict get $r seconds] s; validation MSE K groups [format %.2e [tcl::mathfunc::min {*}$kmse]]…[format %.2e [tcl::mathfunc::max {*}$kmse]], C groups [format %.2e [tcl::mathfunc::min {*}$cmse]]…[format %.2e [tcl::mathfunc::max {*}$cmse]]; MAPE dRw1/du1, dRr2/du2, dRr4/du16: [join [lmap m [dict get $r mape] {format %.3g%% $m}] {, }] (paper: 1.14 %, 0.34 %, 0.0042 %; near-zero true values left out, see train.log)"
+puts $md "Produced by `examples/wheelset/compare_cts_bpts` ([clock format [clock seconds] -format %Y-%m-%d]). Every BPTS run redoes a step with the CTS when 25 BP iterations do not converge it (`-fallback 25`), and counts it."
+set S(cts) [summary $out/cts.log]
+foreach v $variants { set S($v) [summary $out/bp_$v.log] }
+set head "| | CTS"; set sep "|---|---"
+foreach v $variants { append head " | [label $v]"; append sep "|---" }
+puts $md "\n$head |\n$sep|"
+foreach {name idx} {"steps" 0 "Newton iterations (converged attempts)" 1 "iterations per step" 2 "steps redone with the CTS (fallback)" 6 "iterations of the abandoned BP attempts" 7 "steps retried with a line search" 3 "training in the run \[s\]" 8 "wall time \[s\]" 4} {
+  set row "| $name | [lindex $S(cts) $idx]"
+  foreach v $variants { append row " | [lindex $S($v) $idx]" }
+  puts $md "$row |"
 }
-close $f
+set row "| total iterations per step (incl. abandoned) | [lindex $S(cts) 2]"
+foreach v $variants {
+  lassign $S($v) st it - - - - - ab
+  append row " | [expr {$st > 0 ? [format %.2f [expr {double($it + $ab) / $st}]] : "-"}]"
+}
+puts $md "$row |"
+set row "| wall time per step / CTS |"
+lassign $S(cts) cs - - - cw
+foreach v $variants {
+  lassign $S($v) bs - - - bw
+  append row " | [expr {$cs > 0 && $bs > 0 ? [format %.3f [expr {($bw / $bs) / ($cw / $cs)}]] : "-"}]"
+}
+puts $md "$row |"
+foreach v [concat cts $variants] { if {[lindex $S($v) 5] ne ""} { puts $md "\n[expr {$v eq "cts" ? "CTS" : [label $v]}]: [lindex $S($v) 5]." } }
+
+puts $md "\n## Left-wheel histories (paper Figs. 12-13), difference from the CTS\n"
+puts $md "| run | steps compared | max abs diff, lateral displacement \[m\] | RMS | peak (CTS) | max abs diff, lateral acceleration \[m/s²\] | RMS | peak (CTS) |\n|---|---|---|---|---|---|---|---|"
+set dc [readCols $out/cts/left_wheel_disp.out]; set ac [readCols $out/cts/left_wheel_accel.out]
+foreach v $variants {
+  lassign [diffStats $dc [readCols $out/bp_$v/left_wheel_disp.out] 1] n dmax drms dpeak
+  lassign [diffStats $ac [readCols $out/bp_$v/left_wheel_accel.out] 1] n2 amax arms apeak
+  puts $md "| [label $v] | $n | [format %.3e $dmax] | [format %.3e $drms] | [format %.3e $dpeak] | [format %.3e $amax] | [format %.3e $arms] | [format %.3e $apeak] |"
+}
+
+puts $md "\n## Training (Eq. 9-10)\n"
+puts $md "MAPE over all samples, true values below 1e-6 of the component's maximum left out (counts in train.*.log); block error = ‖K̂ − K‖/‖K‖ of the stacked 12×18 \[∂R_w/∂u; ∂R_r/∂u\] (C likewise), median / 95th percentile. Paper MAPE: 1.14 %, 0.34 %, 0.0042 %.\n"
+puts $md "| network | wheel | samples | train time \[s\] | validation MSE, K groups | C groups | MAPE dRw1/du1, dRr2/du2, dRr4/du16 | block error K | block error C |\n|---|---|---|---|---|---|---|---|---|"
+foreach v $variants {
+  if {![file exists $out/training.$v.txt]} { continue }
+  set f [open $out/training.$v.txt]
+  while {[gets $f line] >= 0} {
+    lassign $line side r
+    set mse [dict get $r mse]; set h [expr {[llength $mse] / 2}]
+    set kmse [lrange $mse 0 [expr {$h - 1}]]; set cmse [lrange $mse $h end]
+    lassign [dict get $r blockError] k50 k95 c50 c95
+    puts $md "| [label $v] | $side | [dict get $r samples] | [format %.0f [dict get $r seconds]] | [format %.2e [tcl::mathfunc::min {*}$kmse]]…[format %.2e [tcl::mathfunc::max {*}$kmse]] | [format %.2e [tcl::mathfunc::min {*}$cmse]]…[format %.2e [tcl::mathfunc::max {*}$cmse]] | [join [lmap m [dict get $r mape] {format %.3g%% $m}] {, }] | [format %.3f $k50] / [format %.3f $k95] | [format %.3f $c50] / [format %.3f $c95] |"
+  }
+  close $f
+}
+
 puts $md "\n## Unbalance norm per iteration (paper Table 4)\n"
-puts $md "| t \[s\] | tangent | norms \[N\] |\n|---|---|---|"
+puts $md "| t \[s\] | run | norms \[N\] |\n|---|---|---|"
 foreach t {0.500 1.500 2.500} {
-  foreach {name dir} {CTS cts BPTS bp} {
+  foreach v [concat cts $variants] {
+    set dir [expr {$v eq "cts" ? "cts" : "bp_$v"}]
     set line ""
-    if {[file exists $out/$dir/unbalance_norms.out]} {
-      foreach row [readCols $out/$dir/unbalance_norms.out] { if {[lindex $row 0] eq $t} { set line [lrange $row 1 end] } }
-    }
-    puts $md "| $t | $name | [join [lmap v $line {format %.3g $v}] {, }] |"
+    foreach row [readCols $out/$dir/unbalance_norms.out] { if {[lindex $row 0] eq $t} { set line [lrange $row 1 end] } }
+    puts $md "| $t | [expr {$v eq "cts" ? "CTS" : [label $v]}] | [join [lmap x $line {format %.3g $x}] {, }] |"
   }
 }
 # Plots
 if {[auto_execok gnuplot] ne ""} {
   set gp [open $out/plots.gp w]
-  puts $gp "set terminal pngcairo size 1200,800 font 'Sans,11'\nset grid"
+  puts $gp "set terminal pngcairo size 1200,900 font 'Sans,11'\nset grid\nset key top left"
   puts $gp "set output '$out/histories.png'\nset multiplot layout 2,1\nset xlabel 'time \[s\]'"
-  puts $gp "set ylabel 'left wheel lateral displacement \[mm\]'\nplot '$out/cts/left_wheel_disp.out' using 1:(\$2*1e3) with lines lw 2 title 'CTS', '$out/bp/left_wheel_disp.out' using 1:(\$2*1e3) with lines dt 2 lw 1 title 'BPTS'"
-  puts $gp "set ylabel 'left wheel lateral acceleration \[m/s^2\]'\nplot '$out/cts/left_wheel_accel.out' using 1:2 with lines lw 2 title 'CTS', '$out/bp/left_wheel_accel.out' using 1:2 with lines dt 2 lw 1 title 'BPTS'\nunset multiplot"
-  puts $gp "set output '$out/prediction.png'\nset multiplot layout 1,3\nset xlabel 'sample (every 50th)'"
-  foreach {c name} {2 dRw1/du1 4 dRr2/du2 6 dRr4/du16} {
-    puts $gp "set ylabel '$name'\nplot '$out/predict.left.txt' using 1:$c with points pt 7 ps 0.5 title 'true (CTS)', '' using 1:[expr {$c+1}] with points pt 6 ps 0.5 title 'BP'"
+  set pd "'$out/cts/left_wheel_disp.out' using 1:(\$2*1e3) with lines lw 3 lc rgb '#999999' title 'CTS'"
+  set pa "'$out/cts/left_wheel_accel.out' using 1:2 with lines lw 3 lc rgb '#999999' title 'CTS'"
+  foreach v $variants {
+    append pd ", '$out/bp_$v/left_wheel_disp.out' using 1:(\$2*1e3) with lines lw 1 title '[label $v]'"
+    append pa ", '$out/bp_$v/left_wheel_accel.out' using 1:2 with lines lw 1 title '[label $v]'"
   }
-  puts $gp "unset multiplot"
+  puts $gp "set ylabel 'left wheel lateral displacement \[mm\]'\nplot $pd"
+  puts $gp "set ylabel 'left wheel lateral acceleration \[m/s^2\]'\nplot $pa\nunset multiplot"
+  set trained [lmap v $variants { expr {[file exists $out/predict.$v.left.txt] ? $v : [continue]} }]
+  if {[llength $trained]} {
+    puts $gp "set output '$out/prediction.png'\nset multiplot layout [llength $trained],3\nset xlabel 'sample (every 50th), left wheel'\nset key top left"
+    foreach v $trained {
+      foreach {c name} {2 dRw1/du1 4 dRr2/du2 6 dRr4/du16} {
+        puts $gp "set ylabel '$name'\nset title '[label $v]'\nplot '$out/predict.$v.left.txt' using 1:$c with points pt 7 ps 0.4 title 'true (CTS)', '' using 1:[expr {$c+1}] with points pt 6 ps 0.4 title 'BP'"
+      }
+    }
+    puts $gp "unset multiplot"
+  }
   close $gp
   exec gnuplot $out/plots.gp
   puts $md "\n!\[histories\](histories.png)\n\n!\[prediction vs true\](prediction.png)"

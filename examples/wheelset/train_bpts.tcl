@@ -1,13 +1,21 @@
-# Train one BP network per wheel from the samples of compare_cts_bpts (args: outDir maxEpochs).
+# Train one BP network per wheel from the samples of compare_cts_bpts.
+#   wrisees train_bpts.tcl outDir maxEpochs variant
+# variant: nodal (the paper's 36 inputs), nodal37 (with the local coordinate xi), or virtual
+# (the virtual-rail-node layout, docs/wri-element.md §BPTS).
 set out [lindex $argv 0]
-set epochs [expr {$argc > 1 ? [lindex $argv 1] : 500}]
-set fh [open $out/training.txt w]
+set epochs [expr {$argc > 1 ? [lindex $argv 1] : 300}]
+set variant [expr {$argc > 2 ? [lindex $argv 2] : "nodal"}]
+switch -- $variant {
+  nodal { set opts {-inputs 36} }
+  nodal37 { set opts {-inputs 37} }
+  virtual { set opts {-layout virtual} }
+  default { error "train_bpts.tcl: variant must be nodal, nodal37 or virtual, got '$variant'" }
+}
+set fh [open $out/training.$variant.txt w]
 foreach side {left right} {
-  set t0 [clock milliseconds]
-  set r [wriTrain -samples $out/samples.$side -out $out/net.$side -hidden 20 -groups 12 \
-      -maxEpochs $epochs -validation 0.15 -seed 1]
-  dict set r seconds [expr {([clock milliseconds] - $t0) / 1000.0}]
+  set r [wriTrain -samples $out/samples.$side -out $out/net.$variant.$side -hidden 20 -groups 12 \
+      -maxEpochs $epochs -validation 0.15 -seed 1 {*}$opts]
   puts $fh [list $side $r]
-  wriPredict -samples $out/samples.$side -bp $out/net.$side -out $out/predict.$side.txt -every 50
+  wriPredict -samples $out/samples.$side -bp $out/net.$variant.$side -out $out/predict.$variant.$side.txt -every 50
 }
 close $fh

@@ -81,8 +81,8 @@ remove loadPattern 2
 wipeAnalysis
 
 # --- transient ---
-recorder Node -file $outDir/left_wheel_disp.out -time -node 101 -dof 2 3 disp
-recorder Node -file $outDir/left_wheel_accel.out -time -node 101 -dof 2 3 accel
+recorder Node -file $outDir/left_wheel_disp.out -precision 12 -time -node 101 -dof 2 3 disp
+recorder Node -file $outDir/left_wheel_accel.out -precision 12 -time -node 101 -dof 2 3 accel
 recorder Element -file $outDir/contact_left.out -time -ele 90011 contactForce
 recorder Element -file $outDir/contact_right.out -time -ele 90012 contactForce
 recorder Element -file $outDir/creepage_left.out -time -ele 90011 creepage

@@ -63,7 +63,7 @@ class Element {
 
   /// Elements with an approximate tangent (the WRI element's BPTS) switch to their reference
   /// tangent (CTS) while `on`; true when the element has one to switch to in this step.
-  /// The analysis uses this to redo a failed or abandoned step (docs/fe-core.md §Fallback).
+  /// The analysis uses this to redo a failed or abandoned step (docs/fe-core.md §5a).
   virtual bool useReferenceTangent(bool /*on*/) { return false; }
 
   /// Named response for recorders and eleResponse; false when the name is unknown.
