@@ -76,12 +76,12 @@ void BM_Forward(benchmark::State& st, Case& (*c)()) {
     benchmark::DoNotOptimize(cs.k.evaluate(cs.g, cs.u, cs.v, TangentMode::PerturbForward, t));
 }
 
-/// The wheelset example's layout (20 hidden, 24 groups of 18, 432 outputs); the weights do
-/// not change the cost, so zero training epochs are enough.
+/// The wheelset example's networks (20 hidden, 24 groups; nodal: 36/37 inputs, 432 outputs;
+/// virtual: 24 inputs, 288 outputs); the weights do not change the cost, so zero epochs.
 BPNetwork makeNetwork(int inputs) {
   std::mt19937 rng(1);
   std::normal_distribution<double> N(0, 1);
-  Eigen::MatrixXd X(40, inputs), Y(40, 432);
+  Eigen::MatrixXd X(40, inputs), Y(40, inputs == kVirtualInputs ? 288 : 432);
   for (int i = 0; i < X.size(); ++i) X.data()[i] = N(rng);
   for (int i = 0; i < Y.size(); ++i) Y.data()[i] = N(rng);
   BPNetwork::TrainOptions o;
@@ -92,25 +92,22 @@ BPNetwork makeNetwork(int inputs) {
   return BPNetwork::train(X, Y, o);
 }
 
-/// What the element does per iteration in BP mode: R from the kernel, the network's blocks,
-/// the rail-node rows through the shape functions.
+/// What the element does per iteration in BP mode: R from the kernel, the network's blocks
+/// (predictTangentBlocks, as the element), the rail-node rows through the shape functions.
 void BM_BP(benchmark::State& st, Case& (*c)()) {
   Case& cs = c();
-  const int inputs = static_cast<int>(st.range(0));
-  const BPNetwork net = makeNetwork(inputs);
-  Eigen::VectorXd x(inputs), y(432);
+  const BPNetwork net = makeNetwork(static_cast<int>(st.range(0)));
+  BPWorkspace w;
+  Mat6x18 a, b, e, f;
   Eigen::Matrix<double, 18, 18> K, C;
   for (auto _ : st) {
     ContactResult r = cs.k.evaluate(cs.g, cs.u, cs.v);
-    fillNetworkInput(cs.u, cs.v, r.xi, x);
-    net.evaluate(x, y);
     const Eigen::Matrix<double, 6, 12> S = cs.k.shapeMatrix(cs.g, cs.u);
-    const Eigen::Map<const Eigen::Matrix<double, 6, 18, Eigen::RowMajor>> Kw(y.data()), Kr(y.data() + 108),
-        Cw(y.data() + 216), Cr(y.data() + 324);
-    K.topRows<6>() = Kw;
-    K.bottomRows<12>().noalias() = S.transpose() * Kr;
-    C.topRows<6>() = Cw;
-    C.bottomRows<12>().noalias() = S.transpose() * Cr;
+    predictTangentBlocks(net, cs.u, cs.v, r.xi, S, w, a, b, e, f);
+    K.topRows<6>() = a;
+    K.bottomRows<12>().noalias() = S.transpose() * b;
+    C.topRows<6>() = e;
+    C.bottomRows<12>().noalias() = S.transpose() * f;
     benchmark::DoNotOptimize(K.data());
     benchmark::DoNotOptimize(C.data());
   }
@@ -119,7 +116,7 @@ void BM_BP(benchmark::State& st, Case& (*c)()) {
 void BM_Network(benchmark::State& st) {
   const int inputs = static_cast<int>(st.range(0));
   const BPNetwork net = makeNetwork(inputs);
-  Eigen::VectorXd x = Eigen::VectorXd::Constant(inputs, 0.1), y(432);
+  Eigen::VectorXd x = Eigen::VectorXd::Constant(inputs, 0.1), y;
   for (auto _ : st) {
     net.evaluate(x, y);
     benchmark::DoNotOptimize(y.data());
@@ -128,9 +125,9 @@ void BM_Network(benchmark::State& st) {
 
 }  // namespace
 
-BENCHMARK(BM_Network)->Arg(36)->Arg(37)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_BP, tread, tread)->Arg(36)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_BP, flange, flange)->Arg(36)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Network)->Arg(36)->Arg(37)->Arg(24)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_BP, tread, tread)->Arg(36)->Arg(24)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_BP, flange, flange)->Arg(36)->Arg(24)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_R, tread, tread)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_CTS, tread, tread)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Central, tread, tread)->Unit(benchmark::kMicrosecond);

@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# Install the Debian packages wrisees needs, build into build/ and run the main example.
+# Install the Debian packages wrisees needs, build into build/ and run the main job: the
+# CTS/BPTS regression of the paper (examples/wheelset/compare_cts_bpts; arguments are passed
+# on: nSteps outDir maxEpochs variants; about 50 min for the default 3000 steps on 2 cores).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
@@ -9,4 +11,4 @@ $SUDO apt-get install -y --no-install-recommends cmake g++ make tcl-dev libeigen
   libsuitesparse-dev liblapack-dev libspectra-dev libgtest-dev libbenchmark-dev gnuplot-nox
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j2
-build/wrisees examples/bridge/seven_span.tcl "$@"
+examples/wheelset/compare_cts_bpts "$@"
