@@ -91,16 +91,36 @@ constraints Transformation; numberer RCM; system SparseGeneral   ;# KLU: refacto
 test NormUnbalance 0.1 [expr {$tangent in {BP auto} ? 60 : 20}]; algorithm Newton; integrator Newmark 0.5 0.25
 analysis Transient
 set fn [open $outDir/unbalance_norms.out w]
-# Newton as in the paper; a step where Newton cycles (the S1002/UIC60 contact point jumps
-# near the centred position, docs/wri-element.md) is retried once with a line search.
-set iters 0; set t0 [clock milliseconds]; set failed 0; set retries 0
+# Newton as in the paper. A step where Newton cycles (the S1002/UIC60 contact point jumps,
+# docs/wri-element.md) is retried with a line search, then in 2, 4 and 8 sub-steps (recorders
+# then also write the sub-step times; the report compares at the 1 ms times).
+set iters 0; set t0 [clock milliseconds]; set failed 0; set retries 0; set substepped 0
+set dt 0.001
+proc reachTime {target h} {
+  global iters
+  while {[getTime] < $target - 1e-9} {
+    if {[analyze 1 [expr {min($h, $target - [getTime])}]] != 0} { return -1 }
+    incr iters [llength [testNorms]]
+  }
+  return 0
+}
 for {set i 1} {$i <= $nSteps} {incr i} {
-  if {[analyze 1 0.001] != 0} {
+  set target [expr {$i * $dt}]
+  if {[analyze 1 $dt] != 0} {
     incr retries
     algorithm NewtonLineSearch
-    set rc [analyze 1 0.001]
+    set rc [analyze 1 $dt]
     algorithm Newton
-    if {$rc != 0} { set failed $i; break }
+    if {$rc != 0} {
+      incr substepped
+      foreach k {2 4 8} {
+        if {[set rc [reachTime $target [expr {$dt / $k}]]] == 0} { break }
+      }
+      if {$rc != 0} { set failed $i; break }
+      set n [testNorms]
+      puts $fn "[format %.3f [getTime]] $n"
+      continue
+    }
   }
   set n [testNorms]
   incr iters [llength $n]
@@ -113,4 +133,5 @@ puts "wheelset ($tangent): $done steps, $iters iterations, [format %.2f [expr {d
 set st [analysisStats]
 set bp [eleResponse 90011 bpStats]
 puts "wheelset: steps redone with the CTS [dict get $st fallbackSteps] (their abandoned iterations [dict get $st abandonedIterations]), BP tangent formations [expr {int([lindex $bp 1])}] (left wheel), training [format %.1f [expr {[lindex $bp 4] + [lindex [eleResponse 90012 bpStats] 4]}]] s"
+puts "wheelset: steps sub-stepped $substepped"
 puts "wheelset: left wheel lateral displacement at t = [getTime %.3f] s: [format %.4e [nodeDisp 101 2]] m"
