@@ -88,13 +88,15 @@ recorder Element -file $outDir/contact_right.out -time -ele 90012 contactForce
 recorder Element -file $outDir/creepage_left.out -time -ele 90011 creepage
 constraints Transformation; numberer RCM; system SparseGeneral   ;# KLU: refactorisation per iteration
 # The BP tangent is an approximation: Newton converges linearly near the end, so allow more.
-test NormUnbalance 0.1 [expr {$tangent in {BP auto} ? 60 : 20}]; algorithm Newton; integrator Newmark 0.5 0.25
+set maxIter [expr {$tangent in {BP auto} ? 60 : 20}]
+test NormUnbalance 0.1 $maxIter; algorithm Newton; integrator Newmark 0.5 0.25
 analysis Transient
 set fn [open $outDir/unbalance_norms.out w]
 # Newton as in the paper. A step where Newton cycles (the S1002/UIC60 contact point jumps,
 # docs/wri-element.md) is retried with a line search, then in 2, 4 and 8 sub-steps (recorders
-# then also write the sub-step times; the report compares at the 1 ms times).
-set iters 0; set t0 [clock milliseconds]; set failed 0; set retries 0; set substepped 0
+# then also write the sub-step times; the report compares at the 1 ms times), and last with a
+# relaxed tolerance; every fallback is counted in the summary lines.
+set iters 0; set t0 [clock milliseconds]; set failed 0; set retries 0; set substepped 0; set relaxed 0
 set dt 0.001
 proc reachTime {target h} {
   global iters
@@ -116,7 +118,22 @@ for {set i 1} {$i <= $nSteps} {incr i} {
       foreach k {2 4 8} {
         if {[set rc [reachTime $target [expr {$dt / $k}]]] == 0} { break }
       }
-      if {$rc != 0} { set failed $i; break }
+      if {$rc != 0} {
+        # Last resort: the residual of the multi-point contact search can jump where a
+        # patch appears or vanishes (docs/wri-element.md, Known behaviour); accept the
+        # rest of this step with a 500 N unbalance tolerance (5 % of the wheelset weight), counted.
+        test NormUnbalance 500.0 60
+        set rc [reachTime $target [expr {$dt / 8}]]
+        test NormUnbalance 0.1 $maxIter
+        if {$rc == 0} { incr relaxed }
+      }
+      if {$rc != 0} {
+        set failed $i
+        foreach e {90011 90012} {
+          puts "wheelset: at the failure, WRI $e: patches [eleResponse $e patches], contactForce [eleResponse $e contactForce], contactPoint [eleResponse $e contactPoint]"
+        }
+        break
+      }
       set n [testNorms]
       puts $fn "[format %.3f [getTime]] $n"
       continue
@@ -133,5 +150,5 @@ puts "wheelset ($tangent): $done steps, $iters iterations, [format %.2f [expr {d
 set st [analysisStats]
 set bp [eleResponse 90011 bpStats]
 puts "wheelset: steps redone with the CTS [dict get $st fallbackSteps] (their abandoned iterations [dict get $st abandonedIterations]), BP tangent formations [expr {int([lindex $bp 1])}] (left wheel), training [format %.1f [expr {[lindex $bp 4] + [lindex [eleResponse 90012 bpStats] 4]}]] s"
-puts "wheelset: steps sub-stepped $substepped"
+puts "wheelset: steps sub-stepped $substepped, of which finished with the relaxed 500 N tolerance $relaxed"
 puts "wheelset: left wheel lateral displacement at t = [getTime %.3f] s: [format %.4e [nodeDisp 101 2]] m"
