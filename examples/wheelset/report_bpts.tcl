@@ -15,17 +15,19 @@ proc readCols {file} {
 proc diffStats {a b col} {
   set at {}
   foreach row $b { dict set at [format %.4f [lindex $row 0]] [lindex $row $col] }
-  set n 0; set mx 0.0; set s 0.0; set peak 0.0
+  set n 0; set mx 0.0; set s 0.0; set peak 0.0; set first "-"
   foreach row $a {
     set k [format %.4f [lindex $row 0]]
     if {![dict exists $at $k]} { continue }
     set x [lindex $row $col]; set y [dict get $at $k]
     set d [expr {abs($x - $y)}]
+    if {$first eq "-" && $d > $::departure} { set first [format %.3f [lindex $row 0]] }
     incr n
     set mx [expr {max($mx, $d)}]; set s [expr {$s + $d * $d}]; set peak [expr {max($peak, abs($x))}]
   }
-  return [list $n $mx [expr {$n ? sqrt($s / $n) : 0}] $peak]
+  return [list $n $mx [expr {$n ? sqrt($s / $n) : 0}] $peak $first]
 }
+set departure 1e-6  ;# [m]: when a history is said to depart from the CTS one
 # steps iterations perStep retried wall failure fallbacks abandoned training substepped
 proc summary {log} {
   set r {0 0 0 0 0 "no summary line" 0 0 0 0 0}
@@ -73,12 +75,12 @@ puts $md "$row |"
 foreach v [concat cts $variants] { if {[lindex $S($v) 5] ne ""} { puts $md "\n[expr {$v eq "cts" ? "CTS" : [label $v]}]: [lindex $S($v) 5]." } }
 
 puts $md "\n## Left-wheel histories (paper Figs. 12-13), difference from the CTS\n"
-puts $md "| run | steps compared | max abs diff, lateral displacement \[m\] | RMS | peak (CTS) | max abs diff, lateral acceleration \[m/s²\] | RMS | peak (CTS) |\n|---|---|---|---|---|---|---|---|"
+puts $md "| run | steps compared | max abs diff, lateral displacement \[m\] | RMS | peak (CTS) | first t with diff > 1 µm \[s\] | max abs diff, lateral acceleration \[m/s²\] | RMS | peak (CTS) |\n|---|---|---|---|---|---|---|---|---|"
 set dc [readCols $out/cts/left_wheel_disp.out]; set ac [readCols $out/cts/left_wheel_accel.out]
 foreach v $variants {
-  lassign [diffStats $dc [readCols $out/bp_$v/left_wheel_disp.out] 1] n dmax drms dpeak
+  lassign [diffStats $dc [readCols $out/bp_$v/left_wheel_disp.out] 1] n dmax drms dpeak dfirst
   lassign [diffStats $ac [readCols $out/bp_$v/left_wheel_accel.out] 1] n2 amax arms apeak
-  puts $md "| [label $v] | $n | [format %.3e $dmax] | [format %.3e $drms] | [format %.3e $dpeak] | [format %.3e $amax] | [format %.3e $arms] | [format %.3e $apeak] |"
+  puts $md "| [label $v] | $n | [format %.3e $dmax] | [format %.3e $drms] | [format %.3e $dpeak] | $dfirst | [format %.3e $amax] | [format %.3e $arms] | [format %.3e $apeak] |"
 }
 
 puts $md "\n## Training (Eq. 9-10)\n"
