@@ -78,6 +78,17 @@ assertTrue "analysisStats counts the redone steps" {[dict get $as fallbackSteps]
 assertTrue "analysisStats counts the abandoned iterations" {[dict get $as abandonedIterations] == 2 * [lindex $st 0]}
 assertTrue "analysisStats steps" {[dict get $as steps] == 60}
 assertTrue "fallback history equals the CTS history" {[maxDiff [lrange $hC 0 59] $hF] < 1e-8}
+# A step that fails with the BP tangent and again with the CTS redo returns -3 and leaves the
+# committed state (time and displacements) as it was.
+build BP "-bp $::outDir/zero_net.txt -fallback 2"
+if {[analyze 3 $dt] != 0} { error "the first steps should converge" }
+set tBefore [getTime]; set yBefore [nodeDisp 100 2]
+test NormUnbalance 1e-14 3
+set rc [analyze 1 $dt]
+assertTrue "failed BP step and failed CTS redo give -3" {$rc == -3}
+assertTrue "committed time kept" {[getTime] == $tBefore}
+assertTrue "committed displacement kept" {[nodeDisp 100 2] == $yBefore}
+assertTrue "the redo was tried" {[dict get [analysisStats] fallbackSteps] == 4}
 expectError "-fallback without BP" {element WRI 98 101 -rail 1000 1001 -v 5 -side left -fallback 3} "*-fallback is used with -tangent BP or -tangent auto*"
 expectError "auto without -trainAfter" {element WRI 98 101 -rail 1000 1001 -v 5 -side left -tangent auto} "*-tangent auto needs -trainAfter nSteps*"
 expectError "bad -train option" {element WRI 98 101 -rail 1000 1001 -v 5 -side left -tangent auto -trainAfter 5 -train {-hidden x}} "*-train: -hidden: expected an integer, got 'x'*"
