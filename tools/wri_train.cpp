@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
       }
     const wri::TrainRequest req = wri::parseTrainRequest(words, check.empty());
     if (req.sampleFiles.empty()) throw std::invalid_argument("missing -samples file ...");
+    if (!check.empty() && !req.out.empty()) throw std::invalid_argument("-check measures a network; -out is for training");
     std::vector<wri::Sample> all;
     for (const std::string& f : req.sampleFiles) {
       auto s = wri::readSamples(f);
