@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "wri/ContactKernel.h"
+#include "S1002Case.h"
 
 using namespace wri;
 
@@ -76,16 +77,8 @@ TEST(BPTraining, TrainingSetRowsAreInputsAndTheFourTangentBlocks) {
 // node u_r = S(xi) u_rail, so the CTS rail columns are exactly (dR/du_r) S and the 6x12
 // targets recover them. Checked on a flange state with rail displacements and velocities.
 TEST(BPTraining, VirtualLayoutRecoversTheRailColumnsOfTheCTS) {
-  ContactSetup st;
-  st.wheel = makeS1002();
-  st.rail = makeUIC60();
-  st.cant = std::atan(1.0 / 40);
-  st.V = 20.0;
-  ContactKernel k(st);
-  SegmentGeometry g;
-  g.railI = {0, 0.75304, 0};
-  g.railJ = {0.6, 0.75304, 0};
-  g.wheel = {0.25, 0.75, 0.43};
+  ContactKernel k(s1002Setup(+1));
+  SegmentGeometry g = s1002Geometry(+1);
   g.xStation = 0.17;
   Vec18 u = Vec18::Zero(), v = Vec18::Zero();
   u[1] = 6.5e-3;

@@ -7,33 +7,13 @@
 
 #include "ContactKernel.h"
 #include "Hertz.h"
+#include "S1002Case.h"
 
 using namespace wri;
 
 namespace {
 
-ContactSetup s1002Setup(int side, CreepLaw law = CreepLaw::Polach) {
-  ContactSetup s;
-  s.wheel = makeS1002();
-  s.rail = makeUIC60();
-  s.side = side;
-  s.r0 = 0.43;
-  s.cant = std::atan(1.0 / 40);
-  s.V = 20.0;
-  s.creep = law;
-  return s;
-}
-
-/// Left wheel tread datum 3.04 mm inside the rail centre line: S1002 on UIC60 1:40 with
-/// standard gauge (contact-mechanics.md §4.4: highest point at 760.54 mm, datum at 750 mm).
-SegmentGeometry geometry(int side) {
-  SegmentGeometry g;
-  g.railI = {0.0, side * 0.75304, 0.0};
-  g.railJ = {0.6, side * 0.75304, 0.0};
-  g.wheel = {0.25, side * 0.75, 0.43};
-  g.xStation = 0.25;
-  return g;
-}
+SegmentGeometry geometry(int side) { return s1002Geometry(side); }
 
 bool nearJoint(const Profile& p, double x, double tol) {
   auto* pw = dynamic_cast<const PiecewiseProfile*>(&p);
