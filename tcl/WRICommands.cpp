@@ -1,7 +1,6 @@
 // `element WRI tag wheelNode -rail n1 ... nN -v V -side left|right [options]`: the
 // wheel-rail interaction element (docs/commands.md §WRI, docs/wri-element.md).
 #include <cmath>
-#include <cstdlib>
 
 #include "CommandRegistry.h"
 #include "Session.h"
@@ -159,14 +158,14 @@ std::unique_ptr<Element> makeWRI(Session& s, Args& a, int tag) {
         a.fail(std::string("-train: ") + e.what());
       }
     } else if (f == "-fallback") {
-      const std::string v = a.str("-fallback (nIter or off)");
-      if (v == "off") o.fallbackIter = -1;
-      else {
-        char* end = nullptr;
-        const long n = std::strtol(v.c_str(), &end, 10);
-        if (v.empty() || *end != '\0' || n < 0 || n > 1000000)
-          a.fail("-fallback: expected off or an iteration count >= 0 (0: redo only failed steps), got '" + v + "'");
-        o.fallbackIter = static_cast<int>(n);
+      if (a.more() && a.peek() == "off") {
+        a.str("-fallback");
+        o.fallbackIter = -1;
+      } else {
+        o.fallbackIter = a.integer("-fallback (off or an iteration count)");
+        if (o.fallbackIter < 0)
+          a.fail("-fallback: expected off or an iteration count >= 0 (0: redo only failed steps), got " +
+                 std::to_string(o.fallbackIter));
       }
       haveFallback = true;
     } else if (f == "-perturbStep") {
