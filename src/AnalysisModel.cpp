@@ -1,5 +1,7 @@
 #include "wrisees/AnalysisModel.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <string>
 
@@ -8,6 +10,21 @@
 
 namespace wrisees {
 
+namespace {
+/// Adds the scope's wall time to a counter.
+class ScopeTimer {
+ public:
+  explicit ScopeTimer(double& sink) : sink_(sink), t0_(std::chrono::steady_clock::now()) {}
+  ~ScopeTimer() {
+    sink_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+  }
+
+ private:
+  double& sink_;
+  std::chrono::steady_clock::time_point t0_;
+};
+}  // namespace
+
 void AnalysisModel::setUp(const HandlerOptions& h, NumbererType n) {
   if (builtVersion == domain.version()) return;
   map.build(domain, h, n);
@@ -15,9 +32,13 @@ void AnalysisModel::setUp(const HandlerOptions& h, NumbererType n) {
   for (auto& [tag, e] : domain.elements()) elements.push_back(e.get());
   assembler.build(domain, map);
   const int neq = map.numEquations();
-  for (Eigen::VectorXd* v : {&U, &V, &A, &Uc, &Vc, &Ac, &R, &dU}) v->setZero(neq);
+  for (Eigen::VectorXd* v : {&U, &V, &A, &Uc, &Vc, &Ac, &R, &dU, &lastX_, &rnl_}) v->setZero(neq);
+  rnlSupport_.clear();
+  rSupport_.clear();
+  linearStale_ = xValid_ = correctionExact_ = residualSparse_ = rnlValid_ = false;
   patternAnalyzed_ = false;
   factorValid_ = false;
+  lowRankBuilt_ = false;
   builtVersion = domain.version();
 }
 
@@ -25,20 +46,71 @@ void AnalysisModel::setSolver(std::unique_ptr<LinearSolver> s) {
   solver_ = std::move(s);
   patternAnalyzed_ = false;
   factorValid_ = false;
+  lowRankBuilt_ = false;
+}
+
+void AnalysisModel::setLowRankEnabled(bool on) {
+  lowRankEnabled_ = on;
+  factorValid_ = false;
 }
 
 void AnalysisModel::pushTrial(bool withRates) {
+  ScopeTimer timer(times.element);
   map.refreshPrescribed(domain);
   map.setNodeTrial(U, withRates ? &V : nullptr, withRates ? &A : nullptr);
   for (Element* e : elements) e->update();
+  linearStale_ = xValid_ = correctionExact_ = false;
+}
+
+void AnalysisModel::pushCorrection(bool withRates) {
+  const bool exact = xValid_ && lowRankActive_ && dU.size() == lastX_.size() &&
+                     std::equal(dU.data(), dU.data() + dU.size(), lastX_.data());
+  if (!exact) {
+    pushTrial(withRates);
+    return;
+  }
+  ScopeTimer timer(times.element);
+  map.setNodeTrial(U, withRates ? &V : nullptr, withRates ? &A : nullptr);
+  lowRank_.updateNonlinearElements();
+  linearStale_ = true;
+  xValid_ = false;
+  correctionExact_ = true;
+}
+
+void AnalysisModel::syncElements() {
+  if (!linearStale_) return;
+  ScopeTimer timer(times.element);
+  lowRank_.updateLinearElements();
+  linearStale_ = false;
 }
 
 void AnalysisModel::formAndFactor(double c1, double c2, double c3, TangentKind kind) {
+  ScopeTimer timer(times.tangent);
   // A linear model with unchanged coefficients has an unchanged matrix: keep the factors.
   const bool constantMatrix = kind == TangentKind::Initial || assembler.allLinear();
   if (factorValid_ && constantMatrix && c1 == fc1_ && c2 == fc2_ && c3 == fc3_ && kind == fkind_)
     return;
   if (map.numEquations() == 0) throw InputError("the model has no free degrees of freedom");
+  if (lowRankEnabled_ && !constantMatrix) {
+    if (!lowRankBuilt_) {
+      lowRank_.build(domain, map, solver_->name);
+      lowRankBuilt_ = true;
+    }
+    if (lowRank_.formAndFactor(c1, c2, c3, kind)) {
+      lowRankActive_ = true;
+      factorValid_ = true;
+      fc1_ = c1;
+      fc2_ = c2;
+      fc3_ = c3;
+      fkind_ = kind;
+      return;
+    }
+  }
+  factorFull(c1, c2, c3, kind);
+}
+
+void AnalysisModel::factorFull(double c1, double c2, double c3, TangentKind kind) {
+  lowRankActive_ = false;
   assembler.assembleMatrix(c1, c2, c3, kind);
   auto& Amat = assembler.matrix();
   if (solver_->requiresSymmetric() && !assembler.isSymmetric())
@@ -75,8 +147,55 @@ void AnalysisModel::formAndFactor(double c1, double c2, double c3, TangentKind k
   fkind_ = kind;
 }
 
+void AnalysisModel::formResidual(bool dynamic) {
+  if (correctionExact_) {
+    // A x = r exactly, so r − A_lin x = rnl_old + B x_J: the new residual is that minus the old
+    // nonlinear part plus the new one, on J and the nonlinear elements' equations only.
+    ScopeTimer timer(times.residual);
+    correctionExact_ = false;
+    if (residualSparse_)
+      for (int eq : rSupport_) R[eq] = 0.0;
+    else
+      R.setZero();
+    rSupport_.clear();
+    lowRank_.addBlockProduct(R);
+    for (int eq : rnlSupport_) {
+      R[eq] -= rnl_[eq];
+      rnl_[eq] = 0.0;
+    }
+    rSupport_.swap(rnlSupport_);  // the old nonlinear support stays in the new residual's support
+    rnlSupport_.clear();
+    lowRank_.addNonlinearResidual(dynamic, rnl_, rnlSupport_);
+    for (int eq : rnlSupport_) R[eq] += rnl_[eq];
+    rSupport_.insert(rSupport_.end(), rnlSupport_.begin(), rnlSupport_.end());
+    residualSparse_ = true;
+    rnlValid_ = true;
+    return;
+  }
+  syncElements();
+  ScopeTimer timer(times.residual);
+  assembler.assembleResidual(R, dynamic, U);
+  residualSparse_ = false;
+  for (int eq : rnlSupport_) rnl_[eq] = 0.0;
+  rnlSupport_.clear();
+  rnlValid_ = lowRankBuilt_ && lowRank_.applicable();
+  if (rnlValid_) lowRank_.addNonlinearResidual(dynamic, rnl_, rnlSupport_);
+}
+
 void AnalysisModel::solve() {
-  solver_->solve(R, dU);
+  ScopeTimer timer(times.solve);
+  if (lowRankActive_) {
+    // The residual's support, J's equations and the nonlinear elements' ones, is ≤ a few dozen.
+    bool onJ = residualSparse_;
+    for (std::size_t k = 0; onJ && k < rSupport_.size(); ++k) onJ = lowRank_.inActiveSet(rSupport_[k]);
+    if (onJ) lowRank_.solveOnActiveSet(R, dU);
+    else lowRank_.solve(R, dU);
+    lastX_ = dU;
+    xValid_ = rnlValid_;
+  } else {
+    solver_->solve(R, dU);
+    xValid_ = false;
+  }
   if (!dU.allFinite()) throw NumericalError("system " + solver_->name + ": the solution is not finite");
 }
 

@@ -38,7 +38,14 @@ void Assembler::buildItem(Item& it, const std::vector<int>& flat, const DofMap& 
     }
 }
 
-void Assembler::build(Domain& d, const DofMap& map) {
+void formElementMatrix(Element& e, double c1, double c2, double c3, TangentKind kind,
+                       Eigen::Map<Eigen::MatrixXd>& W) {
+  W = c1 * (kind == TangentKind::Initial ? e.initialTangent() : e.tangent());
+  if (c2 != 0.0 && e.dampingIsNonzero()) W += c2 * e.damping();
+  if (c3 != 0.0 && e.hasMass()) W += c3 * e.mass();
+}
+
+void Assembler::build(Domain& d, const DofMap& map, AssemblyPart part) {
   map_ = &map;
   items_.clear();
   penaltyMat_.clear();
@@ -47,6 +54,7 @@ void Assembler::build(Domain& d, const DofMap& map) {
   std::vector<std::vector<int>> flats;
   elementItems_.clear();
   for (auto& [tag, e] : d.elements()) {
+    if (part == AssemblyPart::LinearOnly && !e->isLinear()) continue;
     elementItems_.push_back({e.get(), static_cast<int>(items_.size())});
     for (int seg = 0; seg < e->numSegments(); ++seg) {
       Item it;
@@ -57,6 +65,7 @@ void Assembler::build(Domain& d, const DofMap& map) {
         for (int k = 0; k < n->ndf(); ++k) flat.push_back(map.nodeBase(n->tag()) + k);
       }
       maxSize_ = std::max(maxSize_, static_cast<int>(flat.size()));
+      it.size = static_cast<int>(flat.size());
       items_.push_back(std::move(it));
       flats.push_back(std::move(flat));
     }
@@ -108,6 +117,7 @@ void Assembler::build(Domain& d, const DofMap& map) {
     for (int k = outer[c]; k < outer[c + 1]; ++k) transposeIndex_[k] = findValueIndex(A_, c, inner[k]);
   work_.resize(maxSize_ * maxSize_, 1);
   workV_.resize(maxSize_);
+  allLinear_ = computeAllLinear();
 }
 
 void Assembler::assembleMatrix(double c1, double c2, double c3, TangentKind kind) {
@@ -115,13 +125,9 @@ void Assembler::assembleMatrix(double c1, double c2, double c3, TangentKind kind
   std::fill(val, val + A_.nonZeros(), 0.0);
   for (const ElementItems& ei : elementItems_) {
     Item& it = activeItem(ei);
-    Element* e = ei.element;
-    MatRef K = kind == TangentKind::Initial ? e->initialTangent() : e->tangent();
-    const int n = static_cast<int>(K.rows());
+    const int n = it.size;
     Eigen::Map<Eigen::MatrixXd> W(work_.data(), n, n);
-    W = c1 * K;
-    if (c2 != 0.0 && e->dampingIsNonzero()) W += c2 * e->damping();
-    if (c3 != 0.0 && e->hasMass()) W += c3 * e->mass();
+    formElementMatrix(*ei.element, c1, c2, c3, kind, W);
     const double* w = W.data();
     for (const MatScatter& s : it.mat) val[s.value] += s.c * w[s.local];
   }
@@ -189,7 +195,7 @@ bool Assembler::isSymmetric() const {
   return maxDiff <= 1e-10 * maxAbs;
 }
 
-bool Assembler::allLinear() const {
+bool Assembler::computeAllLinear() const {
   for (const ElementItems& ei : elementItems_)
     if (!ei.element->isLinear()) return false;
   return true;

@@ -1,6 +1,7 @@
 #include "wrisees/Integrator.h"
 
 #include <algorithm>
+#include <chrono>
 
 #include "wrisees/AnalysisModel.h"
 #include "wrisees/Domain.h"
@@ -16,11 +17,14 @@ void Integrator::start(AnalysisModel& m) {
 }
 
 void Integrator::commit(AnalysisModel& m) {
+  m.syncElements();
+  const auto t0 = std::chrono::steady_clock::now();
   m.Uc = m.U;
   m.Vc = m.V;
   m.Ac = m.A;
   m.domain.commit();
   m.domain.record();
+  m.times.commit += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void Integrator::formTangent(AnalysisModel& m, TangentKind kind) {
@@ -28,7 +32,7 @@ void Integrator::formTangent(AnalysisModel& m, TangentKind kind) {
 }
 
 void Integrator::formUnbalance(AnalysisModel& m) {
-  m.assembler.assembleResidual(m.R, isTransient(), m.U);
+  m.formResidual(isTransient());
 }
 
 LoadControl::LoadControl(double dLambda, int Jd, double minLambda, double maxLambda)
@@ -48,7 +52,7 @@ void LoadControl::newStep(AnalysisModel& m, double) {
 
 void LoadControl::update(AnalysisModel& m) {
   m.U += m.dU;
-  m.pushTrial(false);
+  m.pushCorrection(false);
 }
 
 Newmark::Newmark(double gamma, double beta) : gamma_(gamma), beta_(beta) {
@@ -73,7 +77,7 @@ void Newmark::update(AnalysisModel& m) {
   m.U += m.dU;
   m.V += c2_ * m.dU;
   m.A += c3_ * m.dU;
-  m.pushTrial(true);
+  m.pushCorrection(true);
 }
 
 }  // namespace wrisees

@@ -15,6 +15,21 @@ namespace wrisees {
 
 namespace {
 
+/// Eigen's UMFPACK wrapper keeps UMFPACK's Info array protected; this exposes its rcond.
+class UmfPackLUWithInfo : public Eigen::UmfPackLU<Eigen::SparseMatrix<double>> {
+ public:
+  double rcond() const { return this->m_umfpackInfo(UMFPACK_RCOND); }
+};
+
+/// CHOLMOD's own rcond estimate of the factor (Eigen does not expose it).
+class CholmodLLTWithInfo : public Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> {
+ public:
+  double rcond() const {
+    auto& self = const_cast<CholmodLLTWithInfo&>(*this);
+    return this->m_cholmodFactor ? cholmod_rcond(this->m_cholmodFactor, &self.cholmod()) : 1.0;
+  }
+};
+
 /// UMFPACK sparse LU: general (nonsymmetric) matrices.
 class UmfpackSolver : public LinearSolver {
  public:
@@ -27,9 +42,11 @@ class UmfpackSolver : public LinearSolver {
     return lu_.info() == Eigen::Success;
   }
   void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override { x = lu_.solve(b); }
+  void solveInPlace(Eigen::Ref<Eigen::MatrixXd> X) override { X = lu_.solve(Eigen::MatrixXd(X)); }
+  double rcondEstimate() const override { return lu_.rcond(); }
 
  private:
-  Eigen::UmfPackLU<Eigen::SparseMatrix<double>> lu_;
+  UmfPackLUWithInfo lu_;
 };
 
 /// CHOLMOD supernodal Cholesky: symmetric positive definite matrices (lower triangle).
@@ -41,10 +58,12 @@ class CholmodSolver : public LinearSolver {
     return llt_.info() == Eigen::Success;
   }
   void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override { x = llt_.solve(b); }
+  void solveInPlace(Eigen::Ref<Eigen::MatrixXd> X) override { X = llt_.solve(Eigen::MatrixXd(X)); }
   bool requiresSymmetric() const override { return true; }
+  double rcondEstimate() const override { return llt_.rcond(); }
 
  private:
-  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> llt_;
+  CholmodLLTWithInfo llt_;
 };
 
 /// KLU sparse LU (SuiteSparse): symbolic analysis once, then klu_refactor with the kept
@@ -76,13 +95,26 @@ class KluSolver : public LinearSolver {
     x = b;
     klu_solve(symbolic_, numeric_, n_, 1, x.data(), &common_);
   }
+  void solveInPlace(Eigen::Ref<Eigen::MatrixXd> X) override {
+    if (X.cols() == 0) return;
+    if (X.outerStride() == n_) {
+      klu_solve(symbolic_, numeric_, n_, static_cast<int>(X.cols()), X.data(), &common_);
+      return;
+    }
+    Eigen::MatrixXd Y = X;
+    klu_solve(symbolic_, numeric_, n_, static_cast<int>(Y.cols()), Y.data(), &common_);
+    X = Y;
+  }
+  double rcondEstimate() const override {
+    return numeric_ && klu_rcond(symbolic_, numeric_, &common_) ? common_.rcond : 1.0;
+  }
 
  private:
   void release() {
     if (numeric_) klu_free_numeric(&numeric_, &common_);
     if (symbolic_) klu_free_symbolic(&symbolic_, &common_);
   }
-  klu_common common_;
+  mutable klu_common common_;
   klu_symbolic* symbolic_ = nullptr;
   klu_numeric* numeric_ = nullptr;
   int n_ = 0;
@@ -98,6 +130,8 @@ class DenseSolver : public LinearSolver {
     return A.rows() == 0 || lu_.rcond() > 10 * std::numeric_limits<double>::epsilon();
   }
   void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override { x = lu_.solve(b); }
+  void solveInPlace(Eigen::Ref<Eigen::MatrixXd> X) override { X = lu_.solve(Eigen::MatrixXd(X)); }
+  double rcondEstimate() const override { return lu_.rcond(); }
 
  private:
   Eigen::MatrixXd dense_;

@@ -51,14 +51,23 @@ void cmdNumberer(Session& s, Args& a) {
 void cmdSystem(Session& s, Args& a) {
   std::string name = a.str("system type");
   auto solver = makeLinearSolver(name);  // validates the name
+  bool fullFactor = false;
   while (a.more()) {
     std::string opt = a.str("option");
+    if (opt == "-fullFactor") {
+      fullFactor = true;
+      continue;
+    }
     if (opt != "p" && opt != "piv" && opt != "-piv" && opt != "-lvalueFact" && opt != "-factLVALUE")
-      a.fail("unknown option '" + opt + "'");
+      a.fail("unknown option '" + opt + "'; expected -fullFactor, -lvalueFact f or -piv");
     if (opt == "-lvalueFact" || opt == "-factLVALUE") a.number("fill factor");
   }
   s.systemName = name;
-  if (s.analysis) s.analysis->setSolver(std::move(solver));
+  s.systemFullFactor = fullFactor;
+  if (s.analysis) {
+    s.analysis->setSolver(std::move(solver));
+    s.analysis->model().setLowRankEnabled(!fullFactor);
+  }
 }
 
 void cmdTest(Session& s, Args& a) {
@@ -206,6 +215,7 @@ std::unique_ptr<Analysis> makeAnalysis(Session& s, bool transient, bool quiet) {
     std::cerr << "WARNING analysis: no ConstraintHandler yet specified, PlainHandler default will be used\n";
   auto an = std::make_unique<Analysis>(s.domain, transient, h, s.numberer);
   an->setSolver(makeLinearSolver(s.systemName.empty() ? "ProfileSPD" : s.systemName));
+  an->model().setLowRankEnabled(!s.systemFullFactor);
   if (s.test) an->setTest(std::move(s.test));
   if (s.algorithm) an->setAlgorithm(std::move(s.algorithm));
   if (s.integrator) {
@@ -308,6 +318,21 @@ void cmdAnalysisStats(Session& s, Args& a) {
   put("factorizations", s.analysis->model().factorizations());
   put("fallbackSteps", st.fallbackSteps);
   put("abandonedIterations", st.abandonedIterations);
+  const LowRankStats& lr = s.analysis->model().lowRankStats();
+  put("lowRankFormations", lr.formations);
+  put("linearFactorizations", lr.linearFactorizations);
+  put("columnSolves", lr.columnSolves);
+  put("lowRankEquations", lr.activeEquations);
+  put("shiftedFactorizations", lr.shiftedFactorizations);
+  const TimeBreakdown& tb = s.analysis->model().times;
+  auto putD = [&](const char* k, double v) {
+    Tcl_DictObjPut(a.interp(), d, Tcl_NewStringObj(k, -1), Tcl_NewDoubleObj(v));
+  };
+  putD("elementSeconds", tb.element);
+  putD("residualSeconds", tb.residual);
+  putD("tangentSeconds", tb.tangent);
+  putD("solveSeconds", tb.solve);
+  putD("commitSeconds", tb.commit);
   Tcl_SetObjResult(a.interp(), d);
 }
 

@@ -15,6 +15,7 @@ void Session::wipeAnalysis() {
   algorithm.reset();
   integrator.reset();
   systemName.clear();
+  systemFullFactor = false;
   handler = HandlerOptions{};
   handlerGiven = false;
   numberer = NumbererType::RCM;

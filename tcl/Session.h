@@ -26,6 +26,7 @@ struct Session {
   bool handlerGiven = false;
   NumbererType numberer = NumbererType::RCM;
   std::string systemName;
+  bool systemFullFactor = false;  ///< `system … -fullFactor`: no low-rank update
   std::unique_ptr<ConvergenceTest> test;
   std::unique_ptr<Algorithm> algorithm;
   std::unique_ptr<Integrator> integrator;

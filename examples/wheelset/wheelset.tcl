@@ -152,3 +152,5 @@ set bp [eleResponse 90011 bpStats]
 puts "wheelset: steps redone with the CTS [dict get $st fallbackSteps] (their abandoned iterations [dict get $st abandonedIterations]), BP tangent formations [expr {int([lindex $bp 1])}] (left wheel), training [format %.1f [expr {[lindex $bp 4] + [lindex [eleResponse 90012 bpStats] 4]}]] s"
 puts "wheelset: steps sub-stepped $substepped, of which finished with the relaxed 500 N tolerance $relaxed"
 puts "wheelset: left wheel lateral displacement at t = [getTime %.3f] s: [format %.4e [nodeDisp 101 2]] m"
+set st [analysisStats]
+puts "wheelset: time in element state [format %.2f [dict get $st elementSeconds]] s, residual [format %.2f [dict get $st residualSeconds]] s, tangent + factorisation [format %.2f [dict get $st tangentSeconds]] s, solves [format %.2f [dict get $st solveSeconds]] s, commit + recorders [format %.2f [dict get $st commitSeconds]] s; full factorisations [dict get $st factorizations], low-rank formations [dict get $st lowRankFormations] on [dict get $st lowRankEquations] equations, linear-part factorisations [dict get $st linearFactorizations], columns solved [dict get $st columnSolves]"

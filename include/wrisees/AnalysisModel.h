@@ -8,11 +8,19 @@
 #include "wrisees/Assembler.h"
 #include "wrisees/DofMap.h"
 #include "wrisees/LinearSolver.h"
+#include "wrisees/LowRankSolve.h"
 
 namespace wrisees {
 
 class Domain;
 class Element;
+
+/// Wall time of the analysis phases, summed over the model's life (seconds). `element` is the
+/// element state update (pushTrial), `residual` the residual assembly including the elements'
+/// resisting forces, `tangent` the tangent formation with its factorisation, `solve` the solves.
+struct TimeBreakdown {
+  double element = 0, residual = 0, tangent = 0, solve = 0, commit = 0;
+};
 
 class AnalysisModel {
  public:
@@ -25,13 +33,32 @@ class AnalysisModel {
 
   /// Push U (and V, A) to the nodes and update every element.
   void pushTrial(bool withRates);
+  /// The same after a correction U += dU (V += c2 dU, A += c3 dU). When dU is exactly the last
+  /// low-rank solve's answer, only the nonlinear elements are updated and the next residual is
+  /// formed on the active set alone (docs/fe-core.md §5b); otherwise as pushTrial.
+  void pushCorrection(bool withRates);
+  /// Bring every element up to the nodes' trial state (before a commit or a full residual).
+  void syncElements();
   /// Form c1*K + c2*C + c3*M and factorise it, reusing the last factorisation when the
-  /// model is linear and the coefficients are unchanged. Throws NumericalError if singular.
+  /// model is linear and the coefficients are unchanged. With few nonlinear DOFs the linear
+  /// part is factorised once and the rest solved by a low-rank update (docs/fe-core.md §5b).
+  /// Throws NumericalError if singular.
   void formAndFactor(double c1, double c2, double c3, TangentKind kind);
   /// Solve A dU = R with the current factorisation.
   void solve();
-  void invalidateFactorization() { factorValid_ = false; }
+  /// R = P - F (static) or P - F - C V - M A (dynamic) at the trial state.
+  void formResidual(bool dynamic);
+  TimeBreakdown times;
+  void invalidateFactorization() {
+    factorValid_ = false;
+    lowRank_.invalidate();
+  }
+  /// Full factorisations of A (the low-rank path counts its own in lowRankStats()).
   int factorizations() const { return numFactor_; }
+  /// Allow the low-rank update (default on; `system … -fullFactor` turns it off).
+  void setLowRankEnabled(bool on);
+  bool lowRankEnabled() const { return lowRankEnabled_; }
+  const LowRankStats& lowRankStats() const { return lowRank_.stats(); }
 
   Domain& domain;
   std::vector<Element*> elements;  ///< cached from the domain map at set-up
@@ -41,9 +68,24 @@ class AnalysisModel {
   int builtVersion = -1;
 
  private:
+  void factorFull(double c1, double c2, double c3, TangentKind kind);
+
   std::unique_ptr<LinearSolver> solver_;
+  LowRankSolve lowRank_;
+  bool lowRankEnabled_ = true;
+  bool lowRankBuilt_ = false;
+  bool lowRankActive_ = false;  ///< the current factorisation is the low-rank one
   bool patternAnalyzed_ = false;
   bool factorValid_ = false;
+  // Residual on the active set (§5b): after an exact low-rank correction the linear part of the
+  // residual is known in closed form, R = (B x)_J − rnl_old + rnl_new, zero elsewhere.
+  bool linearStale_ = false;    ///< linear elements not updated since the last correction
+  bool xValid_ = false;         ///< lastX_ is the last solve's output through the low-rank path
+  bool correctionExact_ = false;  ///< the last correction applied lastX_ unchanged
+  bool residualSparse_ = false;   ///< R is zero outside rSupport_
+  bool rnlValid_ = false;         ///< rnl_ is the nonlinear part of the current R
+  Eigen::VectorXd lastX_, rnl_;
+  std::vector<int> rnlSupport_, rSupport_;
   double fc1_ = 0, fc2_ = 0, fc3_ = 0;
   TangentKind fkind_ = TangentKind::Current;
   int numFactor_ = 0;

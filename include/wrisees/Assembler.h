@@ -15,9 +15,17 @@ class Node;
 
 enum class TangentKind { Current, Initial };
 
+/// Which elements an assembler covers: all, or only those with constant K, C, M (the linear
+/// part that the low-rank solve factorises once, docs/fe-core.md §5b).
+enum class AssemblyPart { All, LinearOnly };
+
+/// W = c1*K + c2*C + c3*M of one element (its active segment), as every assembly forms it.
+void formElementMatrix(Element& e, double c1, double c2, double c3, TangentKind kind,
+                       Eigen::Map<Eigen::MatrixXd>& W);
+
 class Assembler {
  public:
-  void build(Domain& d, const DofMap& map);
+  void build(Domain& d, const DofMap& map, AssemblyPart part = AssemblyPart::All);
 
   /// A = c1*K + c2*C + c3*M over the free equations.
   void assembleMatrix(double c1, double c2, double c3, TangentKind kind);
@@ -30,8 +38,8 @@ class Assembler {
   const Eigen::SparseMatrix<double>& matrix() const { return A_; }
   /// True if the matrix values are symmetric to round-off.
   bool isSymmetric() const;
-  /// True if every element has constant K, C, M (no penalty state either).
-  bool allLinear() const;
+  /// True if every element has constant K, C, M (no penalty state either); fixed at build.
+  bool allLinear() const { return allLinear_; }
   int largestElementSize() const { return maxSize_; }
 
  private:
@@ -48,6 +56,7 @@ class Assembler {
   struct Item {
     Element* element = nullptr;
     Node* node = nullptr;
+    int size = 0;  ///< DOFs of the element segment
     std::vector<MatScatter> mat;
     std::vector<VecScatter> vec;
   };
@@ -69,6 +78,8 @@ class Assembler {
   Eigen::MatrixXd work_;
   Eigen::VectorXd workV_;
   int maxSize_ = 0;
+  bool allLinear_ = true;
+  bool computeAllLinear() const;
 };
 
 }  // namespace wrisees

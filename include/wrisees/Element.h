@@ -42,7 +42,7 @@ class Element {
   virtual VecRef resistingForceIncInertia();
 
   /// True when K, C and M are constant (lets the analysis reuse a factorisation).
-  virtual bool isLinear() const { return true; }
+  virtual bool isLinear() const { return false; }
   virtual bool hasMass() const { return false; }
   virtual bool hasElementDamping() const { return false; }
   virtual void commit();

@@ -1,0 +1,124 @@
+// Exact Newton solves through the few nonlinear DOFs: the linear elements' part A_lin of the
+// effective matrix is factorised once per (c1, c2, c3), and A = A_lin + U B Uᵀ is solved by Woodbury.
+#pragma once
+#include <Eigen/Dense>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "wrisees/Assembler.h"
+#include "wrisees/LinearSolver.h"
+
+namespace wrisees {
+
+class Domain;
+class DofMap;
+class Element;
+
+struct LowRankStats {
+  long formations = 0;            ///< tangent formations solved through the low-rank update
+  long linearFactorizations = 0;  ///< numeric factorisations of the linear part
+  long columnSolves = 0;          ///< columns A_lin⁻¹ e_j computed (cached while in use)
+  int activeEquations = 0;        ///< |J| at the last formation
+  long shiftedFactorizations = 0; ///< of which with the diagonal shift (singular linear part)
+};
+
+/// docs/fe-core.md §5b. With J the equations the nonlinear elements' active segments touch
+/// (m = |J|, 18 per WRI element), B the m×m sum of their c1 K + c2 C + c3 M, Z = A_lin⁻¹ U:
+///   x = y − Z s,  y = A_lin⁻¹ r,  (I + B G) s = B y_J,  G = Uᵀ Z = Z[J, :],
+/// which is A⁻¹ r exactly (push-through form of Woodbury; B may be singular).
+/// det A = det A_lin · det(I + B G), so a singular capacitance matrix means a singular A.
+/// When A_lin itself is singular (a static wheel held only by its contact), δ·I is moved from B to
+/// A_lin on the equations every segment of a nonlinear element touches (the wheel node): the
+/// split changes, A does not.
+class LowRankSolve {
+ public:
+  /// Linear-part assembly, per-segment equation lists of the nonlinear elements, and a solver
+  /// of the same `system` kind for the linear part.
+  void build(Domain& d, const DofMap& map, const std::string& solverName);
+  /// Nonlinear elements present, on few enough equations for the update to pay.
+  bool applicable() const { return applicable_; }
+  /// Prepare the solve of A = c1 K + c2 C + c3 M. False when this formation has to take the full
+  /// factorisation instead (linear part singular or indefinite for this solver, capacitance matrix
+  /// singular, a symmetric solver with a nonsymmetric nonlinear block): the full path then
+  /// factorises A and reports exactly what it would report without this method.
+  bool formAndFactor(double c1, double c2, double c3, TangentKind kind);
+  /// x = A⁻¹ r with the last successful formation.
+  void solve(const Eigen::VectorXd& r, Eigen::VectorXd& x);
+  /// The same for an r that is zero outside J (no triangular solves: y = Z r_J).
+  void solveOnActiveSet(const Eigen::VectorXd& r, Eigen::VectorXd& x);
+  /// True when equation eq is in the active set J of the last formation.
+  bool inActiveSet(int eq) const { return pos_[eq] >= 0; }
+  /// After a solve x = A⁻¹ r: R = r + (B x_J on J) − A x is what the residual's linear part
+  /// becomes; this adds B_true x_J (B without the shift) into R on J (docs/fe-core.md §5b).
+  void addBlockProduct(Eigen::VectorXd& R) const;
+  /// The nonlinear elements' contribution to the residual (−F scattered, as the assembler does),
+  /// added into rnl; the equations touched are appended to support.
+  void addNonlinearResidual(bool dynamic, Eigen::VectorXd& rnl, std::vector<int>& support) const;
+  /// Recompute the trial state of the nonlinear elements only.
+  void updateNonlinearElements() const;
+  /// Recompute the trial state of the linear elements only.
+  void updateLinearElements() const;
+  /// Drop the linear factorisation (the matrices may have changed).
+  void invalidate();
+  const LowRankStats& stats() const { return stats_; }
+
+  /// Largest m this method takes on (beyond it the dense m×m work outgrows a refactorisation).
+  static constexpr int kMaxEquations = 600;
+  /// Below this reciprocal condition estimate the linear part counts as singular.
+  static constexpr double kMinLinearRcond = 1e-12;
+
+ private:
+  struct Term {
+    int local, eq;
+    double c;
+  };
+  struct NonlinearElement {
+    Element* element;
+    std::vector<int> segStart;  ///< segment s's terms: terms[segStart[s] .. segStart[s+1])
+    std::vector<Term> terms;
+    int size;  ///< DOFs of a segment
+  };
+  bool factorLinear(double c1, double c2, double c3);
+  void ensureColumns();
+  void clearColumns();
+
+  bool factorWith(LinearSolver& solver, bool& analyzed, const Eigen::SparseMatrix<double>& A);
+  bool factorAny(const Eigen::SparseMatrix<double>& A);
+
+  Assembler linear_;
+  // The linear part is factorised by CHOLMOD when it is symmetric positive definite (half the
+  // factor of an LU, so faster solves), otherwise by a solver of the user's `system` kind.
+  std::unique_ptr<LinearSolver> general_, spd_;
+  bool generalAnalyzed_ = false, spdAnalyzed_ = false;
+  LinearSolver* linSolver_ = nullptr;  ///< the one holding the current factorisation
+  std::vector<NonlinearElement> nonlinear_;
+  std::vector<int> alwaysActive_;  ///< equations in every segment of a nonlinear element
+  double shift_ = 0.0;             ///< δ added to A_lin (and taken from B) on alwaysActive_
+  int neq_ = 0, maxM_ = 0;
+  bool applicable_ = false;
+
+  // The linear factorisation and the coefficients it is for; a failed one is remembered so that
+  // a static stage with a singular linear part (a wheel held only by its contact) tries once.
+  bool linValid_ = false, linFailed_ = false;
+  double lc1_ = 0, lc2_ = 0, lc3_ = 0;
+
+  // Active set J and its blocks; all buffers sized at build for the largest m.
+  std::vector<int> J_, pos_;  ///< pos_[eq]: index of eq in J, -1 if absent
+  int m_ = 0;
+  Eigen::MatrixXd B_, G_, cap_, work_, elem_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  Eigen::VectorXd yJ_, t_, s_, bx_;  ///< bx_: B_true x_J of the last solve
+  std::vector<int> shiftPos_;         ///< positions in J of the shifted equations
+  std::vector<Element*> linearElements_;
+
+  // Column cache of Z: slot k holds A_lin⁻¹ e_{slotEq_[k]}, least recently used evicted.
+  Eigen::MatrixXd Z_;
+  std::vector<int> slotEq_, eqSlot_, missing_;
+  std::vector<long> lastUse_;
+  long clock_ = 0;
+
+  LowRankStats stats_;
+};
+
+}  // namespace wrisees
