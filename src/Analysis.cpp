@@ -93,6 +93,7 @@ int Analysis::analyze(int n, double dt) {
     if (redone) useReference(false);
     ++stats_.steps;
     stats_.iterations += algorithm_->lastIterations;
+    if (onStepCommitted) onStepCommitted(domain_.committedTime);
   }
   stats_.factorizations = model_.factorizations();
   domain_.flushRecorders();

@@ -52,6 +52,9 @@ class UmfpackSolver : public LinearSolver {
 /// CHOLMOD supernodal Cholesky: symmetric positive definite matrices (lower triangle).
 class CholmodSolver : public LinearSolver {
  public:
+  // Failures are reported by the caller (an error, or another solver for the low-rank split's
+  // trial of an SPD linear part), so CHOLMOD's own warning lines are turned off.
+  CholmodSolver() { llt_.cholmod().print = 0; }
   void analyzePattern(const Eigen::SparseMatrix<double>& A) override { llt_.analyzePattern(A); }
   bool factorize(const Eigen::SparseMatrix<double>& A) override {
     llt_.factorize(A);

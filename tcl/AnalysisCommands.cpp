@@ -246,6 +246,7 @@ void cmdAnalysis(Session& s, Args& a) {
     s.analysis.reset();
   }
   s.analysis = makeAnalysis(s, transient, false);
+  s.hookProgress();
 }
 
 void cmdAnalyze(Session& s, Args& a) {
@@ -336,6 +337,31 @@ void cmdAnalysisStats(Session& s, Args& a) {
   Tcl_SetObjResult(a.interp(), d);
 }
 
+/// wrisees extension `progress ?-total N? ?-label text? ?-force?` / `progress off`: a progress line
+/// for the committed steps of every later `analyze` (docs/commands.md).
+void cmdProgress(Session& s, Args& a) {
+  if (a.more() && a.peek() == "off") {
+    a.str("off");
+    noMore(a);
+    s.progress.finish();
+    return;
+  }
+  long total = 0;
+  std::string label;
+  bool force = false;
+  while (a.more()) {
+    std::string f = a.str("option");
+    if (f == "-total") {
+      total = a.integer("-total");
+      if (total < 0) a.fail("-total must be >= 0 (0: unknown)");
+    } else if (f == "-label") label = a.str("-label");
+    else if (f == "-force") force = true;
+    else a.fail("unknown option '" + f + "'; expected -total N, -label text, -force or off");
+  }
+  s.progress.start(total, label, force);
+  s.hookProgress();
+}
+
 void cmdTestIter(Session& s, Args& a) {
   noMore(a);
   ConvergenceTest* t = s.analysis ? s.analysis->test() : nullptr;
@@ -424,6 +450,7 @@ void registerAnalysisCommands(CommandRegistry& r) {
   r.add("testNorms", cmdTestNorms);
   r.add("testIter", cmdTestIter);
   r.add("analysisStats", cmdAnalysisStats);
+  r.add("progress", cmdProgress);
   r.add("setTime", cmdSetTime);
   r.add("getTime", cmdGetTime);
   r.add("wipe", cmdWipe);

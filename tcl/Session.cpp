@@ -9,6 +9,10 @@ void Session::requireModel(const std::string& cmd) const {
     throw CommandError(cmd + ": no model yet; start with model BasicBuilder -ndm 3 -ndf 6");
 }
 
+void Session::hookProgress() {
+  if (analysis) analysis->onStepCommitted = [this](double t) { progress.step(t); };
+}
+
 void Session::wipeAnalysis() {
   analysis.reset();
   test.reset();

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "CrdTransf.h"
+#include "ProgressLine.h"
 #include "wrisees/Analysis.h"
 #include "wrisees/Domain.h"
 #include "wrisees/TimeSeries.h"
@@ -31,6 +32,9 @@ struct Session {
   std::unique_ptr<Algorithm> algorithm;
   std::unique_ptr<Integrator> integrator;
   std::unique_ptr<Analysis> analysis;
+  ProgressLine progress;
+  /// Connect the progress line to the current analysis.
+  void hookProgress();
 
   void requireModel(const std::string& cmd) const;
   void wipeAnalysis();

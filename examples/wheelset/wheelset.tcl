@@ -1,7 +1,7 @@
 # A single ML95 wheelset running over the seven-span bridge (Gu et al. 2022, Sections
 # 3.2-3.3, Table 3): Newmark-Newton with the WRI element's own tangent.
 #
-#   wrisees examples/wheelset/wheelset.tcl ?tangent? ?nSteps? ?outDir? ?railElementLength? ?extra? ?options?
+#   wrisees examples/wheelset/wheelset.tcl ?tangent? ?nSteps? ?outDir? ?railElementLength? ?extra? ?options? ?systemOptions?
 #
 # tangent  CTS (default) | perturb | perturbForward | BP | auto
 # nSteps   transient steps of 1 ms (default 3000, the paper's)
@@ -11,6 +11,9 @@
 #          otherwise a prefix for BPTS sample files recorded at every iteration
 # options  more WRI options for both wheels, e.g. "-fallback 25" (BP) or
 #          "-trainAfter 1000 -train {-inputs 37}" (auto)
+# systemOptions  options of the transient's `system SparseGeneral`, e.g. -fullFactor to
+#          refactorise the whole matrix every iteration instead of the low-rank update
+#          (docs/fe-core.md §5b; same iterates, for comparison)
 #
 # Model reading (beyond the bridge, see examples/bridge/seven_span.tcl):
 #  * Table 3: M_w = 933 kg, J_xx / J_yy / J_zz = 461.4 / 61.6 / 461.4 kg m^2 (roll, spin,
@@ -33,6 +36,7 @@ set outDir  [expr {$argc > 2 ? [lindex $argv 2] : "results/wheelset_$tangent"}]
 set le0     [expr {$argc > 3 ? [lindex $argv 3] : 0.6}]
 set extra   [expr {$argc > 4 ? [lindex $argv 4] : ""}]
 set more    [expr {$argc > 5 ? [lindex $argv 5] : ""}]
+set sysOpts [expr {$argc > 6 ? [lindex $argv 6] : ""}]
 file mkdir $outDir
 
 source [file join [file dirname [info script]] .. bridge seven_span_model.tcl]
@@ -70,7 +74,7 @@ pattern Plain 1 1 {
   load 102 0 0 [expr {-407.7 * $g}] 0 0 0
 }
 pattern Plain 2 1 { sp 100 2 1.0e-3; sp 100 5 0.0; sp 100 6 0.0 }
-constraints Transformation; numberer RCM; system UmfPack
+constraints Transformation; numberer RCM; system UmfPack {*}$sysOpts
 test NormUnbalance 0.1 30; algorithm Newton; integrator LoadControl 0.1
 analysis Static
 if {[analyze 10] != 0} { error "wheelset: static preload failed" }
@@ -86,7 +90,8 @@ recorder Node -file $outDir/left_wheel_accel.out -precision 12 -time -node 101 -
 recorder Element -file $outDir/contact_left.out -time -ele 90011 contactForce
 recorder Element -file $outDir/contact_right.out -time -ele 90012 contactForce
 recorder Element -file $outDir/creepage_left.out -time -ele 90011 creepage
-constraints Transformation; numberer RCM; system SparseGeneral   ;# KLU: refactorisation per iteration
+# KLU; the linear part is factorised once and the WRI blocks enter by a low-rank update.
+constraints Transformation; numberer RCM; system SparseGeneral {*}$sysOpts
 # The BP tangent is an approximation: Newton converges linearly near the end, so allow more.
 set maxIter [expr {$tangent in {BP auto} ? 60 : 20}]
 test NormUnbalance 0.1 $maxIter; algorithm Newton; integrator Newmark 0.5 0.25
@@ -98,6 +103,7 @@ set fn [open $outDir/unbalance_norms.out w]
 # relaxed tolerance; every fallback is counted in the summary lines.
 set iters 0; set t0 [clock milliseconds]; set failed 0; set retries 0; set substepped 0; set relaxed 0
 set dt 0.001
+progress -total $nSteps -label "wheelset ($tangent)"
 proc reachTime {target h} {
   global iters
   while {[getTime] < $target - 1e-9} {
@@ -144,6 +150,7 @@ for {set i 1} {$i <= $nSteps} {incr i} {
   puts $fn "[format %.3f [getTime]] $n"
 }
 close $fn
+progress off
 set wall [expr {([clock milliseconds] - $t0) / 1000.0}]
 set done [expr {$failed ? $failed - 1 : $nSteps}]
 puts "wheelset ($tangent): $done steps, $iters iterations, [format %.2f [expr {double($iters)/max(1,$done)}]] per step, $retries steps retried with a line search, wall time [format %.1f $wall] s[expr {$failed ? " -- step $failed did not converge" : ""}]"

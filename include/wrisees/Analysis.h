@@ -1,6 +1,7 @@
 // A Static or Transient analysis: the OpenSees `analysis` object with its components
 // (handler, numberer, system, test, algorithm, integrator) and `analyze` / `eigen`.
 #pragma once
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -42,6 +43,8 @@ class Analysis {
   std::vector<double> eigen(int n);
 
   AnalysisModel& model() { return model_; }
+  /// Called after every committed step (the `progress` line).
+  std::function<void(double time)> onStepCommitted;
   const AnalysisStats& stats() const { return stats_; }
 
  private:

@@ -1,0 +1,89 @@
+# The low-rank solve (docs/fe-core.md §5b) gives the same iterates as refactorising the whole
+# matrix (`system … -fullFactor`): a simply supported beam carrying a P-Delta column (the only
+# state-dependent element), transient with every algorithm and several solvers; a static
+# model whose tip is held only by the nonlinear element (singular linear part, the shifted
+# split); and the counters that show which path ran.
+source testlib.tcl
+
+# 40 linear beam elements on 41 nodes (123 equations) and one P-Delta column under mid-span.
+proc beamWithColumn {} {
+  wipe
+  model BasicBuilder -ndm 2 -ndf 3
+  for {set i 0} {$i <= 40} {incr i} { node [expr {$i + 1}] [expr {$i * 0.5}] 0.0 -mass 50 50 0 }
+  fix 1 1 1 0; fix 41 0 1 0
+  node 100 10.0 -4.0; fix 100 1 1 1
+  geomTransf Linear 1; geomTransf PDelta 2
+  for {set i 1} {$i <= 40} {incr i} {
+    element elasticBeamColumn $i $i [expr {$i + 1}] 0.02 2e11 4e-4 1
+  }
+  element elasticBeamColumn 200 100 21 0.004 2e11 2e-6 2
+  rayleigh 0.1 0 0.0002 0
+}
+proc transient {algo system {sysOpts ""}} {
+  beamWithColumn
+  timeSeries Path 1 -dt 0.01 -values {0 1 0.5 -1 0 0.3 0 1}
+  pattern Plain 1 1 { load 21 2.0e4 -6.0e5 0; load 11 0 -1e4 0 }
+  constraints Plain; numberer RCM; system $system {*}$sysOpts
+  test NormUnbalance 1e-6 30; eval algorithm $algo
+  integrator Newmark 0.5 0.25; analysis Transient
+  set h {}
+  for {set i 0} {$i < 60} {incr i} {
+    if {[analyze 1 0.002] != 0} { error "$algo $system $sysOpts: step $i failed" }
+    lappend h [nodeDisp 21 1] [nodeDisp 21 2] [nodeDisp 11 3]
+  }
+  return [list $h [analysisStats]]
+}
+proc compareHistories {what h ref} {
+  set scale 0.0
+  foreach v $ref { set scale [expr {max($scale, abs($v))}] }
+  assertTrue "$what moves" {$scale > 1e-5}
+  set worst 0.0
+  foreach a $h b $ref { set worst [expr {max($worst, abs($a - $b))}] }
+  assertTrue "$what equals the full factorisation (max diff $worst of $scale)" {$worst <= 1e-9 * $scale}
+}
+
+foreach algo {Newton ModifiedNewton KrylovNewton NewtonLineSearch {Newton -initialThenCurrent}} {
+  lassign [transient $algo UmfPack -fullFactor] ref refStats
+  lassign [transient $algo UmfPack] h st
+  compareHistories "$algo" $h $ref
+  assertTrue "$algo: the full run used no low-rank formation" {[dict get $refStats lowRankFormations] == 0}
+  assertTrue "$algo: the low-rank run formed through the update" {[dict get $st lowRankFormations] > 0}
+  assertTrue "$algo: one linear factorisation for the whole run" {[dict get $st linearFactorizations] == 1}
+  assertTrue "$algo: 3 active equations (the column top, node 21)" {[dict get $st lowRankEquations] == 3}
+}
+# The same with the other solver kinds (ProfileSPD: the P-Delta block is symmetric).
+lassign [transient Newton UmfPack -fullFactor] ref refStats
+assertTrue "full run refactorises every iteration" {[dict get $refStats factorizations] == [dict get $refStats iterations]}
+foreach system {SparseGeneral ProfileSPD FullGeneral BandGeneral} {
+  lassign [transient Newton $system] h st
+  compareHistories "Newton/$system" $h $ref
+  assertTrue "$system: no full factorisation" {[dict get $st factorizations] == 0}
+}
+
+# Static: the tip node 42 is held only by the P-Delta element 300, so the linear part is
+# singular; the split moves a diagonal shift from the update into the linear part.
+proc static {sysOpts} {
+  wipe
+  model BasicBuilder -ndm 2 -ndf 3
+  for {set i 0} {$i <= 20} {incr i} { node [expr {$i + 1}] [expr {$i * 0.5}] 0.0 }
+  node 42 10.5 0.0
+  fix 1 1 1 1
+  geomTransf Linear 1; geomTransf PDelta 2
+  for {set i 1} {$i <= 20} {incr i} { element elasticBeamColumn $i $i [expr {$i + 1}] 0.02 2e11 4e-4 1 }
+  element elasticBeamColumn 300 21 42 0.02 2e11 4e-4 2
+  timeSeries Linear 1
+  pattern Plain 1 1 { load 42 -2.0e5 3.0e3 0 }
+  constraints Plain; numberer RCM; system UmfPack {*}$sysOpts
+  test NormDispIncr 1e-12 30; algorithm Newton; integrator LoadControl 0.25; analysis Static
+  if {[analyze 4] != 0} { error "static $sysOpts failed" }
+  return [list [nodeDisp 42 1] [nodeDisp 42 2] [nodeDisp 42 3] [analysisStats]]
+}
+lassign [static -fullFactor] ux uy rz st0
+lassign [static ""] vx vy sz st
+assertClose "static ux" $vx $ux 1e-9
+assertClose "static uy" $vy $uy 1e-9
+assertClose "static rz" $sz $rz 1e-9
+assertTrue "compression amplifies the tip deflection" {$uy > 3.0e3 * 10.5**3 / (3 * 2e11 * 4e-4)}
+assertTrue "singular linear part: shifted split used" {[dict get $st shiftedFactorizations] >= 1}
+assertTrue "static: no full factorisation" {[dict get $st factorizations] == 0}
+done

@@ -1,0 +1,44 @@
+# The wheelset example (the paper's wheelset on the seven-span bridge, 7018 equations, two WRI
+# elements) gives the same histories with the low-rank solve as with a full refactorisation
+# per iteration (`system SparseGeneral -fullFactor`), and the same Newton iteration counts.
+source testlib.tcl
+set nSteps 120
+set example [file normalize [file join [pwd] .. .. examples wheelset wheelset.tcl]]
+set exe [info nameofexecutable]
+proc runExample {dir sysOpts} {
+  global exe example nSteps
+  file delete -force $dir
+  set out [exec $exe $example CTS $nSteps $dir 0.6 "" "" $sysOpts 2>@1]
+  return $out
+}
+set outLow [runExample $::outDir/ws_lowrank ""]
+set outFull [runExample $::outDir/ws_full -fullFactor]
+proc readCols {file} {
+  set f [open $file]; set rows {}
+  while {[gets $f line] >= 0} { if {[string trim $line] ne ""} { lappend rows $line } }
+  close $f
+  return $rows
+}
+foreach file {left_wheel_disp.out left_wheel_accel.out contact_left.out contact_right.out creepage_left.out} {
+  set a [readCols $::outDir/ws_lowrank/$file]
+  set b [readCols $::outDir/ws_full/$file]
+  assertTrue "$file: same number of records" {[llength $a] == [llength $b] && [llength $a] >= $nSteps}
+  set ncol [llength [lindex $a 0]]
+  for {set c 1} {$c < $ncol} {incr c} {
+    set scale 0.0; set worst 0.0
+    foreach ra $a rb $b {
+      set x [lindex $ra $c]; set y [lindex $rb $c]
+      set scale [expr {max($scale, abs($y))}]
+      set worst [expr {max($worst, abs($x - $y))}]
+    }
+    # Contact forces are recorded with 6 significant digits; displacements with 12.
+    set tol [expr {[string match contact* $file] || [string match creepage* $file] ? 2e-6 : 1e-9}]
+    assertTrue "$file column $c: max diff $worst of $scale" {$worst <= $tol * $scale + 1e-300}
+  }
+}
+regexp {(\d+) iterations} $outLow -> itLow
+regexp {(\d+) iterations} $outFull -> itFull
+assertTrue "same Newton iterations ($itLow vs $itFull)" {$itLow == $itFull}
+assertTrue "the low-rank run factorised no full matrix" {[string match "*full factorisations 0,*" $outLow]}
+assertTrue "the full run formed no low-rank update" {[string match "*low-rank formations 0 *" $outFull]}
+done
