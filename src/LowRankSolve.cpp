@@ -84,6 +84,9 @@ void LowRankSolve::build(Domain& d, const DofMap& map, const std::string& solver
   t_.resize(maxM_);
   s_.resize(maxM_);
   bx_.resize(maxM_);
+  nzStart_.assign(maxM_ + 1, 0);
+  nzRow_.assign(static_cast<std::size_t>(maxM_) * maxM_, 0);
+  nzVal_.assign(static_cast<std::size_t>(maxM_) * maxM_, 0.0);
   shiftPos_.reserve(alwaysActive_.size());
   work_.resize(neq_, maxM_);
   // Room for the active set and the previous one (the next rail nodes are a few columns each).
@@ -242,8 +245,27 @@ bool LowRankSolve::formAndFactor(double c1, double c2, double c3, TangentKind ki
     for (int a = 0; a < m_; ++a) G(a, b) = Z_(J_[a], slot);
   }
   auto cap = cap_.topLeftCorner(m_, m_);
-  cap.noalias() = B * G;
-  cap.diagonal().array() += 1.0;
+  // B is a sum of 18×18 element blocks: multiply by its nonzeros only, O(nnz(B)·m) instead of
+  // O(m³), so the formation grows with the number of wheels, not with its cube.
+  nzStart_[0] = 0;
+  int nnz = 0;
+  for (int b = 0; b < m_; ++b) {
+    for (int a = 0; a < m_; ++a)
+      if (const double v = B(a, b); v != 0.0) {
+        nzRow_[nnz] = a;
+        nzVal_[nnz++] = v;
+      }
+    nzStart_[b + 1] = nnz;
+  }
+  cap.setIdentity();
+  for (int c = 0; c < m_; ++c) {
+    double* capc = &cap(0, c);
+    for (int b = 0; b < m_; ++b) {
+      const double g = G(b, c);
+      if (g == 0.0) continue;
+      for (int k = nzStart_[b]; k < nzStart_[b + 1]; ++k) capc[nzRow_[k]] += nzVal_[k] * g;
+    }
+  }
   lu_.compute(cap);
   if (!(lu_.rcond() > 10 * std::numeric_limits<double>::epsilon())) return false;
   ++stats_.formations;

@@ -314,6 +314,7 @@ void cmdAnalysisStats(Session& s, Args& a) {
   auto put = [&](const char* k, long v) {
     Tcl_DictObjPut(a.interp(), d, Tcl_NewStringObj(k, -1), Tcl_NewLongObj(v));
   };
+  put("equations", s.analysis->model().map.numEquations());
   put("steps", st.steps);
   put("iterations", st.iterations);
   put("factorizations", s.analysis->model().factorizations());

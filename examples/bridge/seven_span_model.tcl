@@ -2,15 +2,16 @@
 # shared by examples/bridge/seven_span.tcl and examples/wheelset/wheelset.tcl. The reading of
 # every table value is documented in the header of seven_span.tcl.
 #
-# buildSevenSpan le0 -> defines the model; sets the globals
+# buildSevenSpan le0 ?spans? -> defines the model (7 spans unless told: longer bridges of the
+# same spans serve the scaling benchmark bench/low_rank_scaling.tcl); sets the globals
 #   nRail (rail elements per rail), le (element length), zRail, yr, Ls, nSpan, nPer,
 #   midNodes (girder mid-span nodes), leftRail / rightRail (rail node tags in increasing x).
-proc buildSevenSpan {le0} {
+proc buildSevenSpan {le0 {spans 7}} {
   global nRail le zRail yr Ls nSpan nPer midNodes leftRail rightRail eleTag
   wipe
   model BasicBuilder -ndm 3 -ndf 6
 
-  set nSpan 7
+  set nSpan $spans
   set Ls 32.6
   set nPer [expr {int(round($Ls / $le0))}]
   set le [expr {$Ls / $nPer}]

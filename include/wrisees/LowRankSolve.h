@@ -110,6 +110,8 @@ class LowRankSolve {
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   Eigen::VectorXd yJ_, t_, s_, bx_;  ///< bx_: B_true x_J of the last solve
   std::vector<int> shiftPos_;         ///< positions in J of the shifted equations
+  std::vector<int> nzStart_, nzRow_;  ///< B's nonzeros by column (for I + B G)
+  std::vector<double> nzVal_;
   std::vector<Element*> linearElements_;
 
   // Column cache of Z: slot k holds A_lin⁻¹ e_{slotEq_[k]}, least recently used evicted.

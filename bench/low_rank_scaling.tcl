@@ -1,0 +1,103 @@
+# Where the time of a Newton step goes, and how it grows with the model: the paper's wheelset
+# (as in examples/wheelset/wheelset.tcl) on the bridge of 7, 14 and 28 spans, and 1, 2, 4 and 8
+# wheelsets on the seven-span bridge, with the low-rank solve (docs/fe-core.md §5b); the
+# seven-span single wheelset also with a full refactorisation per iteration for comparison.
+#
+#   wrisees bench/low_rank_scaling.tcl ?nSteps? ?fullSteps? ?cases?
+#
+# nSteps     transient steps of 1 ms per case (default 300)
+# fullSteps  steps of the -fullFactor reference run (default 100; 0 skips it)
+# cases      list of {spans wheelsets} (default {7 1} {14 1} {28 1} {7 2} {7 4} {7 8})
+# Prints one markdown table row per case: equations, active equations m, ms per step and per
+# iteration, and the per-iteration share of element state, residual, tangent (incl. the
+# low-rank formation), solve and commit (incl. recorders; none here).
+set nSteps    [expr {$argc > 0 ? [lindex $argv 0] : 300}]
+set fullSteps [expr {$argc > 1 ? [lindex $argv 1] : 100}]
+set cases     [expr {$argc > 2 ? [lindex $argv 2] : {{7 1} {14 1} {28 1} {7 2} {7 4} {7 8}}}]
+source [file join [file dirname [info script]] .. examples bridge seven_span_model.tcl]
+
+# One wheelset k at x0: axle-centre node 100+10k, wheel nodes +1 / +2, WRI elements 90011+100k.
+proc addWheelset {k x0} {
+  global zRail leftRail rightRail
+  set V 20.0; set r0 0.43; set yw 0.7523; set g 9.81
+  set zw [expr {$zRail + $r0 - 0.0936e-3 - 2.0e-5}]
+  set c [expr {100 + 10 * $k}]
+  node $c $x0 0.0 $zw -mass 117.6 117.6 117.6 0.0 61.6 0.0
+  node [expr {$c + 1}] $x0 $yw $zw -mass 407.7 407.7 407.7 0.0 0.0 0.0
+  node [expr {$c + 2}] $x0 [expr {-$yw}] $zw -mass 407.7 407.7 407.7 0.0 0.0 0.0
+  element elasticBeamColumn [expr {90001 + 100 * $k}] $c [expr {$c + 1}] 0.0314 2.06e11 7.9e10 1.57e-4 7.85e-5 7.85e-5 90
+  element elasticBeamColumn [expr {90002 + 100 * $k}] $c [expr {$c + 2}] 0.0314 2.06e11 7.9e10 1.57e-4 7.85e-5 7.85e-5 90
+  foreach side {left right} n [list [expr {$c + 1}] [expr {$c + 2}]] rail [list $leftRail $rightRail] off {11 12} {
+    element WRI [expr {90000 + 100 * $k + $off}] $n -rail {*}$rail -v $V -side $side -r0 $r0 -E 2.06e11 \
+        -nu 0.296 -mu 0.3 -creep polach -tangent CTS
+  }
+  fix $c 1 0 0 0 0 0
+  load $c 0 0 [expr {-117.6 * $g}] 0 0 0
+  load [expr {$c + 1}] 0 0 [expr {-407.7 * $g}] 0 0 0
+  load [expr {$c + 2}] 0 0 [expr {-407.7 * $g}] 0 0 0
+}
+
+proc runCase {spans nWheelsets steps sysOpts} {
+  buildSevenSpan 0.6 $spans
+  geomTransf Linear 90 0 0 1
+  timeSeries Linear 1
+  pattern Plain 1 1 {
+    for {set k 0} {$k < $nWheelsets} {incr k} { addWheelset $k [expr {3.0 + 2.5 * $k}] }
+  }
+  pattern Plain 2 1 {
+    for {set k 0} {$k < $nWheelsets} {incr k} {
+      set c [expr {100 + 10 * $k}]
+      sp $c 2 1.0e-3; sp $c 5 0.0; sp $c 6 0.0
+    }
+  }
+  constraints Transformation; numberer RCM; system UmfPack {*}$sysOpts
+  test NormUnbalance 0.1 30; algorithm Newton; integrator LoadControl 0.1
+  analysis Static
+  if {[analyze 10] != 0} { error "static stage failed ($spans spans, $nWheelsets wheelsets)" }
+  loadConst -time 0.0
+  remove loadPattern 2
+  wipeAnalysis
+  constraints Transformation; numberer RCM; system SparseGeneral {*}$sysOpts
+  test NormUnbalance 0.1 20; algorithm Newton; integrator Newmark 0.5 0.25
+  analysis Transient
+  set t0 [clock microseconds]
+  for {set i 0} {$i < $steps} {incr i} {
+    if {[analyze 1 0.001] != 0} {
+      algorithm NewtonLineSearch
+      set rc [analyze 1 0.001]
+      algorithm Newton
+      if {$rc != 0} { error "step [expr {$i + 1}] failed ($spans spans, $nWheelsets wheelsets $sysOpts)" }
+    }
+  }
+  set wall [expr {([clock microseconds] - $t0) * 1e-6}]
+  set st [analysisStats]
+  set neq [dict get $st equations]
+  return [list $wall $st $neq]
+}
+
+proc row {label spans nW steps sysOpts} {
+  lassign [runCase $spans $nW $steps $sysOpts] wall st neq
+  set its [dict get $st iterations]
+  set ms [expr {1e3 * $wall / $steps}]
+  set per [expr {1e3 / $its}]
+  set cells {}
+  foreach k {elementSeconds residualSeconds tangentSeconds solveSeconds commitSeconds} {
+    lappend cells [format %.3f [expr {[dict get $st $k] * $per}]]
+  }
+  puts stdout [format "| %s | %d | %d | %d | %d | %.2f | %.2f | %.3f | %s |" $label $spans $nW $neq \
+      [dict get $st lowRankEquations] [expr {double($its) / $steps}] $ms [expr {1e3 * $wall / $its}] [join $cells " | "]]
+  flush stdout
+  return $ms
+}
+
+puts stdout "| solve | spans | wheelsets | equations | m | iterations/step | ms/step | ms/iteration | element | residual | tangent | solve | commit |"
+puts stdout "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+if {$fullSteps > 0} { set full [row "full refactorisation" 7 1 $fullSteps -fullFactor] }
+foreach c $cases {
+  lassign $c spans nW
+  set ms [row "low-rank" $spans $nW $nSteps ""]
+  if {$spans == 7 && $nW == 1} { set low $ms }
+}
+if {[info exists full] && [info exists low]} {
+  puts stdout "\nseven spans, one wheelset: full / low-rank time per step = [format %.1f [expr {$full / $low}]]"
+}
