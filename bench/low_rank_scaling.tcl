@@ -8,9 +8,10 @@
 # nSteps     transient steps of 1 ms per case (default 300)
 # fullSteps  steps of the -fullFactor reference run (default 100; 0 skips it)
 # cases      list of {spans wheelsets} (default {7 1} {14 1} {28 1} {7 2} {7 4} {7 8})
-# Prints one markdown table row per case: equations, active equations m, ms per step and per
-# iteration, and the per-iteration share of element state, residual, tangent (incl. the
-# low-rank formation), solve and commit (incl. recorders; none here).
+# Prints one markdown table row per case: equations, active equations m, the first transient
+# step (set-up included), then over the other steps: ms per step and per iteration, and the
+# per-iteration ms of element state, residual, tangent (incl. the low-rank formation), solve
+# and commit (no recorders here).
 set nSteps    [expr {$argc > 0 ? [lindex $argv 0] : 300}]
 set fullSteps [expr {$argc > 1 ? [lindex $argv 1] : 100}]
 set cases     [expr {$argc > 2 ? [lindex $argv 2] : {{7 1} {14 1} {28 1} {7 2} {7 4} {7 8}}}]
@@ -60,8 +61,14 @@ proc runCase {spans nWheelsets steps sysOpts} {
   constraints Transformation; numberer RCM; system SparseGeneral {*}$sysOpts
   test NormUnbalance 0.1 20; algorithm Newton; integrator Newmark 0.5 0.25
   analysis Transient
+  # The first step sets everything up (maps, patterns, the linear part's factorisation, the
+  # first columns): timed apart, so the rows show the cost per step of a long run.
   set t0 [clock microseconds]
-  for {set i 0} {$i < $steps} {incr i} {
+  if {[analyze 1 0.001] != 0} { error "first step failed ($spans spans, $nWheelsets wheelsets)" }
+  set setup [expr {([clock microseconds] - $t0) * 1e-6}]
+  set st0 [analysisStats]
+  set t0 [clock microseconds]
+  for {set i 1} {$i < $steps} {incr i} {
     if {[analyze 1 0.001] != 0} {
       algorithm NewtonLineSearch
       set rc [analyze 1 0.001]
@@ -71,27 +78,31 @@ proc runCase {spans nWheelsets steps sysOpts} {
   }
   set wall [expr {([clock microseconds] - $t0) * 1e-6}]
   set st [analysisStats]
+  dict for {k v} $st {
+    if {$k ni {equations lowRankEquations}} { dict set st $k [expr {$v - [dict get $st0 $k]}] }
+  }
   set neq [dict get $st equations]
-  return [list $wall $st $neq]
+  return [list $wall $st $neq $setup]
 }
 
 proc row {label spans nW steps sysOpts} {
-  lassign [runCase $spans $nW $steps $sysOpts] wall st neq
+  lassign [runCase $spans $nW $steps $sysOpts] wall st neq setup
   set its [dict get $st iterations]
+  set steps [dict get $st steps]
   set ms [expr {1e3 * $wall / $steps}]
   set per [expr {1e3 / $its}]
   set cells {}
   foreach k {elementSeconds residualSeconds tangentSeconds solveSeconds commitSeconds} {
     lappend cells [format %.3f [expr {[dict get $st $k] * $per}]]
   }
-  puts stdout [format "| %s | %d | %d | %d | %d | %.2f | %.2f | %.3f | %s |" $label $spans $nW $neq \
-      [dict get $st lowRankEquations] [expr {double($its) / $steps}] $ms [expr {1e3 * $wall / $its}] [join $cells " | "]]
+  puts stdout [format "| %s | %d | %d | %d | %d | %.2f | %.2f | %.2f | %.3f | %s |" $label $spans $nW $neq \
+      [dict get $st lowRankEquations] $setup [expr {double($its) / $steps}] $ms [expr {1e3 * $wall / $its}] [join $cells " | "]]
   flush stdout
   return $ms
 }
 
-puts stdout "| solve | spans | wheelsets | equations | m | iterations/step | ms/step | ms/iteration | element | residual | tangent | solve | commit |"
-puts stdout "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+puts stdout "| solve | spans | wheelsets | equations | m | first step (s) | iterations/step | ms/step | ms/iteration | element | residual | tangent | solve | commit |"
+puts stdout "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
 if {$fullSteps > 0} { set full [row "full refactorisation" 7 1 $fullSteps -fullFactor] }
 foreach c $cases {
   lassign $c spans nW

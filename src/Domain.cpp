@@ -1,5 +1,7 @@
 #include "wrisees/Domain.h"
 
+#include <algorithm>
+
 #include <string>
 
 #include "wrisees/Error.h"
@@ -107,6 +109,11 @@ void Domain::removePattern(int tag) {
 
 void Domain::removeSP(int tag) {
   if (!sps_.erase(tag)) throw InputError("sp constraint " + std::to_string(tag) + " does not exist");
+  // A pattern's sp: drop its tag from the pattern too, or the next analysis looks it up.
+  for (auto& [ptag, p] : patterns_) {
+    auto& t = p->spTags;
+    t.erase(std::remove(t.begin(), t.end(), tag), t.end());
+  }
   touch();
 }
 

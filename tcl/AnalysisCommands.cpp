@@ -1,6 +1,8 @@
 // constraints, numberer, system, test, algorithm, integrator, analysis, analyze, eigen,
 // loadConst, setTime, getTime, wipe, wipeAnalysis, remove (OpenSees object lifetimes).
+#include <cctype>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 
 #include "CommandRegistry.h"
@@ -382,14 +384,36 @@ void cmdLoadConst(Session& s, Args& a) {
 }
 
 void cmdSetTime(Session& s, Args& a) {
-  double t = a.number("time");
+  double t = a.number("time");  // finite (Args::number)
   noMore(a);
   s.domain.time = s.domain.committedTime = t;
+}
+
+/// True for a printf format with exactly one floating-point conversion (flags, width and
+/// precision allowed) and no other conversion than "%%" — the only kind getTime may pass on.
+bool isOneDoubleFormat(const std::string& f) {
+  int conversions = 0;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    if (f[i] != '%') continue;
+    if (++i < f.size() && f[i] == '%') continue;
+    while (i < f.size() && std::strchr("-+ #0", f[i])) ++i;
+    while (i < f.size() && std::isdigit(static_cast<unsigned char>(f[i]))) ++i;
+    if (i < f.size() && f[i] == '.') {
+      ++i;
+      while (i < f.size() && std::isdigit(static_cast<unsigned char>(f[i]))) ++i;
+    }
+    if (i >= f.size() || !std::strchr("fFeEgGaA", f[i])) return false;
+    ++conversions;
+  }
+  return conversions == 1;
 }
 
 void cmdGetTime(Session& s, Args& a) {
   if (a.more()) {
     std::string fmt = a.str("format");
+    noMore(a);
+    if (!isOneDoubleFormat(fmt) || fmt.size() > 64)
+      a.fail("format '" + fmt + "': expected one floating-point conversion such as %.3f or %g");
     char buf[128];
     std::snprintf(buf, sizeof buf, fmt.c_str(), s.domain.committedTime);
     setResultString(a, buf);

@@ -34,7 +34,9 @@ double Args::number(const char* what) {
   Tcl_Obj* o = objv_[pos_];
   if (Tcl_GetDoubleFromObj(nullptr, o, &v) != TCL_OK)
     fail(std::string(what) + ": expected a number, got '" + Tcl_GetString(o) + "'");
-  if (std::isnan(v)) fail(std::string(what) + ": NaN is not a valid value");
+  // ±Inf would pass every later range check and surface as a singular system or a NaN.
+  if (!std::isfinite(v))
+    fail(std::string(what) + ": expected a finite number, got '" + Tcl_GetString(o) + "'");
   ++pos_;
   return v;
 }
@@ -62,6 +64,8 @@ std::vector<double> Args::numberList(const char* what) {
       double v;
       if (Tcl_GetDoubleFromObj(nullptr, elems[i], &v) != TCL_OK)
         fail(std::string(what) + ": expected a list of numbers, got '" + Tcl_GetString(elems[i]) + "'");
+      if (!std::isfinite(v))
+        fail(std::string(what) + ": expected finite numbers, got '" + Tcl_GetString(elems[i]) + "'");
       out.push_back(v);
     }
     ++pos_;

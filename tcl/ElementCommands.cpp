@@ -98,7 +98,11 @@ std::vector<std::unique_ptr<UniaxialMaterial>> readMaterials(Session& s, Args& a
 
 std::vector<int> readDirs(Args& a, std::size_t n) {
   std::vector<int> dirs;
-  while (a.nextIsInteger()) dirs.push_back(a.integer("direction") - 1);
+  while (a.nextIsInteger()) {
+    const int d = a.integer("direction");
+    if (d < 1 || d > 6) a.fail("-dir " + std::to_string(d) + ": expected a direction 1..6");
+    dirs.push_back(d - 1);
+  }
   if (dirs.size() != n)
     a.fail("-dir needs one direction per material (" + std::to_string(n) + "), got " + std::to_string(dirs.size()));
   for (std::size_t i = 0; i < dirs.size(); ++i)

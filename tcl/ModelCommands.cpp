@@ -279,7 +279,9 @@ std::unique_ptr<TimeSeries> parseSeries(Args& a, bool withTag) {
     if (type == "Constant") return std::make_unique<ConstantSeries>(tag, factor);
     return std::make_unique<LinearSeries>(tag, factor);
   }
-  if (type != "Path") a.fail("unsupported time series '" + type + "'; expected Constant, Linear or Path");
+  // "Series" is OpenSees' alias of Path.
+  if (type != "Path" && type != "Series")
+    a.fail("unsupported time series '" + type + "'; expected Constant, Linear, Path or Series");
   double dt = 0, t0 = 0;
   bool haveDt = false, useLast = false, prependZero = false, haveStart = false;
   std::vector<double> values, times, pairs;

@@ -146,6 +146,7 @@ void cmdRecorder(Session& s, Args& a) {
       qq = NodeRecorder::Quantity::Eigen;
       std::string num = q.size() > 5 ? q.substr(5) : (rest.size() > 1 ? rest[1] : "");
       try { mode = std::stoi(num); } catch (...) { a.fail("eigen needs a mode number, e.g. \"eigen 1\""); }
+      if (mode < 1) a.fail("eigen mode " + std::to_string(mode) + ": expected a mode number >= 1");
     } else a.fail("unsupported node response '" + q + "'; expected disp, vel, accel, incrDisp, reaction or \"eigen k\"");
     if (!out.file.empty()) {
       std::ofstream probe(out.file, std::ios::app);

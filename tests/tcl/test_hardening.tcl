@@ -1,0 +1,37 @@
+# Bad input found by a battery of hostile scripts (issue 11): each used to crash, read outside an
+# array or give a silently wrong number; now each is a clear error (or, for OpenSees' aliases,
+# works as in OpenSees).
+source testlib.tcl
+# getTime passed the user's word to snprintf as the format (%s, %n crashed).
+foreach f {%s %n %d "%f %f" % %5} {
+  expectError "getTime $f" [list getTime $f] "getTime: format '*': expected one floating-point conversion*"
+}
+assertTrue "getTime %.3f still works" {[getTime %.3f] eq "0.000"}
+assertTrue "getTime with text and %%" {[getTime "t=%g%%"] eq "t=0%"}
+# Non-finite numbers pass no numeric argument.
+expectError "setTime Inf" {setTime Inf} "setTime: time: expected a finite number, got 'Inf'"
+expectError "setTime -Inf" {setTime -inf} "setTime: time: expected a finite number*"
+model BasicBuilder -ndm 3 -ndf 6
+expectError "node at Inf" {node 1 0 Inf 0} "node*expected a finite number*"
+node 1 0 0 0; node 2 1 0 0 -mass 1 1 1 1 1 1
+fix 1 1 1 1 1 1 1
+uniaxialMaterial Elastic 1 1e6
+# zeroLength / twoNodeLink -dir outside 1..6 read outside the transformation.
+expectError "zeroLength -dir 0" {element zeroLength 5 1 2 -mat 1 -dir 0} "*-dir 0: expected a direction 1..6*"
+expectError "zeroLength -dir 7" {element zeroLength 5 1 2 -mat 1 -dir 7} "*-dir 7: expected a direction 1..6*"
+expectError "twoNodeLink -dir -1" {element twoNodeLink 5 1 2 -mat 1 -dir -1} "*-dir -1: expected a direction 1..6*"
+element zeroLength 5 1 2 -mat 1 1 1 1 1 1 -dir 1 2 3 4 5 6
+# recorder Node "eigen k" with k <= 0 read outside the eigenvector matrix.
+expectError "eigen 0" {recorder Node -file $::outDir/e.out -node 2 -dof 1 "eigen 0"} "*eigen mode 0: expected a mode number >= 1*"
+expectError "eigen -1" {recorder Node -file $::outDir/e.out -node 2 -dof 1 eigen -1} "*eigen mode -1: expected a mode number >= 1*"
+# timeSeries Series is OpenSees' alias of Path.
+timeSeries Series 3 -dt 0.1 -values {0 1 2}
+pattern Plain 3 3 { load 2 1 0 0 0 0 0 }
+# remove sp of a pattern's sp left its tag in the pattern: the next analyze failed with map::at.
+pattern Plain 4 "Linear" { sp 2 2 0.001 }
+remove sp 2 2
+constraints Transformation; numberer RCM; system UmfPack; test NormUnbalance 1e-8 10
+algorithm Newton; integrator LoadControl 0.1; analysis Static
+assertTrue "analyze after remove sp" {[analyze 1] == 0}
+assertClose "no prescribed uy left" [nodeDisp 2 2] 0.0 0 1e-15
+done
