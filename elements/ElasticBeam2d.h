@@ -23,6 +23,7 @@ class ElasticBeam2d : public Element {
   MatRef mass() override { return M_; }
   VecRef resistingForce() override { return P_; }
   bool isLinear() const override { return transf_.kind == CrdTransf::Kind::Linear; }
+  bool dependsOnRates() const override { return false; }
   bool hasMass() const override { return rho_ > 0.0; }
   bool response(const std::vector<std::string>& args, std::vector<double>& out) override;
 

@@ -30,6 +30,7 @@ class ElasticBeam3d : public Element {
   VecRef resistingForce() override;
   VecRef resistingForceIncInertia() override;
   bool isLinear() const override { return transf_.kind == CrdTransf::Kind::Linear; }
+  bool dependsOnRates() const override { return false; }
   bool hasMass() const override { return rho_ > 0.0; }
   bool response(const std::vector<std::string>& args, std::vector<double>& out) override;
 

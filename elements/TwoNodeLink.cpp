@@ -219,6 +219,12 @@ bool TwoNodeLink::isLinear() const {
   return true;
 }
 
+bool TwoNodeLink::dependsOnRates() const {
+  for (auto& m : mats_)
+    if (m->rateDependent()) return true;
+  return false;
+}
+
 bool TwoNodeLink::hasElementDamping() const {
   for (auto& m : mats_)
     if (m->dampTangent() != 0.0) return true;

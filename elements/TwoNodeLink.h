@@ -35,6 +35,7 @@ class TwoNodeLink : public Element {
   VecRef resistingForce() override;
   VecRef resistingForceIncInertia() override;
   bool isLinear() const override;
+  bool dependsOnRates() const override;
   bool hasMass() const override { return opt_.mass != 0.0; }
   bool hasElementDamping() const override;
   bool takesRayleigh() const override { return opt_.doRayleigh; }

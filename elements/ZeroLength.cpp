@@ -95,6 +95,12 @@ bool ZeroLength::isLinear() const {
   return true;
 }
 
+bool ZeroLength::dependsOnRates() const {
+  for (auto& m : mats_)
+    if (m->rateDependent()) return true;
+  return false;
+}
+
 bool ZeroLength::hasElementDamping() const {
   if (doRayleigh_) return false;
   for (auto& m : mats_)

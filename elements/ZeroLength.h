@@ -23,6 +23,7 @@ class ZeroLength : public Element {
   MatRef damping() override;
   VecRef resistingForce() override;
   bool isLinear() const override;
+  bool dependsOnRates() const override;
   bool hasElementDamping() const override;
   bool takesRayleigh() const override { return doRayleigh_; }
   void commit() override;

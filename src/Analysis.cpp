@@ -60,6 +60,7 @@ int Analysis::analyze(int n, double dt) {
       } catch (...) {
         if (redone) useReference(false);
         domain_.revertToLastCommit();
+      model_.invalidateElementSync();
         integrator_->start(model_);
         domain_.flushRecorders();
         throw;
@@ -69,6 +70,7 @@ int Analysis::analyze(int n, double dt) {
         ++stats_.fallbackSteps;
         stats_.abandonedIterations += std::max(0, test_->iterations() - 1);  // the test counts one ahead
         domain_.revertToLastCommit();
+      model_.invalidateElementSync();
         integrator_->start(model_);
         redone = true;
         continue;
@@ -78,6 +80,7 @@ int Analysis::analyze(int n, double dt) {
     if (rc < 0) {
       if (redone) useReference(false);
       domain_.revertToLastCommit();
+      model_.invalidateElementSync();
       integrator_->start(model_);
       domain_.flushRecorders();
       std::cerr << "WARNING: analyze - the algorithm failed at step " << step + 1 << " of " << n

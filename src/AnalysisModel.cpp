@@ -30,12 +30,17 @@ void AnalysisModel::setUp(const HandlerOptions& h, NumbererType n) {
   map.build(domain, h, n);
   elements.clear();
   for (auto& [tag, e] : domain.elements()) elements.push_back(e.get());
+  rateElements_.clear();
+  for (Element* e : elements)
+    if (e->dependsOnRates()) rateElements_.push_back(e);
+  syncValid_ = false;
   assembler.build(domain, map);
   const int neq = map.numEquations();
   for (Eigen::VectorXd* v : {&U, &V, &A, &Uc, &Vc, &Ac, &R, &dU, &lastX_, &rnl_}) v->setZero(neq);
   rnlSupport_.clear();
   rSupport_.clear();
   linearStale_ = xValid_ = correctionExact_ = residualSparse_ = rnlValid_ = false;
+  fullMatrixCurrent_ = fullExact_ = false;
   patternAnalyzed_ = false;
   factorValid_ = false;
   lowRankBuilt_ = false;
@@ -60,10 +65,27 @@ void AnalysisModel::pushTrial(bool withRates) {
   map.setNodeTrial(U, withRates ? &V : nullptr, withRates ? &A : nullptr);
   for (Element* e : elements) e->update();
   linearStale_ = xValid_ = correctionExact_ = false;
+  Usync_ = U;
+  syncValid_ = true;
 }
 
-void AnalysisModel::pushCorrection(bool withRates) {
-  const bool exact = xValid_ && lowRankActive_ && dU.size() == lastX_.size() &&
+void AnalysisModel::pushPredictor(bool withRates) {
+  const bool gChanged = map.refreshPrescribed(domain);
+  const bool same = syncValid_ && !linearStale_ && !gChanged && Usync_.size() == U.size() &&
+                    std::equal(U.data(), U.data() + U.size(), Usync_.data());
+  if (!same) {
+    pushTrial(withRates);
+    return;
+  }
+  ScopeTimer timer(times.element);
+  map.setNodeTrial(U, withRates ? &V : nullptr, withRates ? &A : nullptr);
+  for (Element* e : rateElements_) e->update();
+  xValid_ = correctionExact_ = false;
+}
+
+void AnalysisModel::pushCorrection(bool withRates, double c1, double c2, double c3) {
+  const bool exact = xValid_ && c1 == fc1_ && c2 == fc2_ && c3 == fc3_ &&
+                     dU.size() == lastX_.size() &&
                      std::equal(dU.data(), dU.data() + dU.size(), lastX_.data());
   if (!exact) {
     pushTrial(withRates);
@@ -71,8 +93,10 @@ void AnalysisModel::pushCorrection(bool withRates) {
   }
   ScopeTimer timer(times.element);
   map.setNodeTrial(U, withRates ? &V : nullptr, withRates ? &A : nullptr);
-  lowRank_.updateNonlinearElements();
+  fullExact_ = !lowRankActive_;
+  if (!fullExact_) lowRank_.updateNonlinearElements();
   linearStale_ = true;
+  syncValid_ = false;
   xValid_ = false;
   correctionExact_ = true;
 }
@@ -80,8 +104,14 @@ void AnalysisModel::pushCorrection(bool withRates) {
 void AnalysisModel::syncElements() {
   if (!linearStale_) return;
   ScopeTimer timer(times.element);
-  lowRank_.updateLinearElements();
+  if (fullExact_)
+    for (Element* e : elements) e->update();
+  else
+    lowRank_.updateLinearElements();
   linearStale_ = false;
+  // The nonlinear elements were updated at this U by the correction, the linear ones now.
+  Usync_ = U;
+  syncValid_ = true;
 }
 
 void AnalysisModel::formAndFactor(double c1, double c2, double c3, TangentKind kind) {
@@ -111,6 +141,7 @@ void AnalysisModel::formAndFactor(double c1, double c2, double c3, TangentKind k
 
 void AnalysisModel::factorFull(double c1, double c2, double c3, TangentKind kind) {
   lowRankActive_ = false;
+  fullMatrixCurrent_ = false;
   assembler.assembleMatrix(c1, c2, c3, kind);
   auto& Amat = assembler.matrix();
   if (solver_->requiresSymmetric() && !assembler.isSymmetric())
@@ -141,6 +172,7 @@ void AnalysisModel::factorFull(double c1, double c2, double c3, TangentKind kind
   }
   ++numFactor_;
   factorValid_ = true;
+  fullMatrixCurrent_ = true;
   fc1_ = c1;
   fc2_ = c2;
   fc3_ = c3;
@@ -148,6 +180,13 @@ void AnalysisModel::factorFull(double c1, double c2, double c3, TangentKind kind
 }
 
 void AnalysisModel::formResidual(bool dynamic) {
+  if (correctionExact_ && fullExact_) {
+    ScopeTimer timer(times.residual);
+    correctionExact_ = false;
+    R.noalias() -= assembler.matrix() * lastX_;
+    residualSparse_ = false;
+    return;
+  }
   if (correctionExact_) {
     // A x = r exactly, so r − A_lin x = rnl_old + B x_J: the new residual is that minus the old
     // nonlinear part plus the new one, on J and the nonlinear elements' equations only.
@@ -194,7 +233,9 @@ void AnalysisModel::solve() {
     xValid_ = rnlValid_;
   } else {
     solver_->solve(R, dU);
-    xValid_ = false;
+    // With every element linear, the factorised matrix is the tangent itself.
+    xValid_ = lowRankEnabled_ && fullMatrixCurrent_ && assembler.allLinear();
+    if (xValid_) lastX_ = dU;
   }
   if (!dU.allFinite()) throw NumericalError("system " + solver_->name + ": the solution is not finite");
 }

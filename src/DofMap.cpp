@@ -243,8 +243,14 @@ void DofMap::build(Domain& d, const HandlerOptions& h, NumbererType numberer) {
   refreshPrescribed(d);
 }
 
-void DofMap::refreshPrescribed(const Domain& d) {
-  for (std::size_t s = 0; s < slotSP_.size(); ++s) g_[s] = d.sps().at(slotSP_[s]).currentValue;
+bool DofMap::refreshPrescribed(const Domain& d) {
+  bool changed = false;
+  for (std::size_t s = 0; s < slotSP_.size(); ++s) {
+    const double v = d.sps().at(slotSP_[s]).currentValue;
+    changed = changed || v != g_[s];
+    g_[s] = v;
+  }
+  return changed;
 }
 
 void DofMap::setNodeTrial(const Eigen::VectorXd& U, const Eigen::VectorXd* V,

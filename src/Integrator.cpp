@@ -47,12 +47,12 @@ void LoadControl::newStep(AnalysisModel& m, double) {
   m.U = m.Uc;
   m.domain.time = m.domain.committedTime + dLambda_;
   m.domain.applyLoads(m.domain.time);
-  m.pushTrial(false);
+  m.pushPredictor(false);
 }
 
 void LoadControl::update(AnalysisModel& m) {
   m.U += m.dU;
-  m.pushCorrection(false);
+  m.pushCorrection(false, c1_, c2_, c3_);
 }
 
 Newmark::Newmark(double gamma, double beta) : gamma_(gamma), beta_(beta) {
@@ -70,14 +70,14 @@ void Newmark::newStep(AnalysisModel& m, double dt) {
   m.A = (1.0 - 0.5 / beta_) * m.Ac - m.Vc / (beta_ * dt);
   m.domain.time = m.domain.committedTime + dt;
   m.domain.applyLoads(m.domain.time);
-  m.pushTrial(true);
+  m.pushPredictor(true);
 }
 
 void Newmark::update(AnalysisModel& m) {
   m.U += m.dU;
   m.V += c2_ * m.dU;
   m.A += c3_ * m.dU;
-  m.pushCorrection(true);
+  m.pushCorrection(true, c1_, c2_, c3_);
 }
 
 }  // namespace wrisees

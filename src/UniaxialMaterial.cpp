@@ -73,6 +73,11 @@ bool ParallelMaterial::isLinear() const {
     if (!m->isLinear()) return false;
   return true;
 }
+bool ParallelMaterial::rateDependent() const {
+  for (auto& m : mats_)
+    if (m->rateDependent()) return true;
+  return false;
+}
 void ParallelMaterial::commit() {
   for (auto& m : mats_) m->commit();
 }

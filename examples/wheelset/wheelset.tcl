@@ -13,7 +13,8 @@
 #          "-trainAfter 1000 -train {-inputs 37}" (auto)
 # systemOptions  options of the transient's `system SparseGeneral`, e.g. -fullFactor to
 #          refactorise the whole matrix every iteration instead of the low-rank update
-#          (docs/fe-core.md §5b; same iterates, for comparison)
+#          (docs/fe-core.md §5b; same iterates, for comparison); "-numberer Plain" in the
+#          list changes the equation numbering (round-off only: a sensitivity probe)
 #
 # Model reading (beyond the bridge, see examples/bridge/seven_span.tcl):
 #  * Table 3: M_w = 933 kg, J_xx / J_yy / J_zz = 461.4 / 61.6 / 461.4 kg m^2 (roll, spin,
@@ -37,6 +38,11 @@ set le0     [expr {$argc > 3 ? [lindex $argv 3] : 0.6}]
 set extra   [expr {$argc > 4 ? [lindex $argv 4] : ""}]
 set more    [expr {$argc > 5 ? [lindex $argv 5] : ""}]
 set sysOpts [expr {$argc > 6 ? [lindex $argv 6] : ""}]
+set numberer RCM
+if {[set k [lsearch -exact $sysOpts -numberer]] >= 0} {
+  set numberer [lindex $sysOpts [expr {$k + 1}]]
+  set sysOpts [lreplace $sysOpts $k [expr {$k + 1}]]
+}
 file mkdir $outDir
 
 source [file join [file dirname [info script]] .. bridge seven_span_model.tcl]
@@ -91,7 +97,7 @@ recorder Element -file $outDir/contact_left.out -time -ele 90011 contactForce
 recorder Element -file $outDir/contact_right.out -time -ele 90012 contactForce
 recorder Element -file $outDir/creepage_left.out -time -ele 90011 creepage
 # KLU; the linear part is factorised once and the WRI blocks enter by a low-rank update.
-constraints Transformation; numberer RCM; system SparseGeneral {*}$sysOpts
+constraints Transformation; numberer $numberer; system SparseGeneral {*}$sysOpts
 # The BP tangent is an approximation: Newton converges linearly near the end, so allow more.
 set maxIter [expr {$tangent in {BP auto} ? 60 : 20}]
 test NormUnbalance 0.1 $maxIter; algorithm Newton; integrator Newmark 0.5 0.25

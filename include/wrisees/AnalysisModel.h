@@ -36,9 +36,17 @@ class AnalysisModel {
   /// The same after a correction U += dU (V += c2 dU, A += c3 dU). When dU is exactly the last
   /// low-rank solve's answer, only the nonlinear elements are updated and the next residual is
   /// formed on the active set alone (docs/fe-core.md §5b); otherwise as pushTrial.
-  void pushCorrection(bool withRates);
+  /// (c1, c2, c3) are the integrator's current coefficients: the shortcut needs the factorised
+  /// matrix to be the current one.
+  void pushCorrection(bool withRates, double c1, double c2, double c3);
   /// Bring every element up to the nodes' trial state (before a commit or a full residual).
   void syncElements();
+  /// After a predictor (newStep): as pushTrial, but when the displacements and prescribed values
+  /// are those every element was last updated with, only elements whose state depends on rates
+  /// are updated (Newmark and LoadControl keep U in the predictor).
+  void pushPredictor(bool withRates);
+  /// Element states no longer match the last update (after a revert to the committed state).
+  void invalidateElementSync() { syncValid_ = false; }
   /// Form c1*K + c2*C + c3*M and factorise it, reusing the last factorisation when the
   /// model is linear and the coefficients are unchanged. With few nonlinear DOFs the linear
   /// part is factorised once and the rest solved by a low-rank update (docs/fe-core.md §5b).
@@ -51,6 +59,7 @@ class AnalysisModel {
   TimeBreakdown times;
   void invalidateFactorization() {
     factorValid_ = false;
+    fullMatrixCurrent_ = false;
     lowRank_.invalidate();
   }
   /// Full factorisations of A (the low-rank path counts its own in lowRankStats()).
@@ -84,7 +93,14 @@ class AnalysisModel {
   bool correctionExact_ = false;  ///< the last correction applied lastX_ unchanged
   bool residualSparse_ = false;   ///< R is zero outside rSupport_
   bool rnlValid_ = false;         ///< rnl_ is the nonlinear part of the current R
+  // All-linear models: after an exact full solve R_new = R − A x (one sparse product), and the
+  // elements are updated once before the commit instead of every iteration.
+  bool fullMatrixCurrent_ = false;  ///< assembler.matrix() holds the factorised matrix
+  bool fullExact_ = false;          ///< the pending exact correction is a full-path one
   Eigen::VectorXd lastX_, rnl_;
+  Eigen::VectorXd Usync_;  ///< U of the last update of every element
+  bool syncValid_ = false;
+  std::vector<Element*> rateElements_;  ///< elements with dependsOnRates()
   std::vector<int> rnlSupport_, rSupport_;
   double fc1_ = 0, fc2_ = 0, fc3_ = 0;
   TangentKind fkind_ = TangentKind::Current;

@@ -47,8 +47,8 @@ class DofMap {
   const std::vector<PenaltyRow>& penaltyRows() const { return penalty_; }
   const std::vector<Node*>& nodes() const { return nodeList_; }
 
-  /// Current prescribed values (from the SP constraints' currentValue).
-  void refreshPrescribed(const Domain& d);
+  /// Current prescribed values (from the SP constraints' currentValue); true if any changed.
+  bool refreshPrescribed(const Domain& d);
   double prescribed(int slot) const { return g_[slot]; }
 
   /// Node trial response from equation vectors (V, A may be null: left unchanged).

@@ -43,6 +43,9 @@ class Element {
 
   /// True when K, C and M are constant (lets the analysis reuse a factorisation).
   virtual bool isLinear() const { return false; }
+  /// True when update() reads the nodes' velocities or accelerations; false lets an analysis skip
+  /// the update after a predictor that keeps the displacements (Newmark, LoadControl).
+  virtual bool dependsOnRates() const { return true; }
   virtual bool hasMass() const { return false; }
   virtual bool hasElementDamping() const { return false; }
   virtual void commit();

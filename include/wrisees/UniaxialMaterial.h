@@ -19,6 +19,8 @@ class UniaxialMaterial {
   virtual double dampTangent() const = 0;
   /// True when stress is linear in (strain, rate) with constant tangents.
   virtual bool isLinear() const = 0;
+  /// True when the stress depends on the strain rate (then an element using it reads velocities).
+  virtual bool rateDependent() const { return true; }
   virtual void commit() {}
   virtual void revertToLastCommit() {}
   virtual void revertToStart() {}
@@ -44,6 +46,7 @@ class ElasticMaterial : public UniaxialMaterial {
   double initialTangent() const override { return E_; }
   double dampTangent() const override { return eta_; }
   bool isLinear() const override { return E_ == Eneg_; }
+  bool rateDependent() const override { return eta_ != 0.0; }
   std::unique_ptr<UniaxialMaterial> copy() const override;
 
  private:
@@ -77,6 +80,7 @@ class ParallelMaterial : public UniaxialMaterial {
   double initialTangent() const override;
   double dampTangent() const override;
   bool isLinear() const override;
+  bool rateDependent() const override;
   void commit() override;
   void revertToLastCommit() override;
   void revertToStart() override;
