@@ -19,7 +19,7 @@ proc beamWithColumn {} {
   element elasticBeamColumn 200 100 21 0.004 2e11 2e-6 2
   rayleigh 0.1 0 0.0002 0
 }
-proc transient {algo system {sysOpts ""}} {
+proc transient {algo system {sysOpts ""} {dts 0.002}} {
   beamWithColumn
   timeSeries Path 1 -dt 0.01 -values {0 1 0.5 -1 0 0.3 0 1}
   pattern Plain 1 1 { load 21 2.0e4 -6.0e5 0; load 11 0 -1e4 0 }
@@ -28,7 +28,8 @@ proc transient {algo system {sysOpts ""}} {
   integrator Newmark 0.5 0.25; analysis Transient
   set h {}
   for {set i 0} {$i < 60} {incr i} {
-    if {[analyze 1 0.002] != 0} { error "$algo $system $sysOpts: step $i failed" }
+    set dt [lindex $dts [expr {$i % [llength $dts]}]]
+    if {[analyze 1 $dt] != 0} { error "$algo $system $sysOpts: step $i failed" }
     lappend h [nodeDisp 21 1] [nodeDisp 21 2] [nodeDisp 11 3]
   }
   return [list $h [analysisStats]]
@@ -50,6 +51,14 @@ foreach algo {Newton ModifiedNewton KrylovNewton NewtonLineSearch {Newton -initi
   assertTrue "$algo: the low-rank run formed through the update" {[dict get $st lowRankFormations] > 0}
   assertTrue "$algo: one linear factorisation for the whole run" {[dict get $st linearFactorizations] == 1}
   assertTrue "$algo: 3 active equations (the column top, node 21)" {[dict get $st lowRankEquations] == 3}
+}
+# A factorisation kept across a change of dt (Newton -factorOnce, ModifiedNewton): the
+# shortcut residual needs the factorised coefficients to be the current ones, else it must
+# assemble in full (a wrong residual here would change the history).
+foreach algo {{Newton -factorOnce} ModifiedNewton} {
+  lassign [transient $algo UmfPack -fullFactor {0.002 0.0018}] ref refStats
+  lassign [transient $algo UmfPack "" {0.002 0.0018}] h st
+  compareHistories "$algo, changing dt" $h $ref
 }
 # The same with the other solver kinds (ProfileSPD: the P-Delta block is symmetric).
 lassign [transient Newton UmfPack -fullFactor] ref refStats
