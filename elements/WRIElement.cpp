@@ -285,4 +285,10 @@ bool WRIElement::response(const std::vector<std::string>& args, std::vector<doub
   return true;
 }
 
+std::string WRIElement::singularHint() const {
+  if (result_.nPatches > 0) return "";
+  return "element WRI " + std::to_string(tag()) +
+         ": the wheel is not in contact with its rail, so nothing holds it against the rail";
+}
+
 }  // namespace wrisees

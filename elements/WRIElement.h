@@ -59,6 +59,7 @@ class WRIElement : public Element {
   void commit() override;
   void revertToLastCommit() override { bpFormsThisStep_ = 0; }
   bool useReferenceTangent(bool on) override;
+  std::string singularHint() const override;
 
   /// True while the network's tangent is in use (BP mode, or auto mode once trained).
   bool usingBP() const { return bp_ && moving_ && !reference_; }

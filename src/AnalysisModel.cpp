@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "wrisees/Domain.h"
@@ -152,7 +153,9 @@ void AnalysisModel::factorFull(double c1, double c2, double c3, TangentKind kind
     solver_->analyzePattern(Amat);
     patternAnalyzed_ = true;
   }
-  if (!solver_->factorize(Amat)) {
+  // A numerically singular matrix factorises with round-off pivots and gives garbage (a wheel
+  // off its rail, a mechanism): treat it as singular, as the dense LU does.
+  if (!solver_->factorize(Amat) || !(solver_->rcondEstimate() > kSingularRcond)) {
     factorValid_ = false;
     // Point at a DOF with nothing attached, the usual cause.
     std::string where;
@@ -166,9 +169,18 @@ void AnalysisModel::factorFull(double c1, double c2, double c3, TangentKind kind
                 " has no stiffness" + (c3 != 0.0 ? " or mass" : "") + ")";
       }
     }
+    std::string hints;
+    for (Element* e : elements)
+      if (std::string h = e->singularHint(); !h.empty()) hints += (hints.empty() ? " -- " : "; ") + h;
+    if (where.empty() && solver_->rcondEstimate() > 0.0 && solver_->rcondEstimate() < 1.0)
+    {
+      char buf[48];
+      std::snprintf(buf, sizeof buf, "%.1e", solver_->rcondEstimate());
+      where = std::string(" (reciprocal condition estimate ") + buf + ")";
+    }
     throw NumericalError("system " + solver_->name + ": the system of equations is singular" +
                          (solver_->requiresSymmetric() ? " or not positive definite" : "") + where +
-                         "; check fix, constraints and element connectivity");
+                         "; check fix, constraints and element connectivity" + hints);
   }
   ++numFactor_;
   factorValid_ = true;
@@ -237,7 +249,8 @@ void AnalysisModel::solve() {
     xValid_ = lowRankEnabled_ && fullMatrixCurrent_ && assembler.allLinear();
     if (xValid_) lastX_ = dU;
   }
-  if (!dU.allFinite()) throw NumericalError("system " + solver_->name + ": the solution is not finite");
+  // A failed step, not an error: the caller's retry (or the BPTS fallback) can still recover.
+  if (!dU.allFinite()) throw StepFailure("system " + solver_->name + ": the solution is not finite");
 }
 
 }  // namespace wrisees

@@ -176,21 +176,23 @@ void Domain::commit() {
 }
 
 void Domain::revertToLastCommit() {
+  // Time first: an element whose state depends on it (the WRI contact station) must be updated
+  // at the committed time, not at the failed step's.
+  time = committedTime;
   for (auto& [t, n] : nodes_) n->revertToLastCommit();
   for (auto& [t, e] : elements_) {
     e->revertToLastCommit();
     e->update();
   }
-  time = committedTime;
 }
 
 void Domain::revertToStart() {
+  time = committedTime = 0.0;
   for (auto& [t, n] : nodes_) n->revertToStart();
   for (auto& [t, e] : elements_) {
     e->revertToStart();
     e->update();
   }
-  time = committedTime = 0.0;
 }
 
 void Domain::record() {

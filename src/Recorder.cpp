@@ -1,6 +1,13 @@
 #include "wrisees/Recorder.h"
 
-#include <iomanip>
+#include <algorithm>
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 
 #include "wrisees/Domain.h"
 #include "wrisees/Error.h"
@@ -8,8 +15,31 @@
 
 namespace wrisees {
 
-void FileRecorder::flush() {
-  if (opened_) stream_.flush();
+FileRecorder::FileRecorder(RecorderOutput out) : out_(std::move(out)) {
+  if (out_.file.empty()) return;
+  fd_ = openFile(true);
+  if (out_.closeOnWrite) {
+    ::close(fd_);
+    fd_ = -1;
+  }
+}
+
+FileRecorder::~FileRecorder() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+int FileRecorder::openFile(bool truncate) const {
+  const int fd = ::open(out_.file.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC | (truncate ? O_TRUNC : O_APPEND), 0644);
+  if (fd < 0)
+    throw InputError("recorder: cannot open file '" + out_.file + "' for writing: " + std::strerror(errno));
+  return fd;
+}
+
+void FileRecorder::append(double v) {
+  // The text of std::ostream with setprecision(p): %.{p}g, or %.{p}e with -scientific.
+  char buf[64];
+  const int n = std::snprintf(buf, sizeof buf, out_.scientific ? "%.*e" : "%.*g", out_.precision, v);
+  line_.append(buf, static_cast<std::size_t>(std::max(0, std::min(n, static_cast<int>(sizeof buf) - 1))));
 }
 
 bool FileRecorder::due(double time) {
@@ -24,29 +54,34 @@ bool FileRecorder::due(double time) {
 
 void FileRecorder::writeRow(double time, const std::vector<double>& values) {
   if (out_.file.empty()) return;
-  if (!opened_) {
-    stream_.open(out_.file, std::ios::out | std::ios::trunc);
-    if (!stream_) throw InputError("recorder: cannot open file '" + out_.file + "' for writing");
-    opened_ = true;
-    stream_ << std::setprecision(out_.precision);
-    if (out_.scientific) stream_ << std::scientific;
-  } else if (out_.closeOnWrite && !stream_.is_open()) {
-    stream_.open(out_.file, std::ios::out | std::ios::app);
-    stream_ << std::setprecision(out_.precision);
-    if (out_.scientific) stream_ << std::scientific;
-  }
+  line_.clear();
   bool first = true;
   if (out_.echoTime) {
-    stream_ << time;
+    append(time);
     first = false;
   }
   for (double v : values) {
-    if (!first) stream_ << out_.separator;
-    stream_ << v;
+    if (!first) line_.push_back(out_.separator);
+    append(v);
     first = false;
   }
-  stream_ << '\n';
-  if (out_.closeOnWrite) stream_.close();
+  line_.push_back('\n');
+  const int fd = out_.closeOnWrite ? openFile(false) : fd_;
+  const char* p = line_.data();
+  std::size_t left = line_.size();
+  while (left > 0) {
+    const ssize_t w = ::write(fd, p, left);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) {
+      const int err = errno;
+      if (out_.closeOnWrite) ::close(fd);
+      throw InputError("recorder: writing '" + out_.file + "' failed: " +
+                       (w < 0 ? std::strerror(err) : "nothing written"));
+    }
+    p += w;
+    left -= static_cast<std::size_t>(w);
+  }
+  if (out_.closeOnWrite) ::close(fd);
 }
 
 NodeRecorder::NodeRecorder(RecorderOutput out, std::vector<int> nodes, std::vector<int> dofs,

@@ -148,10 +148,10 @@ void cmdRecorder(Session& s, Args& a) {
       try { mode = std::stoi(num); } catch (...) { a.fail("eigen needs a mode number, e.g. \"eigen 1\""); }
       if (mode < 1) a.fail("eigen mode " + std::to_string(mode) + ": expected a mode number >= 1");
     } else a.fail("unsupported node response '" + q + "'; expected disp, vel, accel, incrDisp, reaction or \"eigen k\"");
-    if (!out.file.empty()) {
-      std::ofstream probe(out.file, std::ios::app);
-      if (!probe) a.fail("cannot open file '" + out.file + "' for writing");
-    }
+    const std::size_t words = qq == NodeRecorder::Quantity::Eigen && q.size() == 5 ? 2 : 1;
+    if (rest.size() > words)
+      a.fail("unexpected '" + rest[words] + "' after the response '" + q +
+             "'; a Node recorder records one response (use one recorder per response)");
     r = std::make_unique<NodeRecorder>(out, tags, dofs, qq, mode);
   } else {
     // Check the response once on the first existing element.
@@ -176,7 +176,9 @@ void cmdPrint(Session& s, Args& a) {
   while (a.more()) {
     std::string f = a.str("option");
     if (f == "-file") {
-      file.open(a.str("file name"), std::ios::app);
+      const std::string name = a.str("file name");
+      file.open(name, std::ios::app);
+      if (!file) a.fail("-file '" + name + "': cannot open the file for writing");
       os = &file;
     } else if (f == "-node") {
       nodes = a.nextIsInteger() ? a.integerList("node tag") : std::vector<int>{};
@@ -188,6 +190,7 @@ void cmdPrint(Session& s, Args& a) {
       a.fail("-JSON output is not supported");
     } else {
       file.open(f, std::ios::app);
+      if (!file) a.fail("'" + f + "': cannot open the file for writing");
       os = &file;
     }
   }

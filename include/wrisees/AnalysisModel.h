@@ -24,6 +24,8 @@ struct TimeBreakdown {
 
 class AnalysisModel {
  public:
+  /// Below this reciprocal condition estimate of a factorisation the system counts as singular.
+  static constexpr double kSingularRcond = 1e-15;
   explicit AnalysisModel(Domain& d) : domain(d) {}
 
   /// (Re)build maps, pattern and symbolic factorisation if the domain changed.

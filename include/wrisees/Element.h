@@ -69,6 +69,10 @@ class Element {
   /// The analysis uses this to redo a failed or abandoned step (docs/fe-core.md §5a).
   virtual bool useReferenceTangent(bool /*on*/) { return false; }
 
+  /// Why this element may make the system singular in its current state ("" if nothing to say);
+  /// added to the singular-system error (the WRI element: the wheel is not in contact).
+  virtual std::string singularHint() const { return ""; }
+
   /// Named response for recorders and eleResponse; false when the name is unknown.
   virtual bool response(const std::vector<std::string>& args, std::vector<double>& out);
 

@@ -1,7 +1,8 @@
 // Node and element recorders writing OpenSees' plain-text format (one line per
-// committed step, values separated by one space, default 6 significant digits).
+// committed step, values separated by one space, default 6 significant digits). Each line goes
+// to the file in one write when its step is committed: a file holds whole lines up to the last
+// committed step even after an error, SIGTERM or SIGKILL (docs/commands.md, recorder).
 #pragma once
-#include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -29,21 +30,30 @@ struct RecorderOutput {
   bool closeOnWrite = false;
 };
 
-/// Shared file handling: opens (truncates) at the first record, formats rows.
+/// Shared file handling: the file is created (truncated) with the recorder, so a path that
+/// cannot be written is an error of the `recorder` command; rows are formatted into a buffer and
+/// written whole, unbuffered; a failed write (disk full) is an error naming the file.
 class FileRecorder : public Recorder {
  public:
-  explicit FileRecorder(RecorderOutput out) : out_(std::move(out)) {}
-  void flush() override;
+  explicit FileRecorder(RecorderOutput out);
+  ~FileRecorder() override;
+  FileRecorder(const FileRecorder&) = delete;
+  FileRecorder& operator=(const FileRecorder&) = delete;
+  void flush() override {}
 
  protected:
   bool due(double time);
   void writeRow(double time, const std::vector<double>& values);
 
   RecorderOutput out_;
-  std::ofstream stream_;
-  bool opened_ = false;
+  int fd_ = -1;
   double nextTime_ = 0.0;
   std::vector<double> row_;
+  std::string line_;
+
+ private:
+  void append(double v);
+  int openFile(bool truncate) const;
 };
 
 class NodeRecorder : public FileRecorder {

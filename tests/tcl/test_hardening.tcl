@@ -24,6 +24,10 @@ element zeroLength 5 1 2 -mat 1 1 1 1 1 1 -dir 1 2 3 4 5 6
 # recorder Node "eigen k" with k <= 0 read outside the eigenvector matrix.
 expectError "eigen 0" {recorder Node -file $::outDir/e.out -node 2 -dof 1 "eigen 0"} "*eigen mode 0: expected a mode number >= 1*"
 expectError "eigen -1" {recorder Node -file $::outDir/e.out -node 2 -dof 1 eigen -1} "*eigen mode -1: expected a mode number >= 1*"
+# A Node recorder records one response; extra words were silently ignored.
+expectError "recorder disp vel" {recorder Node -file $::outDir/dv.out -node 2 -dof 1 disp vel} "*unexpected 'vel' after the response 'disp'*"
+# print -file into a missing folder was ignored.
+expectError "print -file missing folder" {print -file /nonexistent/dir/p.txt -node 2} "*-file '/nonexistent/dir/p.txt': cannot open the file for writing*"
 # timeSeries Series is OpenSees' alias of Path.
 timeSeries Series 3 -dt 0.1 -values {0 1 2}
 pattern Plain 3 3 { load 2 1 0 0 0 0 0 }
@@ -34,4 +38,21 @@ constraints Transformation; numberer RCM; system UmfPack; test NormUnbalance 1e-
 algorithm Newton; integrator LoadControl 0.1; analysis Static
 assertTrue "analyze after remove sp" {[analyze 1] == 0}
 assertClose "no prescribed uy left" [nodeDisp 2 2] 0.0 0 1e-15
+# A wheel held only by its contact but 1 mm above the rail: the singular-system error says so,
+# with every solver kind (KLU and UMFPACK used to return an increment from round-off pivots).
+foreach system {UmfPack SparseGeneral BandGeneral FullGeneral} {
+  wipe
+  model BasicBuilder -ndm 3 -ndf 6
+  node 1 0.0 0.75 0.0; node 2 1.0 0.75 0.0
+  node 10 0.4 0.75 [expr {0.45 + 1.0e-3}]
+  fix 1 1 1 1 1 1 1; fix 2 1 1 1 1 1 1; fix 10 1 1 0 1 1 1
+  element WRI 1 10 -rail 1 2 -v 0 -side left -wheel conical 0.0 -railProfile circle 0.3 -cant 0 \
+      -r0 0.45 -E 2.06e11 -nu 0.3 -creep none
+  timeSeries Linear 1
+  pattern Plain 1 1 { load 10 0 0 -1.0e5 0 0 0 }
+  constraints Transformation; numberer RCM; system $system
+  test NormUnbalance 1e-6 20 0; algorithm Newton; integrator LoadControl 0.25
+  analysis Static
+  expectError "$system: wheel off the rail" {analyze 1} "*singular*element WRI 1: the wheel is not in contact with its rail*"
+}
 done
