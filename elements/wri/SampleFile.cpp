@@ -1,5 +1,6 @@
 #include "SampleFile.h"
 
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 
@@ -66,11 +67,32 @@ std::vector<Sample> readSamples(const std::string& path, SampleHeader* header) {
     std::fclose(f);
     throw std::runtime_error("'" + path + "': unsupported sample file version or layout");
   }
+  const int nRec = h.version == 1 ? kRecordDoublesV1 : kRecordDoubles;
+  // The size must be what the header says before anything is allocated: a wrong version or
+  // count would otherwise be read misaligned, or reserve gigabytes.
+  const long dataStart = std::ftell(f);
+  std::fseek(f, 0, SEEK_END);
+  const long size = std::ftell(f);
+  std::fseek(f, dataStart, SEEK_SET);
+  const unsigned long long recBytes = sizeof(double) * static_cast<unsigned long long>(nRec);
+  if (size < dataStart || (static_cast<unsigned long long>(size - dataStart)) % recBytes != 0 ||
+      static_cast<unsigned long long>(size - dataStart) / recBytes != h.count) {
+    std::fclose(f);
+    throw std::runtime_error("'" + path + "': header says " + std::to_string(h.count) +
+                             " samples of version " + std::to_string(h.version) + ", but the file holds " +
+                             std::to_string(size - dataStart) + " bytes of records (" +
+                             std::to_string(recBytes) + " bytes each)");
+  }
   std::vector<Sample> out;
   out.reserve(h.count);
   double rec[kRecordDoubles];
-  const int nRec = h.version == 1 ? kRecordDoublesV1 : kRecordDoubles;
   while (std::fread(rec, sizeof(double), nRec, f) == static_cast<std::size_t>(nRec)) {
+    for (int i = 0; i < nRec; ++i)
+      if (!std::isfinite(rec[i])) {
+        std::fclose(f);
+        throw std::runtime_error("'" + path + "': sample " + std::to_string(out.size() + 1) +
+                                 " holds a non-finite value (entry " + std::to_string(i) + ")");
+      }
     Sample s;
     int k = 0;
     s.time = rec[k++];

@@ -1,6 +1,7 @@
 // BPTS sample files: what is written is read back bit for bit; bad files are refused.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "SampleFile.h"
@@ -47,4 +48,49 @@ TEST(SampleFile, RoundTripAndErrors) {
   }
   EXPECT_THROW(readSamples(path), std::runtime_error);
   EXPECT_THROW(readSamples("/no/such/file"), std::runtime_error);
+}
+
+namespace {
+// Rewrites the header of a sample file (after the 8-byte magic) through f(header).
+template <class F>
+void patchHeader(const std::string& path, F f) {
+  std::fstream io(path, std::ios::in | std::ios::out | std::ios::binary);
+  SampleHeader h;
+  io.seekg(8);
+  io.read(reinterpret_cast<char*>(&h), sizeof h);
+  f(h);
+  io.seekp(8);
+  io.write(reinterpret_cast<const char*>(&h), sizeof h);
+}
+std::string writeTwo(const std::string& path, double poison) {
+  SampleWriter w(path, TangentMode::CTS, 1);
+  Sample s;
+  s.u = Vec18::Ones();
+  s.v = Vec18::Zero();
+  s.dRw_du = s.dRr_du = s.dRw_dv = s.dRr_dv = Mat6x18::Zero();
+  w.write(s);
+  s.u[3] = poison;
+  w.write(s);
+  return path;
+}
+}  // namespace
+
+// The header is checked against the file size before anything is allocated, and non-finite
+// samples are refused (they used to be trained on, or make reserve() throw bad_alloc).
+TEST(SampleFile, HeaderAndValuesAreChecked) {
+  const std::string path = ::testing::TempDir() + "/samples_bad.bin";
+  writeTwo(path, 1.0);
+  EXPECT_EQ(readSamples(path).size(), 2u);
+  patchHeader(path, [](SampleHeader& h) { h.count = 1ull << 60; });
+  EXPECT_THROW(readSamples(path), std::runtime_error);
+  writeTwo(path, 1.0);
+  patchHeader(path, [](SampleHeader& h) { h.version = 1; });  // records of the other length
+  EXPECT_THROW(readSamples(path), std::runtime_error);
+  writeTwo(path, std::nan(""));
+  try {
+    readSamples(path);
+    ADD_FAILURE() << "a NaN sample was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("sample 2 holds a non-finite value"), std::string::npos) << e.what();
+  }
 }
