@@ -297,9 +297,14 @@ BPNetwork BPNetwork::load(const std::string& path) {
   std::string k1, k2, k3, k4;
   int nin, nout, H, G;
   f >> k1 >> nin >> k2 >> nout >> k3 >> H >> k4 >> G;
+  // Bounds before any allocation: a corrupt or hostile header must not reserve gigabytes.
+  constexpr int kMaxInputs = 1000, kMaxOutputs = 100000, kMaxHidden = 10000;
   if (!f || k1 != "inputs" || k2 != "outputs" || k3 != "hidden" || k4 != "groups" || nin <= 0 ||
-      nout <= 0 || H <= 0 || G <= 0)
-    throw std::runtime_error("'" + path + "': bad layer-size line");
+      nout <= 0 || H <= 0 || G <= 0 || nin > kMaxInputs || nout > kMaxOutputs || H > kMaxHidden ||
+      G > nout)
+    throw std::runtime_error("'" + path + "': bad layer-size line (inputs 1.." + std::to_string(kMaxInputs) +
+                             ", outputs 1.." + std::to_string(kMaxOutputs) + ", hidden 1.." +
+                             std::to_string(kMaxHidden) + ", groups 1..outputs)");
   auto readVec = [&](const char* name, int size) {
     std::string key;
     f >> key;
@@ -314,12 +319,17 @@ BPNetwork BPNetwork::load(const std::string& path) {
   net.xmax_ = readVec("xmax", nin);
   net.ymin_ = readVec("ymin", nout);
   net.ymax_ = readVec("ymax", nout);
+  int covered = 0;  // the groups must tile the outputs in order, or some would stay unset
   for (int gi = 0; gi < G; ++gi) {
     std::string kg, ks, ko;
     int idx, start, no;
     f >> kg >> idx >> ks >> start >> ko >> no;
-    if (!f || kg != "group" || idx != gi || start < 0 || no <= 0 || start + no > nout)
-      throw std::runtime_error("'" + path + "': bad header of group " + std::to_string(gi));
+    if (!f || kg != "group" || ks != "start" || ko != "outputs" || idx != gi || start != covered || no <= 0 || no > nout - start)
+      throw std::runtime_error("'" + path + "': bad header of group " + std::to_string(gi) +
+                               " (expected 'group " + std::to_string(gi) + " start " +
+                               std::to_string(covered) + " outputs n' with n <= " +
+                               std::to_string(nout - covered) + ")");
+    covered += no;
     BPGroup g;
     Eigen::VectorXd w = readVec("W", H * nin);
     g.W = Eigen::Map<Eigen::MatrixXd>(w.data(), H, nin);
@@ -330,6 +340,11 @@ BPNetwork BPNetwork::load(const std::string& path) {
     net.groups_.push_back(g);
     net.groupStart_.push_back(start);
   }
+  if (covered != nout)
+    throw std::runtime_error("'" + path + "': the groups cover " + std::to_string(covered) + " of " +
+                             std::to_string(nout) + " outputs");
+  std::string extra;
+  if (f >> extra) throw std::runtime_error("'" + path + "': unexpected '" + extra + "' after the last group");
   return net;
 }
 

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <random>
 
 #include "BPNetwork.h"
@@ -63,6 +64,36 @@ TEST(BPNetwork, LearnsASmoothFunctionAndRoundTrips) {
     f << "SOMETHING-ELSE 3\n";
   }
   EXPECT_THROW(BPNetwork::load(path), std::runtime_error);
+  // Corrupted copies of a good file: huge sizes, groups that leave outputs unset, trailing data.
+  net.save(path);
+  std::string good;
+  {
+    std::ifstream f(path);
+    good.assign(std::istreambuf_iterator<char>(f), {});
+  }
+  auto loadEdited = [&](const std::string& from, const std::string& to) {
+    std::string text = good;
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+    std::ofstream(path) << text;
+    return [&] { BPNetwork::load(path); };
+  };
+  EXPECT_NO_THROW(loadEdited("hidden 12", "hidden 12")());
+  EXPECT_THROW(loadEdited("hidden 12", "hidden 2000000000")(), std::runtime_error);
+  EXPECT_THROW(loadEdited("inputs 3", "inputs 900000000")(), std::runtime_error);
+  const auto g = good.find(" groups ");
+  ASSERT_NE(g, std::string::npos);
+  const int G = std::stoi(good.substr(g + 8));
+  ASSERT_GE(G, 2);
+  // One group fewer: its outputs would stay unset (the last group's text is then extra).
+  EXPECT_THROW(loadEdited(" groups " + std::to_string(G), " groups " + std::to_string(G - 1))(),
+               std::runtime_error);
+  EXPECT_THROW(loadEdited("group 1 start", "group 1 begin")(), std::runtime_error);
+  {
+    std::ofstream(path) << good << "trailing 1 2 3\n";
+    EXPECT_THROW(BPNetwork::load(path), std::runtime_error);
+  }
   EXPECT_THROW(BPNetwork::train(X, Y, BPNetwork::TrainOptions{12, 3, 1e-3, 10, 0.1, 1}), std::runtime_error);
 }
 
