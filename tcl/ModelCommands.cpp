@@ -3,6 +3,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "wri/BoundedFile.h"
 #include "CommandRegistry.h"
 #include "Session.h"
 #include "wrisees/Error.h"
@@ -247,6 +248,11 @@ void cmdUniaxialMaterial(Session& s, Args& a) {
 }
 
 std::vector<double> readNumbersFile(Args& a, const std::string& path) {
+  try {
+    wri::checkInputFile(path, "file", wri::kMaxTextInputBytes);
+  } catch (const std::runtime_error& e) {
+    a.fail(e.what());
+  }
   std::ifstream in(path);
   if (!in) a.fail("cannot open file '" + path + "'");
   std::vector<double> v;

@@ -1,5 +1,7 @@
 #include "BPNetwork.h"
 
+#include "BoundedFile.h"
+
 #include <algorithm>
 #include <atomic>
 #include <exception>
@@ -287,6 +289,7 @@ void BPNetwork::save(const std::string& path) const {
 }
 
 BPNetwork BPNetwork::load(const std::string& path) {
+  checkInputFile(path, "network file", kMaxTextInputBytes);
   std::ifstream f(path);
   if (!f) throw std::runtime_error("cannot open network file '" + path + "'");
   std::string magic;

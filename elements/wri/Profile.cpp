@@ -1,5 +1,7 @@
 #include "Profile.h"
 
+#include "BoundedFile.h"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -230,6 +232,11 @@ std::shared_ptr<PiecewiseProfile> makeCircleRail(double R, double halfWidth) {
 }
 
 std::vector<std::pair<double, double>> readProfilePoints(const std::string& path, int& columns) {
+  try {
+    checkInputFile(path, "profile file", kMaxTextInputBytes);
+  } catch (const std::runtime_error& e) {
+    throw std::invalid_argument(e.what());
+  }
   std::ifstream in(path);
   if (!in) throw std::invalid_argument("cannot open profile file '" + path + "'");
   std::vector<std::pair<double, double>> pts;

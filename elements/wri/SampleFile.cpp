@@ -1,5 +1,7 @@
 #include "SampleFile.h"
 
+#include "BoundedFile.h"
+
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -54,6 +56,7 @@ void SampleWriter::write(const Sample& s) {
 }
 
 std::vector<Sample> readSamples(const std::string& path, SampleHeader* header) {
+  checkInputFile(path, "sample file", kMaxSampleFileBytes);
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) throw std::runtime_error("cannot open sample file '" + path + "'");
   char magic[8];

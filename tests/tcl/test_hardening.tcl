@@ -55,4 +55,12 @@ foreach system {UmfPack SparseGeneral BandGeneral FullGeneral} {
   analysis Static
   expectError "$system: wheel off the rail" {analyze 1} "*singular*element WRI 1: the wheel is not in contact with its rail*"
 }
+# Endless or non-regular inputs are refused before reading (they were read until memory ran out).
+expectError "Path -filePath /dev/zero" {timeSeries Path 9 -dt 0.1 -filePath /dev/zero} "*'/dev/zero' is not a regular file*"
+expectError "profile /dev/zero" {
+  element WRI 2 10 -rail 1 2 -v 0 -side left -wheel file /dev/zero -railProfile circle 0.3 -cant 0 -r0 0.45
+} "*'/dev/zero' is not a regular file*"
+expectError "network /dev/zero" {
+  element WRI 2 10 -rail 1 2 -v 0 -side left -wheel conical 0.0 -railProfile circle 0.3 -cant 0 -r0 0.45 -tangent BP -bp /dev/zero
+} "*'/dev/zero' is not a regular file*"
 done
