@@ -58,6 +58,7 @@ void cmdNode(Session& s, Args& a) {
     else a.fail("unknown option '" + f + "'; expected -mass, -disp, -vel or -ndf (right after the coordinates)");
     target->resize(ndf);
     for (int i = 0; i < ndf; ++i) (*target)[i] = a.number((f + " value").c_str());
+    if (f == "-mass" && (target->array() < 0.0).any()) a.fail("-mass values must be >= 0");
   }
   if (s.domain.node(tag)) a.fail("a node with tag " + std::to_string(tag) + " already exists");
   Node& n = s.domain.addNode(std::make_unique<Node>(tag, s.ndm, ndf, crd));
@@ -75,6 +76,7 @@ void cmdMass(Session& s, Args& a) {
            std::to_string(n.ndf()) + " mass values, got " + std::to_string(a.remaining()));
   Eigen::VectorXd m(n.ndf());
   for (int i = 0; i < n.ndf(); ++i) m[i] = a.number("mass value");
+  if ((m.array() < 0.0).any()) a.fail("mass values must be >= 0");
   n.setMass(m.asDiagonal());
   s.domain.touch();
 }

@@ -35,6 +35,14 @@ std::shared_ptr<wri::Profile> profileFromFile(Args& a, const std::string& path, 
     if (columns == 4) z = wheel ? -z - r0 : z - railTop;
   }
   if (flipY) std::reverse(pts.begin(), pts.end());
+  // A profile in the wrong units still makes a smooth spline: check its width instead
+  // (an S1002 wheel is 0.135 m wide, a UIC60 head 0.072 m).
+  if (!pts.empty()) {
+    const double width = std::abs(pts.back().first - pts.front().first);
+    if (width < 0.01 || width > 0.5)
+      a.fail("profile file '" + path + "': the profile is " + std::to_string(width) +
+             " m wide; expected 0.01-0.5 m (check -fileUnits mm|m; two-column files are read in mm)");
+  }
   std::vector<double> x, f;
   for (auto& [y, z] : pts) {
     x.push_back(y);
@@ -96,6 +104,11 @@ std::unique_ptr<Element> makeWRI(Session& s, Args& a, int tag) {
     } else if (f == "-cant") {
       const double c = a.number("-cant (1:n inclination, 0 for none)");
       if (c < 0) a.fail("-cant must be >= 0 (e.g. 40 for 1:40, 0 for an upright rail)");
+      // n of 1:n: below 5 the rail would lean more than 11 degrees (-cant 0.01 is 89 degrees).
+      if (c > 0 && c < 5)
+        a.fail("-cant " + a.word(static_cast<int>(a.pos()) - 1) +
+               " is an inclination of 1:" + a.word(static_cast<int>(a.pos()) - 1) +
+               "; expected n of 1:n between 5 and any larger value (20 or 40 for standard track), or 0");
       st.cant = c == 0 ? 0.0 : std::atan(1.0 / c);
     } else if (f == "-r0") {
       st.r0 = a.number("-r0");
@@ -211,6 +224,8 @@ std::unique_ptr<Element> makeWRI(Session& s, Args& a, int tag) {
     st.rail = wri::makeCircleRail(railRadius);
   } else st.rail = profileFromFile(a, railFile, false, st.r0, st.railTop, units, flipY);
   o.standardGauge = wheelKind == "S1002" && railKind == "UIC60";
+  for (int r : rails)
+    if (r == wheel) a.fail("-rail: the wheel node " + std::to_string(wheel) + " is also listed as a rail node");
   return std::make_unique<WRIElement>(tag, wheel, rails, o);
 }
 

@@ -15,3 +15,5 @@ foreach(script ${TCL_TESTS})
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tcl)
   set_tests_properties(tcl.${name} PROPERTIES TIMEOUT 300)
 endforeach()
+# The fuzz script is also run on the sanitizer build by .ci/run (ctest -L fuzz).
+set_tests_properties(tcl.test_fuzz PROPERTIES LABELS fuzz)

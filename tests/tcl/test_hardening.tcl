@@ -63,4 +63,23 @@ expectError "profile /dev/zero" {
 expectError "network /dev/zero" {
   element WRI 2 10 -rail 1 2 -v 0 -side left -wheel conical 0.0 -railProfile circle 0.3 -cant 0 -r0 0.45 -tangent BP -bp /dev/zero
 } "*'/dev/zero' is not a regular file*"
+# Impossible input that used to converge to plausible numbers.
+wipe
+model BasicBuilder -ndm 3 -ndf 6
+expectError "node -mass negative" {node 1 0 0 0 -mass 1 -1 1 1 1 1} "node*-mass values must be >= 0*"
+node 1 0.0 0.75 0.0; node 2 1.0 0.75 0.0; node 10 0.4 0.75 0.45
+expectError "mass negative" {mass 10 -5 0 0 0 0 0} "mass*mass values must be >= 0*"
+expectError "WRI -cant 0.01" {
+  element WRI 1 10 -rail 1 2 -v 0 -side left -wheel conical 0.0 -railProfile circle 0.3 -cant 0.01 -r0 0.45
+} "*-cant 0.01 is an inclination of 1:0.01*"
+expectError "WRI wheel node among the rail nodes" {
+  element WRI 1 10 -rail 1 10 2 -v 0 -side left -wheel conical 0.0 -railProfile circle 0.3 -r0 0.45
+} "*-rail: the wheel node 10 is also listed as a rail node*"
+# A wheel profile in metres read as millimetres (two-column files are mm by default).
+set pf [open $::outDir/wheel_in_m.txt w]
+for {set i 0} {$i <= 20} {incr i} { puts $pf "[expr {-0.07 + 0.007 * $i}] [expr {0.001 * $i}]" }
+close $pf
+expectError "profile in the wrong units" {
+  element WRI 1 10 -rail 1 2 -v 0 -side left -wheel file $::outDir/wheel_in_m.txt -railProfile circle 0.3 -r0 0.45
+} "*is 0.000140 m wide; expected 0.01-0.5 m*"
 done
