@@ -35,26 +35,25 @@ std::shared_ptr<wri::Profile> profileFromFile(Args& a, const std::string& path, 
     if (columns == 4) z = wheel ? -z - r0 : z - railTop;
   }
   if (flipY) std::reverse(pts.begin(), pts.end());
-  // A profile in the wrong units still makes a smooth spline: check its width instead
-  // (an S1002 wheel is 0.135 m wide, a UIC60 head 0.072 m).
-  if (!pts.empty()) {
-    const double width = std::abs(pts.back().first - pts.front().first);
-    if (width < 0.01 || width > 0.5)
-      a.fail("profile file '" + path + "': the profile is " + std::to_string(width) +
-             " m wide; expected 0.01-0.5 m (check -fileUnits mm|m; two-column files are read in mm)");
-  }
   std::vector<double> x, f;
   for (auto& [y, z] : pts) {
     x.push_back(y);
     f.push_back(z);
   }
+  std::shared_ptr<wri::SplineProfile> p;
   try {
-    auto p = std::make_shared<wri::SplineProfile>(x, f);
+    p = std::make_shared<wri::SplineProfile>(x, f);
     p->name = path;
-    return p;
   } catch (const std::invalid_argument& e) {
     a.fail("profile file '" + path + "': " + e.what());
   }
+  // A profile in the wrong units still makes a smooth spline: check its width instead
+  // (an S1002 wheel is 0.135 m wide, a UIC60 head 0.072 m).
+  const double width = x.back() - x.front();
+  if (width < 0.01 || width > 0.5)
+    a.fail("profile file '" + path + "': the profile is " + std::to_string(width) +
+           " m wide; expected 0.01-0.5 m (check -fileUnits mm|m; two-column files are read in mm)");
+  return p;
 }
 
 bool referenceMode(const std::string& v, wri::TangentMode& m) {
