@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <iostream>
 #include <string>
 
 #include "wrisees/Domain.h"
@@ -45,6 +46,7 @@ void AnalysisModel::setUp(const HandlerOptions& h, NumbererType n) {
   patternAnalyzed_ = false;
   factorValid_ = false;
   lowRankBuilt_ = false;
+  condChecked_ = condWarned_ = false;
   builtVersion = domain.version();
 }
 
@@ -182,6 +184,7 @@ void AnalysisModel::factorFull(double c1, double c2, double c3, TangentKind kind
                          (solver_->requiresSymmetric() ? " or not positive definite" : "") + where +
                          "; check fix, constraints and element connectivity" + hints);
   }
+  checkCondition(*solver_, Amat, c1, c2, c3);
   ++numFactor_;
   factorValid_ = true;
   fullMatrixCurrent_ = true;
@@ -189,6 +192,34 @@ void AnalysisModel::factorFull(double c1, double c2, double c3, TangentKind kind
   fc2_ = c2;
   fc3_ = c3;
   fkind_ = kind;
+}
+
+void AnalysisModel::checkCondition(LinearSolver& s, const Eigen::SparseMatrix<double>& Amat, double c1,
+                                   double c2, double c3) {
+  // A few solves: at the first factorisation of a matrix kind (after set-up or a change of the
+  // integrator's coefficients) and every 64th, not at every Newton iteration.
+  const bool fresh = !condChecked_ || c1 != cc1_ || c2 != cc2_ || c3 != cc3_;
+  if (!fresh && ++condCounter_ % 64 != 0) return;
+  condChecked_ = true;
+  cc1_ = c1;
+  cc2_ = c2;
+  cc3_ = c3;
+  const double kappa = s.conditionEstimate(Amat);
+  lastCondition_ = kappa;
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.1e", kappa);
+  if (!(kappa < kMaxCondition)) {
+    factorValid_ = false;
+    throw NumericalError("system " + s.name + ": the system of equations is numerically singular (1-norm "
+                         "condition estimate " + buf + ": a solution would have no correct digit); "
+                         "check supports and constraints, and very short or very stiff elements");
+  }
+  if (kappa > kWarnCondition && !condWarned_) {
+    condWarned_ = true;
+    std::cerr << "WARNING system " << s.name << ": the system of equations is ill-conditioned (1-norm "
+              << "condition estimate " << buf << "); results may lose up to "
+              << static_cast<int>(std::log10(kappa)) << " of 16 digits\n";
+  }
 }
 
 void AnalysisModel::formResidual(bool dynamic) {

@@ -19,6 +19,13 @@ namespace {
 class UmfPackLUWithInfo : public Eigen::UmfPackLU<Eigen::SparseMatrix<double>> {
  public:
   double rcond() const { return this->m_umfpackInfo(UMFPACK_RCOND); }
+  /// x = A⁻ᵀ b with the kept numeric factorisation (Eigen only offers A⁻¹ b).
+  void solveTransposed(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
+    x.resize(b.size());
+    umfpack_di_solve(UMFPACK_At, this->mp_matrix.outerIndexPtr(), this->mp_matrix.innerIndexPtr(),
+                     this->mp_matrix.valuePtr(), x.data(), b.data(), this->m_numeric,
+                     this->m_control.data(), this->m_umfpackInfo.data());
+  }
 };
 
 /// CHOLMOD's own rcond estimate of the factor (Eigen does not expose it).
@@ -44,6 +51,7 @@ class UmfpackSolver : public LinearSolver {
   void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override { x = lu_.solve(b); }
   void solveInPlace(Eigen::Ref<Eigen::MatrixXd> X) override { X = lu_.solve(Eigen::MatrixXd(X)); }
   double rcondEstimate() const override { return lu_.rcond(); }
+  void solveTransposed(const Eigen::VectorXd& b, Eigen::VectorXd& x) override { lu_.solveTransposed(b, x); }
 
  private:
   UmfPackLUWithInfo lu_;
@@ -64,6 +72,7 @@ class CholmodSolver : public LinearSolver {
   void solveInPlace(Eigen::Ref<Eigen::MatrixXd> X) override { X = llt_.solve(Eigen::MatrixXd(X)); }
   bool requiresSymmetric() const override { return true; }
   double rcondEstimate() const override { return llt_.rcond(); }
+  void solveTransposed(const Eigen::VectorXd& b, Eigen::VectorXd& x) override { x = llt_.solve(b); }
 
  private:
   CholmodLLTWithInfo llt_;
@@ -111,6 +120,10 @@ class KluSolver : public LinearSolver {
   double rcondEstimate() const override {
     return numeric_ && klu_rcond(symbolic_, numeric_, &common_) ? common_.rcond : 1.0;
   }
+  void solveTransposed(const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
+    x = b;
+    klu_tsolve(symbolic_, numeric_, n_, 1, x.data(), &common_);
+  }
 
  private:
   void release() {
@@ -126,7 +139,14 @@ class KluSolver : public LinearSolver {
 /// Dense LU for small models (OpenSees FullGeneral).
 class DenseSolver : public LinearSolver {
  public:
-  void analyzePattern(const Eigen::SparseMatrix<double>&) override {}
+  void analyzePattern(const Eigen::SparseMatrix<double>& A) override {
+    // 20 000 equations are 3.2 GB dense: beyond that the sparse solvers are the only sane choice.
+    if (A.rows() > kMaxDense)
+      throw InputError("system " + name + ": " + std::to_string(A.rows()) +
+                       " equations are too many for a dense matrix (at most " + std::to_string(kMaxDense) +
+                       "); use UmfPack or SparseGeneral");
+  }
+  static constexpr Eigen::Index kMaxDense = 20000;
   bool factorize(const Eigen::SparseMatrix<double>& A) override {
     dense_ = Eigen::MatrixXd(A);
     lu_.compute(dense_);
@@ -135,6 +155,9 @@ class DenseSolver : public LinearSolver {
   void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override { x = lu_.solve(b); }
   void solveInPlace(Eigen::Ref<Eigen::MatrixXd> X) override { X = lu_.solve(Eigen::MatrixXd(X)); }
   double rcondEstimate() const override { return lu_.rcond(); }
+  void solveTransposed(const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
+    x = lu_.transpose().solve(b);
+  }
 
  private:
   Eigen::MatrixXd dense_;
@@ -142,6 +165,43 @@ class DenseSolver : public LinearSolver {
 };
 
 }  // namespace
+
+double LinearSolver::conditionEstimate(const Eigen::SparseMatrix<double>& A) {
+  const Eigen::Index n = A.rows();
+  if (n == 0) return 1.0;
+  double normA = 0.0;  // ‖A‖₁: the largest column sum
+  for (Eigen::Index j = 0; j < A.outerSize(); ++j) {
+    double s = 0.0;
+    for (Eigen::SparseMatrix<double>::InnerIterator it(A, j); it; ++it) s += std::abs(it.value());
+    normA = std::max(normA, s);
+  }
+  // Hager's power iteration for ‖A⁻¹‖₁ (as LAPACK's dlacon), at most 5 steps.
+  cx_.setConstant(n, 1.0 / static_cast<double>(n));
+  double est = 0.0;
+  Eigen::Index jLast = -1;
+  for (int iter = 0; iter < 5; ++iter) {
+    solve(cx_, cy_);
+    if (!cy_.allFinite()) return std::numeric_limits<double>::infinity();
+    const double e = cy_.lpNorm<1>();
+    if (iter > 0 && e <= est) break;
+    est = e;
+    cx_ = cy_.unaryExpr([](double v) { return v >= 0.0 ? 1.0 : -1.0; });
+    solveTransposed(cx_, cz_);
+    Eigen::Index j;
+    const double zmax = cz_.cwiseAbs().maxCoeff(&j);
+    if (iter > 0 && (j == jLast || zmax <= cz_.dot(cx_))) break;
+    jLast = j;
+    cx_.setZero();
+    cx_[j] = 1.0;
+  }
+  // Higham's extra vector guards against the estimator's blind spots.
+  for (Eigen::Index i = 0; i < n; ++i)
+    cx_[i] = (i % 2 ? -1.0 : 1.0) * (1.0 + static_cast<double>(i) / std::max<Eigen::Index>(1, n - 1));
+  solve(cx_, cy_);
+  if (!cy_.allFinite()) return std::numeric_limits<double>::infinity();
+  est = std::max(est, 2.0 * cy_.lpNorm<1>() / (3.0 * static_cast<double>(n)));
+  return normA * est;
+}
 
 std::unique_ptr<LinearSolver> makeLinearSolver(const std::string& name) {
   std::unique_ptr<LinearSolver> s;

@@ -116,6 +116,10 @@ bool LowRankSolve::factorWith(LinearSolver& solver, bool& analyzed, const Eigen:
   // A numerically singular linear part (UMFPACK factorises an exactly singular one with round-off
   // pivots) would make Z huge and the update cancel: treat it as singular.
   if (!solver.factorize(A) || !(solver.rcondEstimate() > kMinLinearRcond)) return false;
+  // An ill-conditioned linear part would make the update lose digits the full factorisation
+  // keeps: leave such a model to the full path (which checks its own conditioning).
+  lastCondition_ = stats_.linearCondition = solver.conditionEstimate(A);
+  if (!(lastCondition_ < kMaxLinearCondition)) return false;
   linSolver_ = &solver;
   return true;
 }

@@ -332,6 +332,8 @@ void cmdAnalysisStats(Session& s, Args& a) {
   auto putD = [&](const char* k, double v) {
     Tcl_DictObjPut(a.interp(), d, Tcl_NewStringObj(k, -1), Tcl_NewDoubleObj(v));
   };
+  putD("conditionEstimate", s.analysis->model().lastCondition());
+  putD("linearPartCondition", lr.linearCondition);
   putD("elementSeconds", tb.element);
   putD("residualSeconds", tb.residual);
   putD("tangentSeconds", tb.tangent);

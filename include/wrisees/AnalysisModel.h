@@ -26,6 +26,12 @@ class AnalysisModel {
  public:
   /// Below this reciprocal condition estimate of a factorisation the system counts as singular.
   static constexpr double kSingularRcond = 1e-15;
+  /// Above this 1-norm condition estimate the system counts as singular (κ·ε > 0.2: not one
+  /// correct digit); above kWarnCondition a warning is printed once per analysis.
+  static constexpr double kMaxCondition = 1e15;
+  static constexpr double kWarnCondition = 1e12;
+  /// The last condition estimate made (0: none yet).
+  double lastCondition() const { return lastCondition_; }
   explicit AnalysisModel(Domain& d) : domain(d) {}
 
   /// (Re)build maps, pattern and symbolic factorisation if the domain changed.
@@ -80,6 +86,10 @@ class AnalysisModel {
 
  private:
   void factorFull(double c1, double c2, double c3, TangentKind kind);
+  void checkCondition(LinearSolver& s, const Eigen::SparseMatrix<double>& A, double c1, double c2, double c3);
+  bool condChecked_ = false, condWarned_ = false;
+  double cc1_ = 0, cc2_ = 0, cc3_ = 0, lastCondition_ = 0.0;
+  long condCounter_ = 0;
 
   std::unique_ptr<LinearSolver> solver_;
   LowRankSolve lowRank_;

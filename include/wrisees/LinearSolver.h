@@ -21,8 +21,17 @@ class LinearSolver {
   /// Reciprocal condition estimate of the last factorisation (the solver's own cheap one:
   /// smallest over largest pivot magnitude for the LU solvers); 1 when unknown.
   virtual double rcondEstimate() const { return 1.0; }
+  /// x = A⁻ᵀ b with the current factorisation (the condition estimator needs it).
+  virtual void solveTransposed(const Eigen::VectorXd& b, Eigen::VectorXd& x) = 0;
+  /// 1-norm condition number estimate κ₁(A) of the factorised A (Hager–Higham, a few solves
+  /// with A and Aᵀ; a lower bound, usually within a factor 3). Unlike the pivot ratio it sees a
+  /// long cantilever's ill-conditioning.
+  double conditionEstimate(const Eigen::SparseMatrix<double>& A);
   /// The OpenSees name the user gave (for messages).
   std::string name;
+
+ private:
+  Eigen::VectorXd cx_, cy_, cz_;  ///< condition estimator work vectors, kept between calls
 };
 
 /// `system` name -> solver; throws InputError for unknown names.

@@ -21,6 +21,7 @@ struct LowRankStats {
   long columnSolves = 0;          ///< columns A_lin⁻¹ e_j computed (cached while in use)
   int activeEquations = 0;        ///< |J| at the last formation
   long shiftedFactorizations = 0; ///< of which with the diagonal shift (singular linear part)
+  double linearCondition = 0.0;   ///< 1-norm condition estimate of the last linear part
 };
 
 /// docs/fe-core.md §5b. With J the equations the nonlinear elements' active segments touch
@@ -67,6 +68,10 @@ class LowRankSolve {
   static constexpr int kMaxEquations = 600;
   /// Below this reciprocal condition estimate the linear part counts as singular.
   static constexpr double kMinLinearRcond = 1e-12;
+  /// Above this 1-norm condition estimate of the linear part the full path is taken.
+  static constexpr double kMaxLinearCondition = 1e12;
+  /// Condition estimate of the last linear factorisation attempted (0: none).
+  double linearCondition() const { return lastCondition_; }
 
  private:
   struct Term {
@@ -97,6 +102,7 @@ class LowRankSolve {
   double shift_ = 0.0;             ///< δ added to A_lin (and taken from B) on alwaysActive_
   int neq_ = 0, maxM_ = 0;
   bool applicable_ = false;
+  double lastCondition_ = 0.0;
 
   // The linear factorisation and the coefficients it is for; a failed one is remembered so that
   // a static stage with a singular linear part (a wheel held only by its contact) tries once.

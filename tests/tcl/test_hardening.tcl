@@ -82,4 +82,27 @@ close $pf
 expectError "profile in the wrong units" {
   element WRI 1 10 -rail 1 2 -v 0 -side left -wheel file $::outDir/wheel_in_m.txt -railProfile circle 0.3 -r0 0.45
 } "*is 0.000140 m wide; expected 0.01-0.5 m*"
+# An ill-conditioned system factorises without complaint and its answer has no correct digit
+# (a 50 000-element cantilever returned a tip deflection 99 % wrong with rc 0): the condition
+# estimate now makes it an error; a well-conditioned chain still gives the closed form.
+proc cantilever {n system} {
+  wipe
+  model BasicBuilder -ndm 2 -ndf 3
+  set L 10.0
+  for {set i 0} {$i <= $n} {incr i} { node [expr {$i + 1}] [expr {$L * $i / $n}] 0 }
+  fix 1 1 1 1
+  geomTransf Linear 1
+  for {set i 1} {$i <= $n} {incr i} { element elasticBeamColumn $i $i [expr {$i + 1}] 0.01 2e11 1e-5 1 }
+  timeSeries Linear 1
+  pattern Plain 1 1 [list load [expr {$n + 1}] 0 -1000 0]
+  constraints Plain; numberer RCM; system $system; test NormUnbalance 1e-6 10; algorithm Linear
+  integrator LoadControl 1.0; analysis Static
+  analyze 1
+  return [nodeDisp [expr {$n + 1}] 2]
+}
+foreach system {UmfPack SparseGeneral ProfileSPD} {
+  expectError "$system: 30000-element cantilever" {cantilever 30000 $system} "*numerically singular (1-norm condition estimate *"
+  assertClose "$system: 200-element cantilever tip" [cantilever 200 $system] [expr {-1000 * 10.0**3 / (3 * 2e11 * 1e-5)}] 1e-6
+}
+expectError "FullGeneral beyond 20000 equations" {cantilever 7000 FullGeneral} "*equations are too many for a dense matrix*"
 done
