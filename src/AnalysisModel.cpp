@@ -25,6 +25,10 @@ class ScopeTimer {
   double& sink_;
   std::chrono::steady_clock::time_point t0_;
 };
+/// Bitwise equality: the shortcuts are exact only for exactly the vector they were derived for.
+bool sameBits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return a.size() == b.size() && std::equal(a.data(), a.data() + a.size(), b.data());
+}
 }  // namespace
 
 void AnalysisModel::setUp(const HandlerOptions& h, NumbererType n) {
@@ -74,9 +78,7 @@ void AnalysisModel::pushTrial(bool withRates) {
 
 void AnalysisModel::pushPredictor(bool withRates) {
   const bool gChanged = map.refreshPrescribed(domain);
-  const bool same = syncValid_ && !linearStale_ && !gChanged && Usync_.size() == U.size() &&
-                    std::equal(U.data(), U.data() + U.size(), Usync_.data());
-  if (!same) {
+  if (!(syncValid_ && !linearStale_ && !gChanged && sameBits(U, Usync_))) {
     pushTrial(withRates);
     return;
   }
@@ -87,10 +89,7 @@ void AnalysisModel::pushPredictor(bool withRates) {
 }
 
 void AnalysisModel::pushCorrection(bool withRates, double c1, double c2, double c3) {
-  const bool exact = xValid_ && c1 == fc1_ && c2 == fc2_ && c3 == fc3_ &&
-                     dU.size() == lastX_.size() &&
-                     std::equal(dU.data(), dU.data() + dU.size(), lastX_.data());
-  if (!exact) {
+  if (!(xValid_ && c1 == fc1_ && c2 == fc2_ && c3 == fc3_ && sameBits(dU, lastX_))) {
     pushTrial(withRates);
     return;
   }
@@ -131,11 +130,7 @@ void AnalysisModel::formAndFactor(double c1, double c2, double c3, TangentKind k
     }
     if (lowRank_.formAndFactor(c1, c2, c3, kind)) {
       lowRankActive_ = true;
-      factorValid_ = true;
-      fc1_ = c1;
-      fc2_ = c2;
-      fc3_ = c3;
-      fkind_ = kind;
+      markFactored(c1, c2, c3, kind);
       return;
     }
   }
@@ -186,8 +181,12 @@ void AnalysisModel::factorFull(double c1, double c2, double c3, TangentKind kind
   }
   checkCondition(*solver_, Amat, c1, c2, c3);
   ++numFactor_;
-  factorValid_ = true;
   fullMatrixCurrent_ = true;
+  markFactored(c1, c2, c3, kind);
+}
+
+void AnalysisModel::markFactored(double c1, double c2, double c3, TangentKind kind) {
+  factorValid_ = true;
   fc1_ = c1;
   fc2_ = c2;
   fc3_ = c3;

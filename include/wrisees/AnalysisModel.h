@@ -86,6 +86,8 @@ class AnalysisModel {
 
  private:
   void factorFull(double c1, double c2, double c3, TangentKind kind);
+  /// The current factorisation is for (c1, c2, c3, kind).
+  void markFactored(double c1, double c2, double c3, TangentKind kind);
   void checkCondition(LinearSolver& s, const Eigen::SparseMatrix<double>& A, double c1, double c2, double c3);
   bool condChecked_ = false, condWarned_ = false;
   double cc1_ = 0, cc2_ = 0, cc3_ = 0, lastCondition_ = 0.0;
