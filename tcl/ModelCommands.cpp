@@ -1,5 +1,6 @@
 // model, node, mass, fix, fixX/Y/Z, equalDOF, rigidLink, geomTransf, uniaxialMaterial,
 // timeSeries, pattern, load, sp, rayleigh: OpenSees syntax (docs/commands.md).
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -263,10 +264,10 @@ std::vector<double> readNumbersFile(Args& a, const std::string& path) {
     try {
       std::size_t used = 0;
       double x = std::stod(tok, &used);
-      if (used != tok.size()) throw std::invalid_argument(tok);
+      if (used != tok.size() || !std::isfinite(x)) throw std::invalid_argument(tok);
       v.push_back(x);
     } catch (...) {
-      a.fail("file '" + path + "': expected numbers, got '" + tok + "'");
+      a.fail("file '" + path + "': expected finite numbers, got '" + tok + "'");
     }
   }
   return v;

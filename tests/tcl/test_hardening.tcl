@@ -105,4 +105,23 @@ foreach system {UmfPack SparseGeneral ProfileSPD} {
   assertClose "$system: 200-element cantilever tip" [cantilever 200 $system] [expr {-1000 * 10.0**3 / (3 * 2e11 * 1e-5)}] 1e-6
 }
 expectError "FullGeneral beyond 20000 equations" {cantilever 7000 FullGeneral} "*equations are too many for a dense matrix*"
+# Data files: inf and nan are not numbers here either.
+foreach bad {inf nan -inf 1e999} {
+  set df [open $::outDir/series_bad.txt w]; puts $df "0 1 $bad 2"; close $df
+  expectError "Path file with $bad" {timeSeries Path 77 -dt 0.1 -filePath $::outDir/series_bad.txt} \
+      "*expected finite numbers, got '$bad'*"
+}
+# A solution that overflows fails the step (-3, state kept) instead of raising an error, so a
+# script's retry can act.
+wipe
+model BasicBuilder -ndm 1 -ndf 1
+node 1 0; node 2 1 -mass 1.0; fix 1 1
+uniaxialMaterial Elastic 1 1e-300
+element zeroLength 1 1 2 -mat 1 -dir 1
+timeSeries Linear 1 -factor 1e300
+pattern Plain 1 1 { load 2 1e300 }
+constraints Plain; numberer Plain; system UmfPack; test NormDispIncr 1e-9 5; algorithm Linear
+integrator LoadControl 1.0; analysis Static
+assertTrue "overflowing solution: the step fails" {[analyze 1] == -3}
+assertClose "state kept" [nodeDisp 2 1] 0.0 0 0
 done
