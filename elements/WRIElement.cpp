@@ -85,15 +85,23 @@ void WRIElement::startAnalysis(bool transient, double time) {
 
 void WRIElement::locate(double x, double ux) {
   const int nseg = numSegments();
-  auto off = [&](double p) { return p < railX_.front() - 1e-12 || p > railX_.back() + 1e-12; };
-  if (!off(x) && off(x + ux))  // the station is on the rail: a diverging iterate moved it off
+  auto range = [&] {
+    return " (rail nodes from x = " + std::to_string(railX_.front()) + " to " + std::to_string(railX_.back()) + ")";
+  };
+  // The station (time and speed alone) beyond the rail is the model's end: an error. The wheel's
+  // own ux may carry the contact up to kRailEndTolerance past an end node, where the end
+  // segment's shape functions extend smoothly (a wheel starting on the first node must survive
+  // a nanometre of backward motion); further, it is a diverging iterate: a failed step.
+  if (x < railX_.front() - 1e-12 || x > railX_.back() + 1e-12)
+    throw InputError("element WRI " + std::to_string(tag()) + ": the wheel's station x = " + std::to_string(x) +
+                     " m at t = " + std::to_string(domain_ ? domain_->time : 0.0) +
+                     " s has run past the end of its rail" + range() + "; extend the rail or stop the run earlier");
+  if (x + ux < railX_.front() - kRailEndTolerance || x + ux > railX_.back() + kRailEndTolerance)
     throw StepFailure("element WRI " + std::to_string(tag()) + ": the trial wheel displacement ux = " +
-                      std::to_string(ux) + " m moves the contact off the rail (diverging iteration)");
+                      std::to_string(ux) + " m carries the contact more than " +
+                      std::to_string(kRailEndTolerance) + " m past the end of the rail (a diverging iteration)" +
+                      range());
   x += ux;
-  if (off(x))
-    throw InputError("element WRI " + std::to_string(tag()) + ": the wheel at x = " +
-                     std::to_string(x) + " left the rail (rail nodes from x = " +
-                     std::to_string(railX_.front()) + " to " + std::to_string(railX_.back()) + ")");
   int k = seg_;
   while (k > 0 && x < railX_[k]) --k;
   while (k < nseg - 1 && x >= railX_[k + 1]) ++k;

@@ -38,6 +38,8 @@ struct WRIOptions {
 
 class WRIElement : public Element {
  public:
+  /// How far past an end rail node the wheel's own ux may carry the contact (docs/wri-element.md).
+  static constexpr double kRailEndTolerance = 1e-3;
   WRIElement(int tag, int wheelNode, std::vector<int> railNodes, WRIOptions opt);
   const char* typeName() const override { return "WRI"; }
 

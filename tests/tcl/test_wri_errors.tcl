@@ -27,7 +27,7 @@ expectError "missing file" {element WRI 1 10 -rail 1 2 3 -v 10 -side left -wheel
 expectError "wheel outside the rail" {
   node 20 5.0 0.75 0.43
   element WRI 2 20 -rail 1 2 3 -v 10 -side left
-} "*the wheel at x = 5* left the rail*"
+} "*the wheel's station x = 5* has run past the end of its rail*"
 
 # A wheel running off the end of its rail: analyze raises an error, state kept.
 wipe
@@ -43,7 +43,7 @@ constraints Transformation; system UmfPack; test NormUnbalance 1e-6 20; algorith
 integrator Newmark 0.5 0.25; analysis Transient
 assertTrue "within the rail (x = 1.0 at the last node)" {[analyze 5 0.01] == 0}
 set u [nodeDisp 10 3]; set t [getTime]
-expectError "ran off" {analyze 1 0.01} "analyze: element WRI 1: the wheel at x = * left the rail (rail nodes from x = 0* to 1*)"
+expectError "ran off" {analyze 1 0.01} "analyze: element WRI 1: the wheel's station x = 1.1* has run past the end of its rail (rail nodes from x = 0* to 1*)*"
 assertClose "state kept" [nodeDisp 10 3] $u 0 0
 assertClose "time kept" [getTime] $t 0 0
 done
