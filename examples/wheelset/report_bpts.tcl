@@ -40,7 +40,6 @@ proc summary {log} {
     lset r 6 $fb; lset r 7 $ab; lset r 8 $tr
   }
   if {[regexp {steps sub-stepped (\d+)} $txt -> sub]} { lset r 9 $sub }
-  if {[regexp {relaxed 500 N tolerance (\d+)} $txt -> rel]} { lset r 10 $rel }
   return $r
 }
 proc label {v} {
@@ -48,13 +47,13 @@ proc label {v} {
 }
 set md [open $out/report.md w]
 puts $md "# CTS vs BPTS: single wheelset over the seven-span bridge\n"
-puts $md "Produced by `examples/wheelset/compare_cts_bpts` ([clock format [clock seconds] -format %Y-%m-%d]). Every BPTS run redoes a step with the CTS when 25 BP iterations do not converge it (`-fallback 25`), and counts it. A step that fails anyway (Newton cycling at the S1002/UIC60 contact-point jumps, with either tangent) is retried with a line search, then in 2, 4 or 8 sub-steps, and last finished with a 500 N unbalance tolerance (counted); iteration counts are those of the converged attempts (sub-steps included)."
+puts $md "Produced by `examples/wheelset/compare_cts_bpts` ([clock format [clock seconds] -format %Y-%m-%d]). Every BPTS run redoes a step with the CTS when 25 BP iterations do not converge it (`-fallback 25`), and counts it. A step that fails anyway (Newton cycling at the S1002/UIC60 contact-point jumps, with either tangent) is retried with a line search, then in 2, 4 or 8 sub-steps (counted); a step none of them converges ends the run (no tolerance is relaxed); iteration counts are those of the converged attempts (sub-steps included)."
 set S(cts) [summary $out/cts.log]
 foreach v $variants { set S($v) [summary $out/bp_$v.log] }
 set head "| | CTS"; set sep "|---|---"
 foreach v $variants { append head " | [label $v]"; append sep "|---" }
 puts $md "\n$head |\n$sep|"
-foreach {name idx} {"steps" 0 "Newton iterations (converged attempts)" 1 "iterations per step" 2 "steps redone with the CTS (fallback)" 6 "iterations of the abandoned BP attempts" 7 "steps retried with a line search" 3 "steps then sub-stepped (2, 4, 8)" 9 "of which finished with a 500 N tolerance" 10 "training in the run \[s\]" 8 "wall time \[s\]" 4} {
+foreach {name idx} {"steps" 0 "Newton iterations (converged attempts)" 1 "iterations per step" 2 "steps redone with the CTS (fallback)" 6 "iterations of the abandoned BP attempts" 7 "steps retried with a line search" 3 "steps then sub-stepped (2, 4, 8)" 9 "training in the run \[s\]" 8 "wall time \[s\]" 4} {
   set row "| $name | [lindex $S(cts) $idx]"
   foreach v $variants { append row " | [lindex $S($v) $idx]" }
   puts $md "$row |"

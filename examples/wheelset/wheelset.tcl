@@ -105,9 +105,10 @@ analysis Transient
 set fn [open $outDir/unbalance_norms.out w]
 # Newton as in the paper. A step where Newton cycles (the S1002/UIC60 contact point jumps,
 # docs/wri-element.md) is retried with a line search, then in 2, 4 and 8 sub-steps (recorders
-# then also write the sub-step times; the report compares at the 1 ms times), and last with a
-# relaxed tolerance; every fallback is counted in the summary lines.
-set iters 0; set t0 [clock milliseconds]; set failed 0; set retries 0; set substepped 0; set relaxed 0
+# then also write the sub-step times; the report compares at the 1 ms times); every fallback is
+# counted in the summary lines. A step that none of them converges ends the run: no tolerance
+# is relaxed to get past it (a step accepted out of balance would be a wrong answer).
+set iters 0; set t0 [clock milliseconds]; set failed 0; set retries 0; set substepped 0
 set dt 0.001
 progress -total $nSteps -label "wheelset ($tangent)"
 proc reachTime {target h} {
@@ -129,15 +130,6 @@ for {set i 1} {$i <= $nSteps} {incr i} {
       incr substepped
       foreach k {2 4 8} {
         if {[set rc [reachTime $target [expr {$dt / $k}]]] == 0} { break }
-      }
-      if {$rc != 0} {
-        # Last resort: the residual of the multi-point contact search can jump where a
-        # patch appears or vanishes (docs/wri-element.md, Known behaviour); accept the
-        # rest of this step with a 500 N unbalance tolerance (5 % of the wheelset weight), counted.
-        test NormUnbalance 500.0 60
-        set rc [reachTime $target [expr {$dt / 8}]]
-        test NormUnbalance 0.1 $maxIter
-        if {$rc == 0} { incr relaxed }
       }
       if {$rc != 0} {
         set failed $i
@@ -163,7 +155,7 @@ puts "wheelset ($tangent): $done steps, $iters iterations, [format %.2f [expr {d
 set st [analysisStats]
 set bp [eleResponse 90011 bpStats]
 puts "wheelset: steps redone with the CTS [dict get $st fallbackSteps] (their abandoned iterations [dict get $st abandonedIterations]), BP tangent formations [expr {int([lindex $bp 1])}] (left wheel), training [format %.1f [expr {[lindex $bp 4] + [lindex [eleResponse 90012 bpStats] 4]}]] s"
-puts "wheelset: steps sub-stepped $substepped, of which finished with the relaxed 500 N tolerance $relaxed"
+puts "wheelset: steps sub-stepped $substepped"
 puts "wheelset: left wheel lateral displacement at t = [getTime %.3f] s: [format %.4e [nodeDisp 101 2]] m"
 set st [analysisStats]
 puts "wheelset: time in element state [format %.2f [dict get $st elementSeconds]] s, residual [format %.2f [dict get $st residualSeconds]] s, tangent + factorisation [format %.2f [dict get $st tangentSeconds]] s, solves [format %.2f [dict get $st solveSeconds]] s, commit + recorders [format %.2f [dict get $st commitSeconds]] s; full factorisations [dict get $st factorizations], low-rank formations [dict get $st lowRankFormations] on [dict get $st lowRankEquations] equations, linear-part factorisations [dict get $st linearFactorizations], columns solved [dict get $st columnSolves]"
