@@ -295,8 +295,11 @@ bool WRIElement::response(const std::vector<std::string>& args, std::vector<doub
 
 std::string WRIElement::singularHint() const {
   if (result_.nPatches > 0) return "";
-  return "element WRI " + std::to_string(tag()) +
-         ": the wheel is not in contact with its rail, so nothing holds it against the rail";
+  const double c = kernel_ ? kernel_->lastClearance() : 0.0;
+  char gap[64] = "";
+  if (std::isfinite(c) && c > 0.0) std::snprintf(gap, sizeof gap, " (gap %.3g mm)", 1e3 * c);
+  return "element WRI " + std::to_string(tag()) + ": the wheel is not in contact with its rail" + gap +
+         ", so nothing holds it against the rail";
 }
 
 }  // namespace wrisees

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "Hertz.h"
 
@@ -161,6 +162,11 @@ int ContactKernel::search(const SegmentGeometry& g, const Vec18& u, double sStar
   if (n >= 2 && gv[n - 1] > gv[n - 2] && gb[n - 1] > 0.0 && nc < 8)
     cands[nc++] = {w.xmax, gv[n - 1], n - 1};
   if (gv[0] > gv[1] && gb[0] > 0.0 && nc < 8) cands[nc++] = {w.xmin, gv[0], 0};
+  {
+    double gmax = -1e300;
+    for (int i = 0; i < n; ++i) gmax = std::max(gmax, gv[i]);
+    lastClearance_ = gmax > -1e299 ? -gmax : std::numeric_limits<double>::infinity();
+  }
   // Refine each candidate: safeguarded Newton on g' in [s - ds, s + ds].
   int found = 0;
   std::array<Cand, 8> best{};

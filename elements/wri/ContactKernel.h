@@ -108,8 +108,12 @@ class ContactKernel {
 
   /// Candidate contact parameters s* (at most 2 patches) for a state; exposed for tests.
   int search(const SegmentGeometry& g, const Vec18& u, double sStar[2]) const;
+  /// Smallest wheel-rail clearance on the search grid of the last search [m] (negative when
+  /// they overlap; +inf if no grid point was over the rail) — for "not in contact" messages.
+  double lastClearance() const { return lastClearance_; }
 
  private:
+  mutable double lastClearance_ = 0.0;
   template <class T>
   void core(const SegmentGeometry& g, const Eigen::Matrix<T, 18, 1>& u,
             const Eigen::Matrix<T, 18, 1>& v, int n, const double* sStar, ContactResult& out,

@@ -53,7 +53,7 @@ foreach system {UmfPack SparseGeneral BandGeneral FullGeneral} {
   constraints Transformation; numberer RCM; system $system
   test NormUnbalance 1e-6 20 0; algorithm Newton; integrator LoadControl 0.25
   analysis Static
-  expectError "$system: wheel off the rail" {analyze 1} "*singular*element WRI 1: the wheel is not in contact with its rail*"
+  expectError "$system: wheel off the rail" {analyze 1} "*singular*element WRI 1: the wheel is not in contact with its rail (gap 1 mm)*"
 }
 # Endless or non-regular inputs are refused before reading (they were read until memory ran out).
 expectError "Path -filePath /dev/zero" {timeSeries Path 9 -dt 0.1 -filePath /dev/zero} "*'/dev/zero' is not a regular file*"
