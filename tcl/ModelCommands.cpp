@@ -157,6 +157,7 @@ void cmdRigidLink(Session& s, Args& a) {
   int c = a.integer("constrained node tag");
   Node& rn = requireNode(s, a, r);
   Node& cn = requireNode(s, a, c);
+  if (r == c) a.fail("the retained and constrained nodes are the same");
   if (rn.ndf() != cn.ndf()) a.fail("the two nodes have different numbers of DOFs");
   MPConstraint mp;
   mp.retained = r;

@@ -63,6 +63,11 @@ expectError "profile /dev/zero" {
 expectError "network /dev/zero" {
   element WRI 2 10 -rail 1 2 -v 0 -side left -wheel conical 0.0 -railProfile circle 0.3 -cant 0 -r0 0.45 -tangent BP -bp /dev/zero
 } "*'/dev/zero' is not a regular file*"
+# A rigid link from a node to itself was accepted and surfaced later as a constraint cycle.
+wipe
+model BasicBuilder -ndm 3 -ndf 6
+node 1 0 0 0
+expectError "rigidLink to itself" {rigidLink beam 1 1} "rigidLink: the retained and constrained nodes are the same"
 # Impossible input that used to converge to plausible numbers.
 wipe
 model BasicBuilder -ndm 3 -ndf 6
