@@ -65,6 +65,7 @@ bool referenceMode(const std::string& v, wri::TangentMode& m) {
 }
 
 std::unique_ptr<Element> makeWRI(Session& s, Args& a, int tag) {
+  bool haveReference = false;
   if (s.ndm != 3 || s.ndf != 6) a.fail("needs model BasicBuilder -ndm 3 -ndf 6");
   const int wheel = a.integer("wheelNode");
   std::vector<int> rails;
@@ -120,7 +121,8 @@ std::unique_ptr<Element> makeWRI(Session& s, Args& a, int tag) {
       if (!(st.nu >= 0 && st.nu < 0.5)) a.fail("-nu must be in [0, 0.5)");
     } else if (f == "-mu") {
       st.mu = a.number("-mu");
-      if (!(st.mu > 0)) a.fail("-mu must be > 0");
+      // Steel on steel is 0.1-0.6; above 1 is a typing error, not a rail.
+      if (!(st.mu > 0) || st.mu > 1.0) a.fail("-mu must be in (0, 1] (wheel-rail friction is 0.1-0.6)");
     } else if (f == "-railTop") {
       st.railTop = a.number("-railTop");
     } else if (f == "-railOffset") {
@@ -145,6 +147,7 @@ std::unique_ptr<Element> makeWRI(Session& s, Args& a, int tag) {
       else if (!referenceMode(v, o.tangent))
         a.fail("-tangent: expected CTS, perturb, perturbForward, BP or auto, got '" + v + "'");
     } else if (f == "-reference") {
+      haveReference = true;
       const std::string v = a.str("-reference (CTS, perturb or perturbForward)");
       if (!referenceMode(v, o.tangent))
         a.fail("-reference: expected CTS, perturb or perturbForward, got '" + v + "'");
@@ -196,6 +199,10 @@ std::unique_ptr<Element> makeWRI(Session& s, Args& a, int tag) {
     }
   }
   if (rails.size() < 2) a.fail("-rail needs at least two rail node tags, in increasing x");
+  // -reference names the tangent a BP step falls back to; with CTS or perturb it would silently
+  // replace the tangent asked for.
+  if (haveReference && !o.useBP && !o.autoBP)
+    a.fail("-reference is used with -tangent BP or -tangent auto (the tangent their fallback uses)");
   if (o.useBP) {
     if (bpPath.empty()) a.fail("-tangent BP needs -bp networkFile");
     try {

@@ -80,6 +80,12 @@ expectError "WRI -cant 0.01" {
 expectError "WRI wheel node among the rail nodes" {
   element WRI 1 10 -rail 1 10 2 -v 0 -side left -wheel conical 0.0 -railProfile circle 0.3 -r0 0.45
 } "*-rail: the wheel node 10 is also listed as a rail node*"
+expectError "WRI -mu 5" {
+  element WRI 1 10 -rail 1 2 -v 0 -side left -wheel conical 0.0 -railProfile circle 0.3 -r0 0.45 -mu 5
+} "*-mu must be in (0, 1]*"
+expectError "WRI -reference with -tangent CTS" {
+  element WRI 1 10 -rail 1 2 -v 0 -side left -wheel conical 0.0 -railProfile circle 0.3 -r0 0.45 -tangent CTS -reference perturb
+} "*-reference is used with -tangent BP or -tangent auto*"
 # A wheel profile in metres read as millimetres (two-column files are mm by default).
 set pf [open $::outDir/wheel_in_m.txt w]
 for {set i 0} {$i <= 20} {incr i} { puts $pf "[expr {-0.07 + 0.007 * $i}] [expr {0.001 * $i}]" }
