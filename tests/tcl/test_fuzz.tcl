@@ -4,6 +4,9 @@
 # message names the command — never crash (the process would die and CTest report it), hang
 # (the CTest timeout) or print nonsense. Run under the sanitizer build too (label fuzz).
 source testlib.tcl
+# Random words name files (recorder -file 1e308, print BP, …): write them in the output folder,
+# never in the source tree the test runs from.
+cd $::outDir
 expr {srand(20261215)}
 set pool {0 1 -1 2 3 6 12 100 0.5 -0.5 1e308 -1e308 1e-320 inf -inf nan NaN 999999999 -999999999
   2147483648 "" abc {1 2 3} {} -file -ele -node -dof -mat -dir -time -precision -orient -mass
