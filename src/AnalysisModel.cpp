@@ -239,12 +239,15 @@ void AnalysisModel::formResidual(bool dynamic) {
     else
       R.setZero();
     rSupport_.clear();
-    lowRank_.addBlockProduct(R);
+    // The support must hold every equation written here, so that the next shortcut clears it:
+    // J (whose formation may be older than the active segments, as in ModifiedNewton) and the old
+    // and new nonlinear supports.
+    lowRank_.addBlockProduct(R, rSupport_);
     for (int eq : rnlSupport_) {
       R[eq] -= rnl_[eq];
       rnl_[eq] = 0.0;
     }
-    rSupport_.swap(rnlSupport_);  // the old nonlinear support stays in the new residual's support
+    rSupport_.insert(rSupport_.end(), rnlSupport_.begin(), rnlSupport_.end());
     rnlSupport_.clear();
     lowRank_.addNonlinearResidual(dynamic, rnl_, rnlSupport_);
     for (int eq : rnlSupport_) R[eq] += rnl_[eq];

@@ -312,8 +312,9 @@ void LowRankSolve::solveOnActiveSet(const Eigen::VectorXd& r, Eigen::VectorXd& x
   for (int a : shiftPos_) bx[a] += shift_ * s[a];
 }
 
-void LowRankSolve::addBlockProduct(Eigen::VectorXd& R) const {
+void LowRankSolve::addBlockProduct(Eigen::VectorXd& R, std::vector<int>& support) const {
   for (int a = 0; a < m_; ++a) R[J_[a]] += bx_[a];
+  support.insert(support.end(), J_.begin(), J_.begin() + m_);
 }
 
 void LowRankSolve::addNonlinearResidual(bool dynamic, Eigen::VectorXd& rnl, std::vector<int>& support) const {

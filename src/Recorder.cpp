@@ -1,7 +1,5 @@
 #include "wrisees/Recorder.h"
 
-#include <algorithm>
-
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -37,9 +35,19 @@ int FileRecorder::openFile(bool truncate) const {
 
 void FileRecorder::append(double v) {
   // The text of std::ostream with setprecision(p): %.{p}g, or %.{p}e with -scientific.
+  const char* fmt = out_.scientific ? "%.*e" : "%.*g";
   char buf[64];
-  const int n = std::snprintf(buf, sizeof buf, out_.scientific ? "%.*e" : "%.*g", out_.precision, v);
-  line_.append(buf, static_cast<std::size_t>(std::max(0, std::min(n, static_cast<int>(sizeof buf) - 1))));
+  const int n = std::snprintf(buf, sizeof buf, fmt, out_.precision, v);
+  if (n < 0) throw InputError("recorder: cannot format a value for '" + out_.file + "'");
+  if (static_cast<std::size_t>(n) < sizeof buf) {
+    line_.append(buf, static_cast<std::size_t>(n));
+    return;
+  }
+  // A large -precision: format straight into the line, never cut a number short.
+  const std::size_t at = line_.size();
+  line_.resize(at + static_cast<std::size_t>(n) + 1);
+  std::snprintf(&line_[at], static_cast<std::size_t>(n) + 1, fmt, out_.precision, v);
+  line_.resize(at + static_cast<std::size_t>(n));
 }
 
 bool FileRecorder::due(double time) {

@@ -51,8 +51,9 @@ class LowRankSolve {
   /// True when equation eq is in the active set J of the last formation.
   bool inActiveSet(int eq) const { return pos_[eq] >= 0; }
   /// After a solve x = A⁻¹ r: R = r + (B x_J on J) − A x is what the residual's linear part
-  /// becomes; this adds B_true x_J (B without the shift) into R on J (docs/fe-core.md §5b).
-  void addBlockProduct(Eigen::VectorXd& R) const;
+  /// becomes; this adds B_true x_J (B without the shift) into R on J (docs/fe-core.md §5b) and
+  /// appends J's equations to support.
+  void addBlockProduct(Eigen::VectorXd& R, std::vector<int>& support) const;
   /// The nonlinear elements' contribution to the residual (−F scattered, as the assembler does),
   /// added into rnl; the equations touched are appended to support.
   void addNonlinearResidual(bool dynamic, Eigen::VectorXd& rnl, std::vector<int>& support) const;
