@@ -125,7 +125,7 @@ void AnalysisModel::formAndFactor(double c1, double c2, double c3, TangentKind k
   if (map.numEquations() == 0) throw InputError("the model has no free degrees of freedom");
   if (lowRankEnabled_ && !constantMatrix) {
     if (!lowRankBuilt_) {
-      lowRank_.build(domain, map, solver_->name);
+      lowRank_.build(domain, map, assembler, solver_->name);
       lowRankBuilt_ = true;
     }
     if (lowRank_.formAndFactor(c1, c2, c3, kind)) {

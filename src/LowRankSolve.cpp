@@ -12,36 +12,27 @@
 
 namespace wrisees {
 
-void LowRankSolve::build(Domain& d, const DofMap& map, const std::string& solverName) {
+void LowRankSolve::build(Domain& d, const DofMap& map, const Assembler& all, const std::string& solverName) {
   neq_ = map.numEquations();
   nonlinear_.clear();
   alwaysActive_.clear();
   maxM_ = 0;
   linearElements_.clear();
+  std::size_t ordinal = 0;  // the element's place in the domain, as the assembler counts
   for (auto& [tag, e] : d.elements()) {
+    const std::size_t k = ordinal++;
     if (e->isLinear()) {
       linearElements_.push_back(e.get());
       continue;
     }
-    NonlinearElement ne{e.get(), {0}, {}, 0};
+    NonlinearElement ne{e.get(), {}, all.segmentSize(k, 0)};
     int segMax = 0;
     std::vector<int> common;  // equations of every segment so far
     for (int seg = 0; seg < e->numSegments(); ++seg) {
-      int local = 0;
+      const std::vector<Term>& terms = all.segmentTerms(k, seg);
+      ne.segments.push_back(&terms);
       std::vector<int> eqs;
-      for (int idx : e->segmentNodes(seg)) {
-        Node* n = e->nodes()[idx];
-        for (int k = 0; k < n->ndf(); ++k, ++local) {
-          const int flat = map.nodeBase(n->tag()) + k;
-          for (const DofTerm* t = map.termsBegin(flat); t != map.termsEnd(flat); ++t)
-            if (t->eq >= 0) {
-              ne.terms.push_back({local, t->eq, t->c});
-              eqs.push_back(t->eq);
-            }
-        }
-      }
-      ne.size = local;
-      ne.segStart.push_back(static_cast<int>(ne.terms.size()));
+      for (const Term& t : terms) eqs.push_back(t.eq);
       std::sort(eqs.begin(), eqs.end());
       eqs.erase(std::unique(eqs.begin(), eqs.end()), eqs.end());
       segMax = std::max(segMax, static_cast<int>(eqs.size()));
@@ -209,9 +200,8 @@ bool LowRankSolve::formAndFactor(double c1, double c2, double c3, TangentKind ki
   for (int a = 0; a < m_; ++a) pos_[J_[a]] = -1;
   m_ = 0;
   for (const NonlinearElement& ne : nonlinear_) {
-    const int seg = ne.element->activeSegment();
-    for (int t = ne.segStart[seg]; t < ne.segStart[seg + 1]; ++t) {
-      const int eq = ne.terms[t].eq;
+    for (const Term& t : ne.active()) {
+      const int eq = t.eq;
       if (pos_[eq] < 0) {
         pos_[eq] = m_;
         J_[m_++] = eq;
@@ -223,13 +213,9 @@ bool LowRankSolve::formAndFactor(double c1, double c2, double c3, TangentKind ki
   for (const NonlinearElement& ne : nonlinear_) {
     Eigen::Map<Eigen::MatrixXd> W(elem_.data(), ne.size, ne.size);
     formElementMatrix(*ne.element, c1, c2, c3, kind, W);
-    const int seg = ne.element->activeSegment();
-    for (int ti = ne.segStart[seg]; ti < ne.segStart[seg + 1]; ++ti)
-      for (int tj = ne.segStart[seg]; tj < ne.segStart[seg + 1]; ++tj) {
-        const Term& a = ne.terms[ti];
-        const Term& b = ne.terms[tj];
-        B(pos_[a.eq], pos_[b.eq]) += a.c * b.c * W(a.local, b.local);
-      }
+    const std::vector<Term>& terms = ne.active();
+    for (const Term& a : terms)
+      for (const Term& b : terms) B(pos_[a.eq], pos_[b.eq]) += a.c * b.c * W(a.local, b.local);
   }
   shiftPos_.clear();
   if (shift_ != 0.0)
@@ -320,9 +306,7 @@ void LowRankSolve::addBlockProduct(Eigen::VectorXd& R, std::vector<int>& support
 void LowRankSolve::addNonlinearResidual(bool dynamic, Eigen::VectorXd& rnl, std::vector<int>& support) const {
   for (const NonlinearElement& ne : nonlinear_) {
     VecRef f = dynamic ? ne.element->resistingForceIncInertia() : ne.element->resistingForce();
-    const int seg = ne.element->activeSegment();
-    for (int t = ne.segStart[seg]; t < ne.segStart[seg + 1]; ++t) {
-      const Term& term = ne.terms[t];
+    for (const Term& term : ne.active()) {
       rnl[term.eq] -= term.c * f[term.local];
       support.push_back(term.eq);
     }

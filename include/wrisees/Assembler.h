@@ -42,14 +42,22 @@ class Assembler {
   bool allLinear() const { return allLinear_; }
   int largestElementSize() const { return maxSize_; }
 
- private:
-  struct MatScatter {
-    int value;
+  /// One term of an element DOF in the equations: R[eq] gets c * f[local].
+  struct VecScatter {
+    int eq;
     int local;
     double c;
   };
-  struct VecScatter {
-    int eq;
+  /// The terms of segment seg of the k-th element in domain order (the residual scatter; the
+  /// low-rank solve assembles its blocks from the same lists), valid until the next build.
+  const std::vector<VecScatter>& segmentTerms(std::size_t k, int seg) const {
+    return items_[elementItems_[k].first + seg].vec;
+  }
+  int segmentSize(std::size_t k, int seg) const { return items_[elementItems_[k].first + seg].size; }
+
+ private:
+  struct MatScatter {
+    int value;
     int local;
     double c;
   };

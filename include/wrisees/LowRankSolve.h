@@ -34,9 +34,9 @@ struct LowRankStats {
 /// split changes, A does not.
 class LowRankSolve {
  public:
-  /// Linear-part assembly, per-segment equation lists of the nonlinear elements, and a solver
-  /// of the same `system` kind for the linear part.
-  void build(Domain& d, const DofMap& map, const std::string& solverName);
+  /// Linear-part assembly, the nonlinear elements' segment terms (taken from the full
+  /// assembler `all`, which must outlive this build), and a solver of the same `system` kind.
+  void build(Domain& d, const DofMap& map, const Assembler& all, const std::string& solverName);
   /// Nonlinear elements present, on few enough equations for the update to pay.
   bool applicable() const { return applicable_; }
   /// Prepare the solve of A = c1 K + c2 C + c3 M. False when this formation has to take the full
@@ -75,15 +75,12 @@ class LowRankSolve {
   double linearCondition() const { return lastCondition_; }
 
  private:
-  struct Term {
-    int local, eq;
-    double c;
-  };
+  using Term = Assembler::VecScatter;
   struct NonlinearElement {
     Element* element;
-    std::vector<int> segStart;  ///< segment s's terms: terms[segStart[s] .. segStart[s+1])
-    std::vector<Term> terms;
+    std::vector<const std::vector<Term>*> segments;  ///< each segment's terms (the assembler's)
     int size;  ///< DOFs of a segment
+    const std::vector<Term>& active() const { return *segments[element->activeSegment()]; }
   };
   bool factorLinear(double c1, double c2, double c3);
   void ensureColumns();
