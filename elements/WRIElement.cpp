@@ -72,6 +72,22 @@ void WRIElement::setUp(Domain& d) {
   v_.setZero();
   station_ = wheelRef_.x();
   locate(station_, 0.0);
+  if (opt_.seatOnRail) {
+    // docs/wri-element.md, "Vertical datum": the reference state just touches, so that a wheel
+    // placed at its nominal height (a ~0.1 mm profile gap) is held from the first iteration.
+    geom_.xStation = station_;
+    seatShift_ = kernel_->touchingShift(geom_);
+    if (std::fabs(seatShift_) > kMaxSeatShift) {
+      char msg[320];
+      std::snprintf(msg, sizeof msg,
+                    ": the wheel node is %.2f mm %s the rail at its reference position (more than %.0f mm); place "
+                    "the wheel centre r0 above the rail top, or give -datum nodes to keep the coordinates as they are",
+                    1e3 * std::fabs(seatShift_), seatShift_ > 0 ? "above" : "into", 1e3 * kMaxSeatShift);
+      throw InputError(who + msg);
+    }
+    wheelRef_.z() -= seatShift_;
+    geom_.wheel = wheelRef_;
+  }
   update();
 }
 
@@ -119,6 +135,7 @@ void WRIElement::update() {
   station_ = wheelRef_.x() + ((moving_ && t0Set_) ? opt_.setup.V * (t - t0_) : 0.0);
   locate(station_, nodes_[0]->trialDisp[0]);
   geom_.xStation = station_;
+  geom_.rolling = moving_;  // static stages: no rolling, so no creep (docs/wri-element.md)
   for (int a = 0; a < 3; ++a) {
     u_.segment<6>(6 * a) = active_[a]->trialDisp;
     v_.segment<6>(6 * a) = active_[a]->trialVel;
@@ -271,6 +288,8 @@ bool WRIElement::response(const std::vector<std::string>& args, std::vector<doub
     const double P = r.Rr[2];
     const double Q = -opt_.setup.side * r.Rr[1];
     out = {P > 0.0 ? Q / P : 0.0, P};
+  } else if (a == "datum") {
+    out = {seatShift_};  // how far -datum contact lowered the wheel to touch [m]
   } else if (a == "segment") {
     out = {static_cast<double>(seg_), r.xi};
   } else if (a == "samples") {

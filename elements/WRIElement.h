@@ -21,6 +21,9 @@ struct WRIOptions {
   bool railOffsetGiven = false;
   double railOffset = 0.0;   ///< rail-profile origin offset from the nominal position [m]
   bool standardGauge = false;  ///< nominal lateral position from the gauge rule (S1002/UIC60 style)
+  /// Vertical datum: the wheel node's reference position is where the wheel just touches the
+  /// rail (-datum contact, default), or the node coordinates are taken as they are (-datum nodes).
+  bool seatOnRail = true;
   std::string recordFile;      ///< BPTS samples at every tangent evaluation (empty: off)
   bool useBP = false;          ///< BPTS: the network's tangent instead of the CTS
   std::shared_ptr<const wri::BPNetwork> bp;
@@ -40,6 +43,8 @@ class WRIElement : public Element {
  public:
   /// How far past an end rail node the wheel's own ux may carry the contact (docs/wri-element.md).
   static constexpr double kRailEndTolerance = 1e-3;
+  /// -datum contact moves the wheel at most this far to touch; more is a placement error.
+  static constexpr double kMaxSeatShift = 5e-3;
   WRIElement(int tag, int wheelNode, std::vector<int> railNodes, WRIOptions opt);
   const char* typeName() const override { return "WRI"; }
 
@@ -97,6 +102,7 @@ class WRIElement : public Element {
   Domain* domain_ = nullptr;
   std::vector<double> railX_;
   Eigen::Vector3d wheelRef_;
+  double seatShift_ = 0.0;  ///< -datum contact: how far the wheel was lowered to touch [m]
   bool moving_ = false;
   double t0_ = 0.0;
   bool t0Set_ = false;

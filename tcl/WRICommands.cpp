@@ -125,6 +125,12 @@ std::unique_ptr<Element> makeWRI(Session& s, Args& a, int tag) {
       if (!(st.mu > 0) || st.mu > 1.0) a.fail("-mu must be in (0, 1] (wheel-rail friction is 0.1-0.6)");
     } else if (f == "-railTop") {
       st.railTop = a.number("-railTop");
+    } else if (f == "-datum") {
+      const std::string v = a.str("-datum (contact or nodes)");
+      if (v == "contact") o.seatOnRail = true;
+      else if (v == "nodes") o.seatOnRail = false;
+      else a.fail("-datum: expected contact (the wheel node's reference position touches the rail) or nodes "
+                  "(node coordinates as given), got '" + v + "'");
     } else if (f == "-railOffset") {
       o.railOffset = a.number("-railOffset");
       o.railOffsetGiven = true;

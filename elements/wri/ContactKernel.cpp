@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 
@@ -78,18 +79,14 @@ Pose<T> makePose(const ContactSetup& s, const SegmentGeometry& g, const V18<T>& 
   return p;
 }
 
-/// Penetration g(s) and its first two derivatives along the wheel parameter (double).
-struct GapEval {
-  double g, g1, g2, u;
-  bool onRail;
-};
-
-GapEval gap(const ContactSetup& s, const Pose<double>& p, double cr, double sr, double sw) {
+/// Interpenetration g(s) = h(u_w(s)) - zeta_w(s) and its first two derivatives along the
+/// wheel parameter (double; docs/contact-theory.md §3).
+GapSample gap(const ContactSetup& s, const Pose<double>& p, double cr, double sr, double sw) {
   const Profile::Value F = s.wheel->eval(sw);
   const double q1 = s.wheelOffset + sw, q2 = -(s.r0 + F.f), dq2 = -F.f1, ddq2 = -F.f2;
   const double uw = p.c0l + cr * q1 - sr * q2;
   const double zw = p.c0z + sr * q1 + cr * q2;
-  GapEval e{0, 0, 0, uw, false};
+  GapSample e;
   if (uw < s.rail->xmin || uw > s.rail->xmax) {
     e.g = -1.0;
     return e;
@@ -103,6 +100,24 @@ GapEval gap(const ContactSetup& s, const Pose<double>& p, double cr, double sr, 
   e.g2 = h.f2 * uw1 * uw1 + h.f1 * uw2 - zw2;
   return e;
 }
+
+/// g at a fixed wheel parameter with its dependence on the state (AD). At a minimum or
+/// maximum g'(s) = 0, so this is also the total derivative (envelope theorem).
+template <class T>
+T gapAtFixedS(const ContactSetup& s, const Pose<T>& p, const T& cr, const T& sr, double sw) {
+  const Profile::Value F = s.wheel->eval(sw);
+  const double q1 = s.wheelOffset + sw, q2 = -(s.r0 + F.f);
+  const T uw = p.c0l + cr * q1 - sr * q2;
+  const T zw = p.c0z + sr * q1 + cr * q2;
+  if (valueOf(uw) < s.rail->xmin || valueOf(uw) > s.rail->xmax) return T(-1.0);
+  return jet(*s.rail, uw).f - zw;
+}
+
+/// Conformal contact: B below this fraction of A is held there (Hertz needs B > 0).
+constexpr double kMinCurvatureRatio = 1e-3;
+/// Peaks kept by the search: at most this far below touching (with the steepest flank's
+/// cos of the contact angle, no kept peak below it can reach the first-touch margin).
+constexpr double kPeakFloor = -10.0 * kTouchMargin;
 
 }  // namespace
 
@@ -129,115 +144,70 @@ Eigen::Matrix<double, 6, 12> ContactKernel::shapeMatrix(const SegmentGeometry& g
   return makePose<double>(s_, g, u, Vec18::Zero()).S;
 }
 
-int ContactKernel::search(const SegmentGeometry& g, const Vec18& u, double sStar[2]) const {
-  const Vec18 zero = Vec18::Zero();
-  const Pose<double> p = makePose<double>(s_, g, u, zero);
+OverlapPeaks ContactKernel::search(const SegmentGeometry& g, const Vec18& u) const {
+  const Pose<double> p = makePose<double>(s_, g, u, Vec18::Zero());
   const double cr = std::cos(p.rho), sr = std::sin(p.rho);
   const Profile& w = *s_.wheel;
-  // Grid over the wheel profile, then Newton on g'(s) = 0 at every local maximum: the
-  // S1002/UIC60 contact point jumps, so no warm start from the previous solution.
+  // Grid over the whole wheel profile, no warm start: the S1002/UIC60 contact point jumps
+  // (docs/contact-geometry.md), and a new patch may appear anywhere.
   const int n = std::max(8, static_cast<int>((w.xmax - w.xmin) / s_.searchStep) + 1);
-  const double ds = (w.xmax - w.xmin) / (n - 1);
-  struct Cand {
-    double s, g;
-    int idx;
-  };
-  std::array<Cand, 8> cands{};
-  int nc = 0;
-  double gPrev2 = -1e300, gPrev = -1e300;
-  static thread_local std::vector<double> gv, gb;
-  gv.resize(n);
-  gb.resize(n);
-  for (int i = 0; i < n; ++i) {
-    const double sw = w.xmin + i * ds;
-    GapEval e = gap(s_, p, cr, sr, sw);
-    // A maximum between grid points exceeds the grid value by at most |g''| ds^2 / 8.
-    gv[i] = e.onRail ? e.g : -1e300;
-    gb[i] = e.onRail ? e.g + 0.125 * ds * ds * std::fabs(e.g2) : -1e300;
-    if (i >= 2 && gPrev >= gPrev2 && gPrev > gv[i] && gb[i - 1] > 0.0 && nc < 8)
-      cands[nc++] = {w.xmin + (i - 1) * ds, gPrev, i - 1};
-    gPrev2 = gPrev;
-    gPrev = gv[i];
+  auto gapAt = [&](double sw) { return gap(s_, p, cr, sr, sw); };
+  OverlapPeaks peaks = findOverlapPeaks(gapAt, w.xmin, w.xmax, n, kPeakFloor);
+  lastClearance_ = std::isfinite(peaks.gMax) ? -peaks.gMax : std::numeric_limits<double>::infinity();
+  return peaks;
+}
+
+std::string ContactKernel::gapReport(const SegmentGeometry& g, const Vec18& u, double sw) const {
+  const Pose<double> p = makePose<double>(s_, g, u, Vec18::Zero());
+  const GapSample e = gap(s_, p, std::cos(p.rho), std::sin(p.rho), sw);
+  char b[128];
+  std::snprintf(b, sizeof b, "%.4f um g' %.5f g'' %.3f %s", e.g * 1e6, e.g1, e.g2, e.onRail ? "" : "off");
+  return b;
+}
+
+double ContactKernel::touchingShift(const SegmentGeometry& g) const {
+  // Newton on the wheel's vertical displacement until the largest overlap is zero: g moves
+  // with the wheel height by -cos(angle of the rail frame) at every s, so 2-3 steps suffice.
+  Vec18 u = Vec18::Zero();
+  const Pose<double> p0 = makePose<double>(s_, g, u, u);
+  const double slope = std::cos(p0.rhoR);
+  for (int it = 0; it < 20; ++it) {
+    const OverlapPeaks pk = search(g, u);
+    if (!std::isfinite(pk.gMax)) return 0.0;  // nowhere over the rail: nothing to seat on
+    const double dz = pk.gMax / slope;
+    u[2] += dz;
+    if (std::fabs(dz) < 1e-13) break;
   }
-  if (n >= 2 && gv[n - 1] > gv[n - 2] && gb[n - 1] > 0.0 && nc < 8)
-    cands[nc++] = {w.xmax, gv[n - 1], n - 1};
-  if (gv[0] > gv[1] && gb[0] > 0.0 && nc < 8) cands[nc++] = {w.xmin, gv[0], 0};
-  {
-    double gmax = -1e300;
-    for (int i = 0; i < n; ++i) gmax = std::max(gmax, gv[i]);
-    lastClearance_ = gmax > -1e299 ? -gmax : std::numeric_limits<double>::infinity();
-  }
-  // Refine each candidate: safeguarded Newton on g' in [s - ds, s + ds].
-  int found = 0;
-  std::array<Cand, 8> best{};
-  for (int c = 0; c < nc; ++c) {
-    double lo = std::max(w.xmin, cands[c].s - ds), hi = std::min(w.xmax, cands[c].s + ds);
-    double sw = cands[c].s;
-    for (int it = 0; it < 60; ++it) {
-      GapEval e = gap(s_, p, cr, sr, sw);
-      if (!e.onRail) break;
-      if (e.g1 > 0) lo = sw;
-      else hi = sw;
-      double next = (e.g2 < 0) ? sw - e.g1 / e.g2 : 0.5 * (lo + hi);
-      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-      if (std::fabs(next - sw) < 1e-15) {
-        sw = next;
-        break;
-      }
-      sw = next;
-    }
-    // Polish to round-off: the contact angle and curvatures depend on s*, and the
-    // perturbation tangent differentiates them.
-    for (int it = 0; it < 2; ++it) {
-      GapEval e = gap(s_, p, cr, sr, sw);
-      if (!e.onRail || !(e.g2 < 0)) break;
-      const double next = sw - e.g1 / e.g2;
-      if (next > lo && next < hi) sw = next;
-    }
-    GapEval e = gap(s_, p, cr, sr, sw);
-    if (e.onRail && e.g > 0.0) best[found++] = {sw, e.g, cands[c].idx};
-  }
-  for (int i = 1; i < found; ++i)  // insertion sort, largest penetration first (<= 8 items)
-    for (int j = i; j > 0 && best[j].g > best[j - 1].g; --j) std::swap(best[j], best[j - 1]);
-  if (found == 0) return 0;
-  sStar[0] = best[0].s;
-  int np = 1;
-  // A second patch only if the gap closes (g < 0) between the two maxima.
-  for (int k = 1; k < found && np < 2; ++k) {
-    int i0 = std::min(best[0].idx, best[k].idx), i1 = std::max(best[0].idx, best[k].idx);
-    bool separated = false;
-    for (int i = i0; i <= i1; ++i)
-      if (gv[i] < 0.0) separated = true;
-    if (separated && std::fabs(best[k].s - best[0].s) > 2 * ds) sStar[np++] = best[k].s;
-  }
-  return np;
+  return -u[2];
 }
 
 template <class T>
 void ContactKernel::core(const SegmentGeometry& g, const Eigen::Matrix<T, 18, 1>& u,
-                         const Eigen::Matrix<T, 18, 1>& v, int n, const double* sStar,
+                         const Eigen::Matrix<T, 18, 1>& v, const OverlapPeaks& peaks,
                          ContactResult& out, Eigen::Matrix<T, 18, 1>& R, Eigen::Matrix<T, 6, 1>& Rw,
                          Eigen::Matrix<T, 6, 1>& Rr) const {
   using std::cos;
-  using std::pow;
   using std::sin;
   using std::sqrt;
   const Pose<T> p = makePose<T>(s_, g, u, v);
   out.xi = valueOf(p.xi);
-  out.outside = out.xi < -1e-9 || out.xi > 1.0 + 1e-9;
-  out.nPatches = n;
+  out.nPatches = 0;
   Rw.setZero();
   Rr.setZero();
   const double m = s_.side;
   const T cr = cos(p.rho), sr = sin(p.rho);
   const T cR = cos(p.rhoR), sR = sin(p.rhoR);
   const V3<T> Cw(p.x, p.Yw, p.Zw), Or(p.x, p.Yr, p.Zr);
-  for (int k = 0; k < n; ++k) {
-    // Contact parameter with its implicit dependence on the state (g'(s*) = 0).
-    const double s0 = sStar[k];
-    const Profile::Value F0 = s_.wheel->eval(s0);
-    T sw;
-    {
+  const int np = peaks.n;
+  // Contact parameters with their implicit dependence on the state (g'(s*) = 0, one Newton
+  // step in AD; a peak at the end of the range stays there), and the overlap at each.
+  T sw[kMaxPeaks], gPeak[kMaxPeaks], gValley[kMaxPeaks], e[kMaxPeaks];
+  for (int k = 0; k < np; ++k) {
+    const double s0 = peaks.s[k];
+    if (peaks.boundary[k]) {
+      sw[k] = T(s0);
+    } else {
+      const Profile::Value F0 = s_.wheel->eval(s0);
       const double q1 = s_.wheelOffset + s0, q2 = -(s_.r0 + F0.f), dq2 = -F0.f1, ddq2 = -F0.f2;
       const T uw = p.c0l + cr * q1 - sr * q2;
       const T uw1 = cr - sr * dq2, zw1 = sr + cr * dq2;
@@ -245,16 +215,20 @@ void ContactKernel::core(const SegmentGeometry& g, const Eigen::Matrix<T, 18, 1>
       const T g1 = h.f1 * uw1 - zw1;
       const double g2 = valueOf(h.f2) * valueOf(uw1) * valueOf(uw1) +
                         valueOf(h.f1) * valueOf(-sr * ddq2) - valueOf(cr) * ddq2;
-      sw = s0 - (g1 - valueOf(g1)) / g2;  // value stays s0 (g'(s0) = 0 to round-off)
+      sw[k] = s0 - (g1 - valueOf(g1)) / g2;  // value stays s0 (g'(s0) = 0 to round-off)
     }
-    const Jet<T> F = jet(*s_.wheel, sw);
-    const T q1 = s_.wheelOffset + sw, q2 = -(s_.r0 + F.f);
+    gPeak[k] = gapAtFixedS(s_, p, cr, sr, s0);
+    if (k + 1 < np) gValley[k] = peaks.valleyOffRail[k] ? T(-1.0) : gapAtFixedS(s_, p, cr, sr, peaks.sValley[k]);
+  }
+  if (np > 0) shareOverlap(0, np - 1, gPeak, gValley, peaks.valleyOffRail, T(0.0), T(0.0), e);
+  for (int k = 0; k < np; ++k) {
+    const Jet<T> F = jet(*s_.wheel, sw[k]);
+    const T q1 = s_.wheelOffset + sw[k], q2 = -(s_.r0 + F.f);
     const T uw = p.c0l + cr * q1 - sr * q2;
-    const T zw = p.c0z + sr * q1 + cr * q2;
     const Jet<T> h = jet(*s_.rail, uw);
-    const T gap = h.f - zw;
     const T cg = 1.0 / sqrt(1.0 + h.f1 * h.f1);  // cos of the contact angle in the rail frame
-    const T delta = gap * cg;                    // approach along the normal
+    const T delta = e[k] * cg;                   // approach along the normal (CM: not the vertical overlap)
+    if (!(valueOf(delta) > -kTouchMargin)) continue;
     // Contact point, normal and lateral tangent: rail frame -> side-local -> global.
     const T Pl = p.Opl + cR * uw - sR * h.f, Pz = p.Opz + sR * uw + cR * h.f;
     const T nl = cg * (-cR * h.f1 - sR), nz = cg * (-sR * h.f1 + cR);
@@ -262,30 +236,17 @@ void ContactKernel::core(const SegmentGeometry& g, const Eigen::Matrix<T, 18, 1>
     // (t1, t2, n) right-handed on both sides (t2 = n x t1), as Kalker's spin sign requires.
     const V3<T> P(p.x, m * Pl, Pz), nv(T(0.0), m * nl, nz), t2(T(0.0), tl, m * tz);
     const V3<T> t1(T(1.0), T(0.0), T(0.0));
-    // Curvatures (contact-mechanics.md §1.1).
+    // Curvature sums (docs/contact-theory.md §3).
     const T rr = s_.r0 + F.f;
     const T cw = 1.0 / sqrt(1.0 + F.f1 * F.f1);
     const T A = 0.5 * cw / rr;
     T B = 0.5 * (-F.f2 * cw * cw * cw - h.f2 * cg * cg * cg);
-    bool clamped = false;
-    if (valueOf(B) < 1e-3 * valueOf(A)) {
-      B = T(1e-3 * valueOf(A));
-      clamped = true;
-    }
-    HertzResult<T> hz = hertzFromPenetration(A, B, delta, Estar_);
-    T N = hz.N, a = hz.a, b = hz.b;
-    if (s_.normal == NormalLaw::Zhai) {
-      const double Gz = 4.57e-8 * std::pow(s_.r0, -0.149);
-      const T Nz = pow(delta / Gz, 1.5);
-      const T scale = pow(Nz / N, 1.0 / 3.0);
-      a = a * scale;
-      b = b * scale;
-      N = Nz;
-    }
-    // Creepages from the relative velocity of the material points at P (§2.1).
+    if (valueOf(B) < kMinCurvatureRatio * valueOf(A)) B = kMinCurvatureRatio * A;
+    const NormalForce<T> nf = normalForce(s_.normal, A, B, delta, Estar_, s_.r0);
+    // Creepages from the relative velocity of the material points at P (§4).
     CreepForces<T> cf{T(0.0), T(0.0), T(0.0)};
     T xix(0.0), xiy(0.0), spin(0.0);
-    if (s_.V > 0.0 && s_.creep != CreepLaw::None) {
+    if (g.rolling && s_.V > 0.0 && s_.creep != CreepLaw::None && valueOf(nf.N) > 0.0) {
       const V6<T> vw = v.template head<6>();
       const T Omega = s_.V / s_.r0 + vw[4];
       const T phw = u[3], psw = u[5];
@@ -298,28 +259,38 @@ void ContactKernel::core(const SegmentGeometry& g, const Eigen::Matrix<T, 18, 1>
       xix = dv.dot(t1) / s_.V;
       xiy = dv.dot(t2) / s_.V;
       spin = (ww - wr).dot(nv) / s_.V;
-      const KalkerCoefficients<T> kc = kalker_.at(a, b);
-      cf = creepForces(s_.creep, kc, N, a, b, G_, s_.mu, s_.polach2005, s_.V, xix, xiy, spin);
+      const KalkerCoefficients<T> kc = kalker_.at(nf.a, nf.b);
+      cf = creepForces(s_.creep, kc, nf.N, nf.a, nf.b, G_, s_.mu, s_.polach2005, s_.V, xix, xiy, spin);
     }
-    const V3<T> Fw = N * nv + cf.Fx * t1 + cf.Fy * t2;
+    const V3<T> Fw = nf.N * nv + cf.Fx * t1 + cf.Fy * t2;
     const V3<T> Mp = cf.Mz * nv;
     Rw.template head<3>() -= Fw;
     Rw.template tail<3>() -= (P - Cw).cross(Fw) + Mp;
     Rr.template head<3>() += Fw;
     Rr.template tail<3>() += (P - Or).cross(Fw) + Mp;
-    PatchInfo& pi = out.patch[k];
-    pi.penetration = valueOf(gap);
+    // Every patch acts; more than kMaxPatches (not met on the built-in profiles) are not all
+    // reported: the one with the smallest force gives way.
+    int slot = out.nPatches < kMaxPatches ? out.nPatches++ : -1;
+    if (slot < 0) {
+      slot = 0;
+      for (int j = 1; j < kMaxPatches; ++j)
+        if (out.patch[j].N < out.patch[slot].N) slot = j;
+      if (out.patch[slot].N >= valueOf(nf.N)) continue;
+    }
+    PatchInfo& pi = out.patch[slot];
+    pi.penetration = valueOf(gPeak[k]);
+    pi.sharedPenetration = valueOf(e[k]);
     pi.normalApproach = valueOf(delta);
-    pi.N = valueOf(N);
+    pi.N = valueOf(nf.N);
     pi.Fx = valueOf(cf.Fx);
     pi.Fy = valueOf(cf.Fy);
     pi.Mz = valueOf(cf.Mz);
-    pi.sWheel = s0;
+    pi.sWheel = peaks.s[k];
     pi.uRail = valueOf(uw);
     pi.contactAngle = std::atan(valueOf(h.f1)) + valueOf(p.rhoR);
     pi.rollingRadius = valueOf(rr);
-    pi.a = valueOf(a);
-    pi.b = valueOf(b);
+    pi.a = valueOf(nf.a);
+    pi.b = valueOf(nf.b);
     pi.xi_x = valueOf(xix);
     pi.xi_y = valueOf(xiy);
     pi.spin = valueOf(spin);
@@ -327,19 +298,19 @@ void ContactKernel::core(const SegmentGeometry& g, const Eigen::Matrix<T, 18, 1>
       pi.point[i] = valueOf(P[i]);
       pi.normal[i] = valueOf(nv[i]);
     }
-    pi.clampedB = clamped;
   }
+  // Largest normal force first (what the single-patch responses report).
+  std::sort(out.patch, out.patch + out.nPatches, [](const PatchInfo& x, const PatchInfo& y) { return x.N > y.N; });
   R.template head<6>() = Rw;
   R.template tail<12>() = p.S.transpose() * Rr;  // virtual work (Eq. 4)
 }
 
 ContactResult ContactKernel::evaluate(const SegmentGeometry& g, const Vec18& u, const Vec18& v) const {
   ContactResult out;
-  double sStar[2];
-  const int n = search(g, u, sStar);
+  const OverlapPeaks peaks = search(g, u);
   Vec18 R;
   Vec6 Rw, Rr;
-  core<double>(g, u, v, n, sStar, out, R, Rw, Rr);
+  core<double>(g, u, v, peaks, out, R, Rw, Rr);
   out.R = R;
   out.Rw = Rw;
   out.Rr = Rr;
@@ -350,15 +321,14 @@ ContactResult ContactKernel::evaluate(const SegmentGeometry& g, const Vec18& u, 
                                       TangentMode mode, ContactTangent& t, double h) const {
   if (mode == TangentMode::CTS) {
     ContactResult out;
-    double sStar[2];
-    const int n = search(g, u, sStar);
+    const OverlapPeaks peaks = search(g, u);
     Eigen::Matrix<AD, 18, 1> ua, va, R;
     Eigen::Matrix<AD, 6, 1> Rw, Rr;
     for (int i = 0; i < 18; ++i) {
       ua[i] = AD(u[i], 36, i);
       va[i] = AD(v[i], 36, 18 + i);
     }
-    core<AD>(g, ua, va, n, sStar, out, R, Rw, Rr);
+    core<AD>(g, ua, va, peaks, out, R, Rw, Rr);
     for (int i = 0; i < 18; ++i) {
       out.R[i] = R[i].value();
       t.K.row(i) = R[i].derivatives().head<18>().transpose();

@@ -4,9 +4,12 @@
 #pragma once
 #include <Eigen/Dense>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "Creep.h"
+#include "NormalLaw.h"
+#include "OverlapPeaks.h"
 #include "Profile.h"
 #include "Scalar.h"
 
@@ -17,7 +20,6 @@ using Mat18 = Eigen::Matrix<double, 18, 18>;
 using Mat6x18 = Eigen::Matrix<double, 6, 18>;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 
-enum class NormalLaw { Hertz, Zhai };
 enum class TangentMode { CTS, PerturbCentral, PerturbForward };
 
 /// Constant data of one wheel-rail pair (docs/contact-theory.md §1 for the frames).
@@ -42,23 +44,30 @@ struct SegmentGeometry {
   Eigen::Vector3d wheel;   ///< wheel-node reference coordinates
   Eigen::Vector3d railI, railJ;  ///< rail nodes b_i, b_{i+1} (x increasing)
   double xStation = 0.0;   ///< reference x of the contact (the wheel's own ux is added)
+  /// False in static analyses: the wheel does not roll, so there are no creep forces
+  /// (docs/wri-element.md, "Static stages").
+  bool rolling = true;
 };
 
 struct PatchInfo {
-  double penetration = 0, normalApproach = 0, N = 0, Fx = 0, Fy = 0, Mz = 0;
+  double penetration = 0;  ///< vertical overlap at the patch's peak [m] (rail-profile frame)
+  double sharedPenetration = 0;  ///< the peak's share of the overlap (docs/contact-theory.md §3.1)
+  double normalApproach = 0;     ///< Hertz approach: the share along the normal
+  double N = 0, Fx = 0, Fy = 0, Mz = 0;
   double sWheel = 0, uRail = 0, contactAngle = 0, rollingRadius = 0, a = 0, b = 0;
   double xi_x = 0, xi_y = 0, spin = 0;
   Eigen::Vector3d point = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::Zero();
-  bool clampedB = false;
 };
+
+/// Most patches a wheel carries at once (more overlap peaks than this: the largest are kept).
+constexpr int kMaxPatches = 4;
 
 struct ContactResult {
   int nPatches = 0;
-  PatchInfo patch[2];
+  PatchInfo patch[kMaxPatches];  ///< largest normal force first
   Vec18 R = Vec18::Zero();  ///< [wheel; rail i; rail j]
   Vec6 Rw = Vec6::Zero(), Rr = Vec6::Zero();  ///< wheel node and virtual rail node
   double xi = 0.0;  ///< local coordinate of the station in the segment (0..1)
-  bool outside = false;  ///< the station left the segment
 };
 
 struct ContactTangent {
@@ -106,17 +115,21 @@ class ContactKernel {
   /// Virtual-rail-node DOFs from the two rail nodes' DOFs (paper Eq. 1), at the station.
   Eigen::Matrix<double, 6, 12> shapeMatrix(const SegmentGeometry& g, const Vec18& u) const;
 
-  /// Candidate contact parameters s* (at most 2 patches) for a state; exposed for tests.
-  int search(const SegmentGeometry& g, const Vec18& u, double sStar[2]) const;
-  /// Smallest wheel-rail clearance on the search grid of the last search [m] (negative when
-  /// they overlap; +inf if no grid point was over the rail) — for "not in contact" messages.
+  /// Overlap peaks and the valleys between them for a state (docs/contact-theory.md §3.1).
+  OverlapPeaks search(const SegmentGeometry& g, const Vec18& u) const;
+  /// Smallest wheel-rail clearance found by the last search [m] (negative when they overlap;
+  /// +inf if no wheel point was over the rail) — for "not in contact" messages.
   double lastClearance() const { return lastClearance_; }
+  /// Vertical shift of the wheel that makes the reference state (u = 0) just touch [m]:
+  /// positive when the wheel must come down (docs/wri-element.md, "Vertical datum").
+  double touchingShift(const SegmentGeometry& g) const;
+  std::string gapReport(const SegmentGeometry& g, const Vec18& u, double s) const;
 
  private:
   mutable double lastClearance_ = 0.0;
   template <class T>
   void core(const SegmentGeometry& g, const Eigen::Matrix<T, 18, 1>& u,
-            const Eigen::Matrix<T, 18, 1>& v, int n, const double* sStar, ContactResult& out,
+            const Eigen::Matrix<T, 18, 1>& v, const OverlapPeaks& peaks, ContactResult& out,
             Eigen::Matrix<T, 18, 1>& R, Eigen::Matrix<T, 6, 1>& Rw,
             Eigen::Matrix<T, 6, 1>& Rr) const;
 

@@ -21,8 +21,15 @@ struct HertzResult {
   T N, CH, a, b;  ///< force, N = CH delta^1.5, semi-axes along x (rolling) and lateral
 };
 
+/// What the curvatures alone fix: N = CH delta^1.5, and the semi-axes a = aFactor L,
+/// b = bFactor L with L = [3N / (4 Estar (A + B))]^(1/3).
 template <class T>
-HertzResult<T> hertzFromPenetration(const T& A, const T& B, const T& delta, double Estar) {
+struct HertzShape {
+  T CH, aFactor, bFactor;
+};
+
+template <class T>
+HertzShape<T> hertzShape(const T& A, const T& B, double Estar) {
   using std::pow;
   using std::sqrt;
   const double A0 = valueOf(A), B0 = valueOf(B);
@@ -47,13 +54,23 @@ HertzResult<T> hertzFromPenetration(const T& A, const T& B, const T& delta, doub
   T mM = pow(T(2.0) * E / (T(M_PI) * (T(1.0) - m)), 1.0 / 3.0);
   T nm = mM * sqrt(T(1.0) - m);
   T r = K * nm * nm / E;
+  HertzShape<T> h;
+  h.CH = (4.0 * Estar / 3.0) / (pow(r, 1.5) * sqrt(A + B));
+  h.aFactor = longAlongX ? mM : nm;
+  h.bFactor = longAlongX ? nm : mM;
+  return h;
+}
+
+template <class T>
+HertzResult<T> hertzFromPenetration(const T& A, const T& B, const T& delta, double Estar) {
+  using std::pow;
+  const HertzShape<T> s = hertzShape(A, B, Estar);
   HertzResult<T> h;
-  T sum = A + B;
-  h.CH = (4.0 * Estar / 3.0) / (pow(r, 1.5) * sqrt(sum));
-  h.N = h.CH * pow(delta, 1.5);
-  T L = pow(3.0 * h.N / (4.0 * Estar * sum), 1.0 / 3.0);
-  h.a = longAlongX ? T(mM * L) : T(nm * L);
-  h.b = longAlongX ? T(nm * L) : T(mM * L);
+  h.CH = s.CH;
+  h.N = s.CH * pow(delta, 1.5);
+  const T L = pow(3.0 * h.N / (4.0 * Estar * (A + B)), 1.0 / 3.0);
+  h.a = s.aFactor * L;
+  h.b = s.bFactor * L;
   return h;
 }
 

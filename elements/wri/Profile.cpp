@@ -22,6 +22,38 @@ std::vector<double> PiecewiseProfile::joints() const {
   return j;
 }
 
+double PiecewiseProfile::closeJoints() {
+  auto raw = [](const Piece& p, double x) {
+    PiecewiseProfile one;
+    Piece q = p;
+    for (double& f : q.fix) f = 0;
+    one.add(q);
+    return one.eval(x);
+  };
+  double worst = 0.0;
+  for (std::size_t i = 1; i < pieces_.size(); ++i) {
+    Piece &L = pieces_[i - 1], &R = pieces_[i];
+    const double x = R.x0;
+    // Target: the arc's value and slope if one side is an arc, else the left piece's.
+    const Value vl = raw(L, x), vr = raw(R, x);
+    const double df = vl.f - vr.f, ds = vl.f1 - vr.f1;
+    worst = std::max(worst, std::fabs(df));
+    // A correction at one end of a piece leaves its other end's value and slope unchanged,
+    // so the joints are independent. Between two polynomials the shorter one gives way (S1002:
+    // the flange-root piece C, not the tread piece B that defines F(0) = 0).
+    const bool bothPoly = R.kind == Piece::Kind::Poly && L.kind == Piece::Kind::Poly;
+    const bool fixRight = bothPoly ? (R.x1 - R.x0) <= (L.x1 - L.x0) : R.kind == Piece::Kind::Poly;
+    if (fixRight) {
+      R.fix[0] = df;
+      R.fix[1] = ds;
+    } else if (L.kind == Piece::Kind::Poly) {
+      L.fix[2] = -df;
+      L.fix[3] = -ds;
+    }
+  }
+  return worst;
+}
+
 Profile::Value PiecewiseProfile::eval(double x) const {
   // Pieces are few (<= 10): a linear scan is cheaper than a search structure.
   const Piece* p = &pieces_.back();
@@ -40,6 +72,22 @@ Profile::Value PiecewiseProfile::eval(double x) const {
       v.f2 = v.f2 * x + 2 * v.f1;
       v.f1 = v.f1 * x + v.f;
       v.f = v.f * x + c[k];
+    }
+    if (p->fix[0] != 0 || p->fix[1] != 0 || p->fix[2] != 0 || p->fix[3] != 0) {
+      const double h = p->x1 - p->x0, t = (x - p->x0) / h, t2 = t * t, t3 = t2 * t;
+      const double* F = p->fix;
+      // Hermite basis h00, h10, h01, h11 and their t-derivatives.
+      const double b[4] = {2 * t3 - 3 * t2 + 1, t3 - 2 * t2 + t, -2 * t3 + 3 * t2, t3 - t2};
+      const double b1[4] = {6 * t2 - 6 * t, 3 * t2 - 4 * t + 1, -6 * t2 + 6 * t, 3 * t2 - 2 * t};
+      const double b2[4] = {12 * t - 6, 6 * t - 4, -12 * t + 6, 6 * t - 2};
+      const double b3[4] = {12, 6, -12, 6};
+      const double w[4] = {F[0], F[1] * h, F[2], F[3] * h};
+      for (int k = 0; k < 4; ++k) {
+        v.f += w[k] * b[k];
+        v.f1 += w[k] * b1[k] / h;
+        v.f2 += w[k] * b2[k] / (h * h);
+        v.f3 += w[k] * b3[k] / (h * h * h);
+      }
     }
     return v;
   }
@@ -148,6 +196,7 @@ std::shared_ptr<PiecewiseProfile> makeS1002() {
               scalePoly({0, -3.358537058e-2, 1.565681624e-3, -2.810427944e-5, 5.844240864e-8,
                          -1.562379023e-8, 5.309217349e-15, -5.957839843e-12, 2.646656573e-13})));  // B
   p->add(poly(32.15796 * mm, 60 * mm, scalePoly({1.364323640, -0.066666667})));  // A
+  p->closeJoints();  // docs/contact-theory.md §3.4: the rounded coefficients leave 0.11 um gaps
   return p;
 }
 

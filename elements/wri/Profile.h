@@ -29,12 +29,21 @@ class PiecewiseProfile : public Profile {
     double x0 = 0, x1 = 0;
     std::vector<double> c;  ///< Poly: f = sum c_k x^k
     double xc = 0, fc = 0, R = 0, sign = 1;  ///< Arc: f = fc + sign*sqrt(R^2 - (x - xc)^2)
+    /// Poly: cubic Hermite correction over [x0, x1] that closes the value and slope gaps the
+    /// published coefficients leave at its ends (left value, slope; right value, slope).
+    double fix[4] = {0, 0, 0, 0};
   };
   Value eval(double x) const override;
   void add(const Piece& p);
   const std::vector<Piece>& pieces() const { return pieces_; }
   /// x positions where two pieces meet (for tests that stay away from joints).
   std::vector<double> joints() const;
+  /// Makes value and slope continuous at every joint with a polynomial side (published
+  /// coefficients are rounded: S1002 jumps by 0.11 um at S = -35 mm), by a cubic Hermite
+  /// correction of the polynomial piece that vanishes with its slope at the piece's other
+  /// end (the shorter of two polynomials). Call once; returns the largest value gap found [m].
+  /// Arc-arc joints are left as they are.
+  double closeJoints();
 
  private:
   std::vector<Piece> pieces_;

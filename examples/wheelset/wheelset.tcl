@@ -1,7 +1,7 @@
 # A single ML95 wheelset running over the seven-span bridge (Gu et al. 2022, Sections
 # 3.2-3.3, Table 3): Newmark-Newton with the WRI element's own tangent.
 #
-#   wrisees examples/wheelset/wheelset.tcl ?tangent? ?nSteps? ?outDir? ?railElementLength? ?extra? ?options? ?systemOptions?
+#   wrisees examples/wheelset/wheelset.tcl ?tangent? ?nSteps? ?outDir? ?railElementLength? ?extra? ?options? ?systemOptions? ?misalignment?
 #
 # tangent  CTS (default) | perturb | perturbForward | BP | auto
 # nSteps   transient steps of 1 ms (default 3000, the paper's)
@@ -15,6 +15,7 @@
 #          refactorise the whole matrix every iteration instead of the low-rank update
 #          (docs/fe-core.md §5b; same iterates, for comparison); "-numberer Plain" in the
 #          list changes the equation numbering (round-off only: a sensitivity probe)
+# misalignment  initial lateral offset of the wheelset [m] (default 1.0e-3, the paper's)
 #
 # Model reading (beyond the bridge, see examples/bridge/seven_span.tcl):
 #  * Table 3: M_w = 933 kg, J_xx / J_yy / J_zz = 461.4 / 61.6 / 461.4 kg m^2 (roll, spin,
@@ -38,6 +39,10 @@ set le0     [expr {$argc > 3 ? [lindex $argv 3] : 0.6}]
 set extra   [expr {$argc > 4 ? [lindex $argv 4] : ""}]
 set more    [expr {$argc > 5 ? [lindex $argv 5] : ""}]
 set sysOpts [expr {$argc > 6 ? [lindex $argv 6] : ""}]
+set misalignment [expr {$argc > 7 ? [lindex $argv 7] : 1.0e-3}]
+if {![string is double -strict $misalignment] || abs($misalignment) > 0.02} {
+  error "wheelset: misalignment must be a number of metres within +-0.02, got '$misalignment'"
+}
 set numberer RCM
 if {[set k [lsearch -exact $sysOpts -numberer]] >= 0} {
   set numberer [lindex $sysOpts [expr {$k + 1}]]
@@ -50,9 +55,10 @@ wipe
 buildSevenSpan $le0
 
 set V 20.0; set r0 0.43; set x0 3.0; set yw 0.7523; set g 9.81
-# Centred, S1002 on UIC60 1:40 rolls on r0 - 0.0936 mm (docs/contact-geometry.md): place the
-# wheel 20 um into the rail there, since the Hertz tangent is zero at first touch.
-set zw [expr {$zRail + $r0 - 0.0936e-3 - 2.0e-5}]
+# Nominal height: wheel centres r0 above the rail nodes (the rail top). The WRI element's
+# default vertical datum (-datum contact, docs/wri-element.md) takes that position as just
+# touching; centred, S1002 on UIC60 1:40 would otherwise leave a 0.09 mm gap.
+set zw [expr {$zRail + $r0}]
 node 100 $x0 0.0 $zw -mass 117.6 117.6 117.6 0.0 61.6 0.0
 node 101 $x0 $yw $zw -mass 407.7 407.7 407.7 0.0 0.0 0.0
 node 102 $x0 [expr {-$yw}] $zw -mass 407.7 407.7 407.7 0.0 0.0 0.0
@@ -79,13 +85,13 @@ pattern Plain 1 1 {
   load 101 0 0 [expr {-407.7 * $g}] 0 0 0
   load 102 0 0 [expr {-407.7 * $g}] 0 0 0
 }
-pattern Plain 2 1 { sp 100 2 1.0e-3; sp 100 5 0.0; sp 100 6 0.0 }
+pattern Plain 2 1 { sp 100 2 $misalignment; sp 100 5 0.0; sp 100 6 0.0 }
 constraints Transformation; numberer RCM; system UmfPack {*}$sysOpts
 test NormUnbalance 0.1 30; algorithm Newton; integrator LoadControl 0.1
 analysis Static
 if {[analyze 10] != 0} { error "wheelset: static preload failed" }
 reactions
-puts "wheelset: static lateral force for the 1 mm misalignment [format %.1f [nodeReaction 100 2]] N, wheel loads [format %.1f [lindex [eleResponse 90011 contactForce] 0]] / [format %.1f [lindex [eleResponse 90012 contactForce] 0]] N"
+puts "wheelset: static lateral force for the [format %g [expr {$misalignment * 1e3}]] mm misalignment [format %.1f [nodeReaction 100 2]] N, wheel loads [format %.1f [lindex [eleResponse 90011 contactForce] 0]] / [format %.1f [lindex [eleResponse 90012 contactForce] 0]] N"
 loadConst -time 0.0
 remove loadPattern 2
 wipeAnalysis

@@ -46,7 +46,7 @@ foreach system {UmfPack SparseGeneral BandGeneral FullGeneral} {
   node 1 0.0 0.75 0.0; node 2 1.0 0.75 0.0
   node 10 0.4 0.75 [expr {0.45 + 1.0e-3}]
   fix 1 1 1 1 1 1 1; fix 2 1 1 1 1 1 1; fix 10 1 1 0 1 1 1
-  element WRI 1 10 -rail 1 2 -v 0 -side left -wheel conical 0.0 -railProfile circle 0.3 -cant 0 \
+  element WRI 1 10 -rail 1 2 -v 0 -side left -wheel conical 0.0 -railProfile circle 0.3 -cant 0 -datum nodes \
       -r0 0.45 -E 2.06e11 -nu 0.3 -creep none
   timeSeries Linear 1
   pattern Plain 1 1 { load 10 0 0 -1.0e5 0 0 0 }

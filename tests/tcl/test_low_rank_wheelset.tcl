@@ -32,7 +32,10 @@ foreach file {left_wheel_disp.out left_wheel_accel.out contact_left.out contact_
       set worst [expr {max($worst, abs($x - $y))}]
     }
     # Contact forces are recorded with 6 significant digits; displacements with 12.
-    set tol [expr {[string match contact* $file] || [string match creepage* $file] ? 2e-6 : 1e-9}]
+    # Accelerations carry the displacements' round-off times 4/dt^2 = 4e6; the vertical one is
+    # small (0.16 m/s^2 peak), so it is held to 1e-8 of its peak, the displacements to 1e-9.
+    set tol [expr {[string match contact* $file] || [string match creepage* $file] ? 2e-6 :
+                   [string match *accel* $file] ? 1e-8 : 1e-9}]
     assertTrue "$file column $c: max diff $worst of $scale" {$worst <= $tol * $scale + 1e-300}
   }
 }

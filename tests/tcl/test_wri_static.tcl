@@ -7,14 +7,15 @@ wipe
 model BasicBuilder -ndm 3 -ndf 6
 node 1 0.0 0.75 0.0
 node 2 1.0 0.75 0.0
-# The wheel starts 10 um into the rail: at zero overlap the Hertz tangent is zero.
+# -datum nodes: the wheel starts 10 um into the rail as placed (test_first_touch.tcl covers
+# the default datum, where the reference position touches).
 set d0 1.0e-5
 node 10 0.4 0.75 [expr {$r0 - $d0}]
 fix 1 1 1 1 1 1 1
 fix 2 1 1 1 1 1 1
 fix 10 1 1 0 1 1 1
 element WRI 1 10 -rail 1 2 -v 0 -side left -wheel conical 0.0 -railProfile circle $R -cant 0 \
-    -r0 $r0 -E $E -nu $nu -creep none
+    -r0 $r0 -E $E -nu $nu -creep none -datum nodes
 timeSeries Linear 1
 pattern Plain 1 1 { load 10 0 0 [expr {-$P}] 0 0 0 }
 constraints Transformation; numberer RCM; system UmfPack

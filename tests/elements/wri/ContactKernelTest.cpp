@@ -23,6 +23,13 @@ bool nearJoint(const Profile& p, double x, double tol) {
   return false;
 }
 
+/// Kalker's coefficients are linear between table rows (row coordinate a/b, or 2 - b/a, in
+/// steps of 0.1): a difference straddling a row differentiates across the kink.
+bool nearKalkerRow(double a, double b, double tol) {
+  const double row = a <= b ? a / b : 2.0 - b / a;
+  return std::fabs(10.0 * row - std::round(10.0 * row)) < 10.0 * tol;
+}
+
 }  // namespace
 
 TEST(ContactKernel, CylinderOnCircularCrownIsHertz) {
@@ -161,7 +168,8 @@ TEST(ContactKernel, CTSAgreesWithCentralDifferences) {
       if (r.nPatches != 1) continue;
       // Away from profile joints, where curvatures jump and a difference straddles them.
       if (nearJoint(*k.setup().wheel, r.patch[0].sWheel, 3e-4) ||
-          nearJoint(*k.setup().rail, r.patch[0].uRail, 3e-4))
+          nearJoint(*k.setup().rail, r.patch[0].uRail, 3e-4) ||
+          nearKalkerRow(r.patch[0].a, r.patch[0].b, 1e-3))
         continue;
       ContactTangent cts, fd;
       k.evaluate(g, u, v, TangentMode::CTS, cts);

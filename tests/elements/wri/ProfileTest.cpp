@@ -39,13 +39,20 @@ TEST(Profile, S1002MatchesTheGeneratedTableAndItsFacts) {
     if (atJoint) continue;
     maxErr = std::max(maxErr, std::fabs(w->eval(y * 1e-3).f * 1e3 - z));
   }
-  EXPECT_LT(maxErr, 2e-6);  // mm (table printed with 6 decimals)
+  // mm: the table is the raw formula; the profile closes the formula's own join steps
+  // (<= 1.2e-4 mm) by corrections that fade over the polynomial pieces.
+  EXPECT_LT(maxErr, 1.3e-4);
   EXPECT_NEAR(w->eval(0.0).f, 0.0, 1e-12);
   EXPECT_NEAR(w->eval(-55e-3).f, 28e-3, 1e-9);  // flange height
   EXPECT_NEAR(std::atan(-w->eval(-39e-3).f1), 70.0 * M_PI / 180, 1e-3);  // flank 70 deg
-  // Joints continuous to the published 1.2e-4 mm.
+  // Joints closed: value and slope continuous to round-off (the raw formula jumps by up to
+  // 1.2e-4 mm, which moved a near-conformal flange contact across the joint in one step).
+  // (Arc-arc joints are exact to the published centres' 9 digits: 6e-11 m.)
   for (double j : w->joints()) {
-    EXPECT_NEAR(w->eval(j - 1e-12).f, w->eval(j + 1e-12).f, 1.3e-7) << "joint " << j;
+    const double e = 1e-12;
+    const auto a = w->eval(j - e), b = w->eval(j + e);
+    EXPECT_NEAR(a.f, b.f, 1e-10 + 2 * e * std::fabs(a.f1)) << "joint " << j;
+    EXPECT_NEAR(a.f1, b.f1, 1e-7) << "joint " << j;
   }
   // Derivatives agree with finite differences inside a piece.
   for (double s : {-0.045, -0.03, -0.01, 0.0, 0.015, 0.04}) {
