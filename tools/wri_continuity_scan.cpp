@@ -5,7 +5,9 @@
 //   wri_continuity_scan paths [nPaths = 1000] [seed = 1] [csv file]
 //       random straight paths through the 18 displacement DOFs (1 um / 1 urad per step) from
 //       tread, flange-root, flange, two-point and near-lift-off states; per path, the largest
-//       |dR| of a step against the median of its 10 neighbouring steps
+//       |dR| of a step against the median of its 10 neighbouring steps in contact. A step
+//       above 10x that median counts as a jump unless the exact tangent at one of its ends
+//       explains it (|dR| <= 3 |K du|: steep but continuous, e.g. leaving contact).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -140,7 +142,17 @@ PathResult runPath(const ContactKernel& k, const SegmentGeometry& g, int regime,
     std::nth_element(nb, nb + mp / 2, nb + mp);
     const double med = mp ? nb[mp / 2] : 0.0;
     // Round-off floor: 1e-12 of the path's force (a ratio of two round-off steps means nothing).
-    const double ratio = d[s] / (med + 1e-12 * res.maxR + 1e-12);
+    double ratio = d[s] / (med + 1e-12 * res.maxR + 1e-12);
+    if (ratio > 10.0) {
+      // A candidate: is the step explained by the exact tangent at either end (a steep but
+      // continuous force, e.g. leaving contact within a few steps)? Then it is no jump.
+      const Vec18 u0 = u - (nSteps - s) * dir, u1 = u0 + dir;
+      ContactTangent t0, t1;
+      k.evaluate(g, u0, v, TangentMode::CTS, t0);
+      k.evaluate(g, u1, v, TangentMode::CTS, t1);
+      const double slope = std::max((t0.K * dir).norm(), (t1.K * dir).norm());
+      ratio = std::min(ratio, d[s] / (3.0 * slope + 1e-12 * res.maxR + 1e-12) * 10.0);
+    }
     if (ratio > res.worstRatio) {
       res.worstRatio = ratio;
       res.worstJump = d[s];
@@ -161,8 +173,19 @@ PathResult runPath(const ContactKernel& k, const SegmentGeometry& g, int regime,
           std::printf(" | patches %d:", r.nPatches);
           for (int i = 0; i < r.nPatches; ++i) std::printf(" (N %.4g s %.4f shared %.4g)", r.patch[i].N, r.patch[i].sWheel * 1e3, r.patch[i].sharedPenetration * 1e6);
           std::printf("\n");
+          if (std::getenv("WRI_SCAN_FINE") && q == s) {
+            for (int f = 0; f <= 20; ++f) {
+              const Vec18 uf = uq - dir + dir * (f / 20.0);
+              const ContactResult rf = k.evaluate(g, uf, v);
+              std::printf("      %.2f:", f / 20.0);
+              for (int i = 0; i < rf.nPatches; ++i)
+                std::printf(" (N %.6g s %.5f shared %.5g a %.4g b %.4g)", rf.patch[i].N, rf.patch[i].sWheel * 1e3,
+                            rf.patch[i].sharedPenetration * 1e6, rf.patch[i].a * 1e3, rf.patch[i].b * 1e3);
+              std::printf("\n");
+            }
+          }
           if (std::getenv("WRI_SCAN_PROFILE") && q == s) {
-            for (double sw = -0.0400; sw < -0.0330; sw += 0.00025) {
+            for (double sw = -0.0386; sw < -0.0376; sw += 0.00005) {
               const OverlapPeaks one = k.search(g, uq);
               (void)one;
               std::printf("      s %.3f mm  g %s\n", sw * 1e3, k.gapReport(g, uq, sw).c_str());

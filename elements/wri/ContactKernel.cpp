@@ -113,6 +113,52 @@ T gapAtFixedS(const ContactSetup& s, const Pose<T>& p, const T& cr, const T& sr,
   return jet(*s.rail, uw).f - zw;
 }
 
+/// Rail-side lateral curvature term at a wheel parameter s fixed: the overlap there and the
+/// curvature sum B (docs/contact-theory.md §3) with the rail's curvature at the moving rail point.
+template <class T>
+struct StripValue {
+  T g, B;
+  bool onRail;
+};
+template <class T>
+StripValue<T> stripAt(const ContactSetup& s, const Pose<T>& p, const T& cr, const T& sr, double sw) {
+  const Profile::Value F = s.wheel->eval(sw);
+  const double q1 = s.wheelOffset + sw, q2 = -(s.r0 + F.f);
+  const T uw = p.c0l + cr * q1 - sr * q2;
+  if (valueOf(uw) < s.rail->xmin || valueOf(uw) > s.rail->xmax) return {T(-1.0), T(0.0), false};
+  const T zw = p.c0z + sr * q1 + cr * q2;
+  const Jet<T> h = jet(*s.rail, uw);
+  const double cw = 1.0 / std::sqrt(1.0 + F.f1 * F.f1);
+  using std::sqrt;
+  const T cg = 1.0 / sqrt(1.0 + h.f1 * h.f1);
+  return {h.f - zw, 0.5 * (-F.f2 * cw * cw * cw - h.f2 * cg * cg * cg), true};
+}
+
+/// Patch region (docs/contact-theory.md §3.3): the part of a peak above g_peak - eps e (eps = 1/2
+/// makes it the Hertz contact width of a circular patch), sampled on fixed nodes kNodeStep
+/// apart within kWindow of the peak (weight 1 up to kFlatWindow, then a C1 taper to 0); the
+/// patch sits at the weights' centroid and takes their mean curvature B.
+constexpr double kRegionFraction = 0.5;
+constexpr double kNodeStep = 0.5e-3;
+constexpr double kFlatWindow = 5e-3;
+constexpr double kWindow = 7e-3;
+/// A patch's lateral curvature sum is held above this fraction of the one its region's width
+/// implies (conformal contact: Hertz would make the ellipse wider than the region).
+constexpr double kConformalCap = 0.5;
+/// Below about this many nodes' worth of weight the peak point itself takes over (a patch
+/// smaller than the node spacing is the point of Hertz's theory).
+constexpr double kPointNodes = 3.0;
+
+template <class T>
+T windowTaper(const T& t) {
+  const double a = std::fabs(valueOf(t));
+  if (a <= kFlatWindow) return T(1.0);
+  if (a >= kWindow) return T(0.0);
+  const T x = ((valueOf(t) < 0 ? T(-t) : t) - kFlatWindow) / (kWindow - kFlatWindow);
+  const T y = 1.0 - x * x;
+  return y * y;
+}
+
 /// Conformal contact: B below this fraction of A is held there (Hertz needs B > 0).
 constexpr double kMinCurvatureRatio = 1e-3;
 /// Peaks kept by the search: at most this far below touching (with the steepest flank's
@@ -221,9 +267,77 @@ void ContactKernel::core(const SegmentGeometry& g, const Eigen::Matrix<T, 18, 1>
     if (k + 1 < np) gValley[k] = peaks.valleyOffRail[k] ? T(-1.0) : gapAtFixedS(s_, p, cr, sr, peaks.sValley[k]);
   }
   if (np > 0) shareOverlap(0, np - 1, gPeak, gValley, peaks.valleyOffRail, T(0.0), T(0.0), e);
+  Pose<double> pd;  // the same pose in double, to find the region's nodes cheaply
+  bool havePd = false;
   for (int k = 0; k < np; ++k) {
-    const Jet<T> F = jet(*s_.wheel, sw[k]);
-    const T q1 = s_.wheelOffset + sw[k], q2 = -(s_.r0 + F.f);
+    if (!(valueOf(e[k]) > -kTouchMargin)) continue;  // cos(angle) <= 1: no approach beyond the margin
+    // Patch position and lateral curvature from its region (docs/contact-theory.md §3.3).
+    T sBar = sw[k], Bbar(0.0);
+    bool regional = false;
+    if (valueOf(e[k]) > 0.0) {
+      if (!havePd) {
+        Vec18 ud, vd;
+        for (int i = 0; i < 18; ++i) {
+          ud[i] = valueOf(u[i]);
+          vd[i] = valueOf(v[i]);
+        }
+        pd = makePose<double>(s_, g, ud, vd);
+        havePd = true;
+      }
+      const double crd = std::cos(pd.rho), srd = std::sin(pd.rho);
+      const T cut = gPeak[k] - kRegionFraction * e[k];
+      const double cutd = valueOf(cut), s0 = peaks.s[k];
+      const Profile& w = *s_.wheel;
+      const int m0 = static_cast<int>(std::ceil((std::max(w.xmin, s0 - kWindow)) / kNodeStep));
+      const int m1 = static_cast<int>(std::floor((std::min(w.xmax, s0 + kWindow)) / kNodeStep));
+      T sumW(0.0), sumWs(0.0), sumWss(0.0), sumWB(0.0);
+      for (int m = m0; m <= m1; ++m) {
+        const double sm = m * kNodeStep;
+        if (stripAt<double>(s_, pd, crd, srd, sm).g <= cutd) continue;  // no weight (and none nearby in AD)
+        const StripValue<T> st = stripAt<T>(s_, p, cr, sr, sm);
+        // The overlap reachable from the peak without going below it: a neighbour's region
+        // beyond a valley counts only up to the valley's level (continuous as valleys move).
+        T reach = st.g;
+        for (int j = 0; j + 1 < np; ++j) {
+          const bool between = sm < s0 ? (j < k && peaks.sValley[j] > sm) : (j >= k && peaks.sValley[j] < sm);
+          if (between && valueOf(gValley[j]) < valueOf(reach)) reach = gValley[j];
+        }
+        if (!(valueOf(reach) > cutd)) continue;
+        // Squared, so that a node entering the region does so with zero slope (C1 sum).
+        const T over = reach - cut;
+        const T wm = over * over / (kRegionFraction * e[k]) * windowTaper<T>(T(sm - sw[k]));
+        sumW += wm;
+        sumWs += wm * sm;
+        sumWss += wm * (sm - s0) * (sm - s0);
+        sumWB += wm * st.B;
+      }
+      const T full = kPointNodes * kRegionFraction * e[k];
+      const T lack = valueOf(sumW) < valueOf(full) ? T(1.0 - sumW / full) : T(0.0);
+      const T W0 = kRegionFraction * e[k] * lack * lack;
+      // The point's own curvature, for the share W0.
+      const Jet<T> F0 = jet(*s_.wheel, sw[k]);
+      const T uw0 = p.c0l + cr * (s_.wheelOffset + sw[k]) - sr * (-(s_.r0 + F0.f));
+      const Jet<T> h0 = jet(*s_.rail, uw0);
+      const T cw0 = 1.0 / sqrt(1.0 + F0.f1 * F0.f1), cg0 = 1.0 / sqrt(1.0 + h0.f1 * h0.f1);
+      const T B0 = 0.5 * (-F0.f2 * cw0 * cw0 * cw0 - h0.f2 * cg0 * cg0 * cg0);
+      const T total = W0 + sumW;
+      if (valueOf(total) > 0.0) {
+        sBar = (W0 * sw[k] + sumWs) / total;
+        Bbar = (W0 * B0 + sumWB) / total;
+        regional = true;
+        // Conformal patches: the ellipse is no wider than the region (docs/contact-theory.md
+        // §3.3). A parabolic overlap of depth e whose top eps e spans +-l has the s-curvature
+        // eps e / l^2, and with these weights l^2 = 7 var(s); the node spacing's own h^2/12
+        // keeps small regions' variance honest. Below kConformalCap of that, B rises smoothly to it.
+        const T ds0 = sBar - s0;
+        const T var = (W0 * (sw[k] - s0) * (sw[k] - s0) + sumWss) / total - ds0 * ds0 + kNodeStep * kNodeStep / 12.0;
+        const T cgR = 1.0 / sqrt(1.0 + jet(*s_.rail, uw0).f1 * jet(*s_.rail, uw0).f1);
+        const T Breg = kConformalCap * 0.5 * kRegionFraction * e[k] / (7.0 * var) * cgR * cgR * cgR;
+        if (valueOf(Bbar) < valueOf(Breg)) Bbar = Bbar + (Breg - Bbar) * (Breg - Bbar) / Breg;
+      }
+    }
+    const Jet<T> F = jet(*s_.wheel, sBar);
+    const T q1 = s_.wheelOffset + sBar, q2 = -(s_.r0 + F.f);
     const T uw = p.c0l + cr * q1 - sr * q2;
     const Jet<T> h = jet(*s_.rail, uw);
     const T cg = 1.0 / sqrt(1.0 + h.f1 * h.f1);  // cos of the contact angle in the rail frame
@@ -240,7 +354,7 @@ void ContactKernel::core(const SegmentGeometry& g, const Eigen::Matrix<T, 18, 1>
     const T rr = s_.r0 + F.f;
     const T cw = 1.0 / sqrt(1.0 + F.f1 * F.f1);
     const T A = 0.5 * cw / rr;
-    T B = 0.5 * (-F.f2 * cw * cw * cw - h.f2 * cg * cg * cg);
+    T B = regional ? Bbar : T(0.5 * (-F.f2 * cw * cw * cw - h.f2 * cg * cg * cg));
     if (valueOf(B) < kMinCurvatureRatio * valueOf(A)) B = kMinCurvatureRatio * A;
     const NormalForce<T> nf = normalForce(s_.normal, A, B, delta, Estar_, s_.r0);
     // Creepages from the relative velocity of the material points at P (§4).
@@ -285,7 +399,7 @@ void ContactKernel::core(const SegmentGeometry& g, const Eigen::Matrix<T, 18, 1>
     pi.Fx = valueOf(cf.Fx);
     pi.Fy = valueOf(cf.Fy);
     pi.Mz = valueOf(cf.Mz);
-    pi.sWheel = peaks.s[k];
+    pi.sWheel = valueOf(sBar);
     pi.uRail = valueOf(uw);
     pi.contactAngle = std::atan(valueOf(h.f1)) + valueOf(p.rhoR);
     pi.rollingRadius = valueOf(rr);

@@ -26,6 +26,7 @@ struct OverlapPeaks {
   double g[kMaxPeaks] = {};
   bool boundary[kMaxPeaks] = {};  ///< at an end of the searched range (g' != 0 there)
   double sValley[kMaxPeaks] = {};  ///< lowest point between peak k and k + 1
+  double gValley[kMaxPeaks] = {};  ///< g there
   bool valleyOffRail[kMaxPeaks] = {};  ///< the rail ends between them: separate patches
   double gMax = -std::numeric_limits<double>::infinity();  ///< largest g found (any peak)
 };
@@ -97,9 +98,10 @@ inline double hermiteExtremum(double d0, double d1, double d0s, double d1s, bool
 }  // namespace detail
 
 /// Scans g on n grid points over [s0, s1] and refines every local maximum above `floor` and
-/// the minima between them. A maximum and minimum born inside one grid cell are found from
-/// the cubic model of g' through the cell's ends (g' and g'' at both), so that a new patch is
-/// seen while its prominence is still ~0 rather than once it spans a grid cell.
+/// the minima between them. A maximum and minimum born inside one grid cell are found at the
+/// extremum of g' in the cell (g'' changing sign, or the cubic model of g' through the cell's
+/// ends), so that a new patch is seen while its prominence is still ~0 rather than once it
+/// spans a grid cell.
 template <class F>
 OverlapPeaks findOverlapPeaks(const F& gapAt, double s0, double s1, int n, double floor) {
   OverlapPeaks out;
@@ -112,6 +114,7 @@ OverlapPeaks findOverlapPeaks(const F& gapAt, double s0, double s1, int n, doubl
     if (!(e.g > floor) || out.n == kMaxPeaks) return;
     if (out.n > 0) {
       out.sValley[out.n - 1] = lowestS;
+      out.gValley[out.n - 1] = lowest;
       out.valleyOffRail[out.n - 1] = offRailSince || !std::isfinite(lowest);
     }
     out.s[out.n] = s;
@@ -147,11 +150,37 @@ OverlapPeaks findOverlapPeaks(const F& gapAt, double s0, double s1, int n, doubl
       } else if (d0 <= 0 && d1 > 0) {
         onMin(detail::refineCritical(gapAt, sPrev, s, false));
       } else {
-        // Same sign at both ends: a max-min pair may sit inside the cell.
+        // Same sign at both ends: a max-min pair may sit inside the cell, around an extremum
+        // of g'. Where g'' changes sign across the cell (- to + for a positive g'), that
+        // extremum is found by regula falsi on g''; otherwise from the cubic model of g'.
         const bool positive = d0 > 0;
-        const double t = detail::hermiteExtremum(d0, d1, prev.g2 * h, cur.g2 * h, positive);
-        if (t > 0) {
-          const double sm = sPrev + t * h;
+        double sm = -1e300;
+        const double a0 = prev.g2, a1 = cur.g2;
+        if (positive ? (a0 < 0 && a1 > 0) : (a0 > 0 && a1 < 0)) {
+          double lo = sPrev, hi = s, flo = a0, fhi = a1;
+          int side = 0;
+          for (int it = 0; it < 12; ++it) {
+            const double x = (lo * fhi - hi * flo) / (fhi - flo);
+            const double fx = gapAt(x).g2;
+            sm = x;
+            if ((fx < 0) == (flo < 0)) {
+              lo = x;
+              flo = fx;
+              if (side == -1) fhi *= 0.5;  // Illinois: the stuck end's value is halved
+              side = -1;
+            } else {
+              hi = x;
+              fhi = fx;
+              if (side == +1) flo *= 0.5;
+              side = +1;
+            }
+            if (hi - lo < 1e-9) break;
+          }
+        } else {
+          const double t = detail::hermiteExtremum(d0, d1, prev.g2 * h, cur.g2 * h, positive);
+          if (t > 0) sm = sPrev + t * h;
+        }
+        if (sm > sPrev && sm < s) {
           const GapSample mid = gapAt(sm);
           if (mid.onRail && (positive ? mid.g1 <= 0 : mid.g1 > 0)) {
             if (positive) {  // + ... - ... +: a maximum, then a minimum

@@ -28,7 +28,7 @@ double PiecewiseProfile::closeJoints() {
     Piece q = p;
     for (double& f : q.fix) f = 0;
     one.add(q);
-    return one.eval(x);
+    return one.evalPieces(x);
   };
   double worst = 0.0;
   for (std::size_t i = 1; i < pieces_.size(); ++i) {
@@ -54,7 +54,59 @@ double PiecewiseProfile::closeJoints() {
   return worst;
 }
 
+namespace {
+/// Steepest joint that smoothJoints blends (tan 72 degrees; S1002's flank is 70 degrees).
+constexpr double kMaxBlendSlope = 3.1;
+}  // namespace
+
+void PiecewiseProfile::smoothJoints(double tau) {
+  blends_.clear();
+  smoothingDeviation_ = 0.0;
+  for (std::size_t i = 1; i < pieces_.size(); ++i) {
+    const double j = pieces_[i].x0;
+    const double t = std::min({tau, 0.45 * (pieces_[i - 1].x1 - pieces_[i - 1].x0), 0.45 * (pieces_[i].x1 - pieces_[i].x0)});
+    const Value l = evalPieces(j - 1e-12), r = evalPieces(j + 1e-12);
+    if (std::fabs(l.f1 - r.f1) > 1e-6 * (1.0 + std::fabs(l.f1))) continue;  // a corner: kept as a break
+    // Near-vertical joints (UIC60's R13 to its 1:20 flank, at 87 degrees) are beyond any
+    // flange angle, and a quintic in f(x) cannot follow them: kept as they are.
+    if (std::fabs(l.f1) > kMaxBlendSlope) continue;
+    Blend b;
+    b.x0 = j - t;
+    b.x1 = j + t;
+    const double h = b.x1 - b.x0;
+    const Value a = evalPieces(b.x0), e = evalPieces(b.x1);
+    const double p0 = a.f, v0 = a.f1 * h, a0 = a.f2 * h * h, p1 = e.f, v1 = e.f1 * h, a1 = e.f2 * h * h;
+    const double R0 = p1 - p0 - v0 - 0.5 * a0, R1 = v1 - v0 - a0, R2 = a1 - a0;
+    b.c[0] = p0;
+    b.c[1] = v0;
+    b.c[2] = 0.5 * a0;
+    b.c[3] = 10 * R0 - 4 * R1 + 0.5 * R2;
+    b.c[4] = -15 * R0 + 7 * R1 - R2;
+    b.c[5] = 6 * R0 - 3 * R1 + 0.5 * R2;
+    blends_.push_back(b);
+    for (int k = 0; k <= 20; ++k) {
+      const double x = b.x0 + h * k / 20.0;
+      smoothingDeviation_ = std::max(smoothingDeviation_, std::fabs(eval(x).f - evalPieces(x).f));
+    }
+  }
+}
+
 Profile::Value PiecewiseProfile::eval(double x) const {
+  for (const Blend& b : blends_) {
+    if (x < b.x0 || x > b.x1) continue;
+    const double h = b.x1 - b.x0, t = (x - b.x0) / h;
+    const double* c = b.c;
+    Value v;
+    v.f = c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * (c[4] + t * c[5]))));
+    v.f1 = (c[1] + t * (2 * c[2] + t * (3 * c[3] + t * (4 * c[4] + t * 5 * c[5])))) / h;
+    v.f2 = (2 * c[2] + t * (6 * c[3] + t * (12 * c[4] + t * 20 * c[5]))) / (h * h);
+    v.f3 = (6 * c[3] + t * (24 * c[4] + t * 60 * c[5])) / (h * h * h);
+    return v;
+  }
+  return evalPieces(x);
+}
+
+Profile::Value PiecewiseProfile::evalPieces(double x) const {
   // Pieces are few (<= 10): a linear scan is cheaper than a search structure.
   const Piece* p = &pieces_.back();
   for (const Piece& q : pieces_)
@@ -197,6 +249,7 @@ std::shared_ptr<PiecewiseProfile> makeS1002() {
                          -1.562379023e-8, 5.309217349e-15, -5.957839843e-12, 2.646656573e-13})));  // B
   p->add(poly(32.15796 * mm, 60 * mm, scalePoly({1.364323640, -0.066666667})));  // A
   p->closeJoints();  // docs/contact-theory.md §3.4: the rounded coefficients leave 0.11 um gaps
+  p->smoothJoints(kJointBlend);
   return p;
 }
 
@@ -263,6 +316,7 @@ std::shared_ptr<PiecewiseProfile> makeArcChainRail(double R0, const std::vector<
   crown.x0 = -right[0].x1;
   rail->add(crown);
   for (std::size_t k = 1; k < right.size(); ++k) rail->add(right[k]);
+  rail->smoothJoints(kJointBlend);
   return rail;
 }
 

@@ -21,6 +21,11 @@ class Profile {
   std::string name;
 };
 
+/// Half-width of the curvature blend at the built-in profiles' joints [m]: small against a
+/// contact patch (semi-axes 2-8 mm), so the patch sees the drawing's shape, but no curvature
+/// jump (docs/contact-theory.md §3.4).
+constexpr double kJointBlend = 0.5e-3;
+
 /// A chain of analytic pieces (polynomials, lines, circular arcs) over increasing x.
 class PiecewiseProfile : public Profile {
  public:
@@ -44,9 +49,22 @@ class PiecewiseProfile : public Profile {
   /// end (the shorter of two polynomials). Call once; returns the largest value gap found [m].
   /// Arc-arc joints are left as they are.
   double closeJoints();
+  /// Makes the curvature continuous: within tau of every joint where value and slope agree,
+  /// the profile is the quintic that matches value, slope and curvature of the two pieces at
+  /// j -/+ tau (docs/contact-theory.md §3.4). Corners (slope jumps) and joints steeper than
+  /// 72 degrees stay as they are. tau is reduced to 0.45 of a shorter neighbouring piece.
+  void smoothJoints(double tau);
+  /// Largest distance of the smoothed profile from the pieces it replaced [m].
+  double smoothingDeviation() const { return smoothingDeviation_; }
 
  private:
+  struct Blend {
+    double x0, x1, c[6];  ///< f = sum c_k t^k, t = (x - x0) / (x1 - x0)
+  };
+  Value evalPieces(double x) const;
   std::vector<Piece> pieces_;
+  std::vector<Blend> blends_;
+  double smoothingDeviation_ = 0.0;
 };
 
 /// Natural cubic spline through samples (x increasing).

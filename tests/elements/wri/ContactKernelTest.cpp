@@ -189,6 +189,13 @@ TEST(ContactKernel, CTSAgreesWithCentralDifferences) {
         const Mat18 Kr = (4 * fb.K - fa.K) / 3, Cr = (4 * fb.C - fa.C) / 3;
         eK = std::min(eK, (cts.K - Kr).norm() / cts.K.norm());
         eC = std::min(eC, (cts.C - Cr).norm() / std::max(cts.C.norm(), 1e-30));
+        // A patch-region node entering within the step makes R only C1 there (a jump of the
+        // second derivative, docs/contact-theory.md §3.3): then a ten times smaller step must
+        // bring the difference to the CTS.
+        ContactTangent fs;
+        k.evaluate(g, u, v, TangentMode::PerturbCentral, fs, 0.05 * h);
+        eK = std::min(eK, (cts.K - fs.K).norm() / cts.K.norm());
+        eC = std::min(eC, (cts.C - fs.C).norm() / std::max(cts.C.norm(), 1e-30));
         ++refined;
       }
       worstK = std::max(worstK, eK);
@@ -212,7 +219,7 @@ TEST(ContactKernel, TwoPointContactIsReportedWithBothPatches) {
   const SegmentGeometry g = geometry(+1);
   // Sweep the lateral position with the wheel lowered to a 0.1 mm maximum penetration:
   // where the largest overlap jumps from the tread to the flange root both patches touch.
-  int twoPoint = 0;
+  int twoPoint = 0, separate = 0;
   for (double dy = 0.0; dy < 10e-3; dy += 2e-5) {
     Vec18 u = Vec18::Zero(), v = Vec18::Zero();
     u[1] = dy;
@@ -226,13 +233,20 @@ TEST(ContactKernel, TwoPointContactIsReportedWithBothPatches) {
       ++twoPoint;
       EXPECT_GT(r.patch[0].N, 0.0);
       EXPECT_GT(r.patch[1].N, 0.0);
-      EXPECT_GT(std::fabs(r.patch[0].sWheel - r.patch[1].sWheel), 2e-3);
+      // Separate patches (the overlap closes between them) sit apart; peaks sharing one
+      // overlap region may have nearby centroids (docs/contact-theory.md §3.1).
+      const OverlapPeaks pk = k.search(g, u);
+      if (pk.n == 2 && (pk.valleyOffRail[0] || pk.gValley[0] < 0.0)) {
+        ++separate;
+        EXPECT_GT(std::fabs(r.patch[0].sWheel - r.patch[1].sWheel), 2e-3);
+      }
       // The resisting force is the sum of both patches' contributions.
       EXPECT_GT(std::fabs(r.R[2]), r.patch[0].N * std::fabs(r.patch[0].normal.z()));
     }
   }
-  std::printf("two-point contact found at %d of 500 lateral positions\n", twoPoint);
+  std::printf("two-point contact found at %d of 500 lateral positions (%d separate)\n", twoPoint, separate);
   EXPECT_GT(twoPoint, 0);
+  EXPECT_GT(separate, 0);
 }
 
 TEST(ContactKernel, ZhaiNormalLawAndForwardDifferences) {

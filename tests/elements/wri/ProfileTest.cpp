@@ -31,13 +31,36 @@ TEST(Profile, S1002MatchesTheGeneratedTableAndItsFacts) {
   auto w = makeS1002();
   auto tab = readCsv("S1002_DLR_formula.csv");
   ASSERT_GT(tab.size(), 2000u);
-  double maxErr = 0;
+  double maxErr = 0, blendErr = 0;
   for (auto [y, z] : tab) {
     if (y <= -69.9) continue;  // arc H ends vertically at -70
     bool atJoint = false;  // the definition's own join steps (<= 1.2e-4 mm) are tested below
-    for (double j : w->joints()) atJoint |= std::fabs(y * 1e-3 - j) < 1e-9;
+    bool inBlend = false;  // within kJointBlend of a joint the curvature is blended (below)
+    for (double j : w->joints()) {
+      atJoint |= std::fabs(y * 1e-3 - j) < 1e-9;
+      inBlend |= std::fabs(y * 1e-3 - j) <= kJointBlend;
+    }
     if (atJoint) continue;
-    maxErr = std::max(maxErr, std::fabs(w->eval(y * 1e-3).f * 1e3 - z));
+    const double err = std::fabs(w->eval(y * 1e-3).f * 1e3 - z);
+    if (inBlend) blendErr = std::max(blendErr, err);
+    else maxErr = std::max(maxErr, err);
+  }
+  // The blends stay within 8 um (vertical; 2.6 um along the normal of the 70-degree flank,
+  // where the R13 root meets the flank line) of the drawing.
+  EXPECT_LT(blendErr, 8e-3);
+  EXPECT_LT(w->smoothingDeviation(), 8e-6);
+  // Curvature continuous across every blended joint (value, slope and f'' at the zone ends).
+  for (double j : w->joints()) {
+    for (double edge : {j - kJointBlend, j + kJointBlend}) {
+      const auto a = w->eval(edge - 1e-12), b = w->eval(edge + 1e-12);
+      if (std::fabs(a.f1) > 3.1) continue;
+      // (f2 changes by f3 times the 2e-12 probe interval: up to 4e6 per m^2 on the flank)
+      EXPECT_NEAR(a.f2, b.f2, 1e-6 * (1 + std::fabs(a.f2)) + 3e-12 * std::max(std::fabs(a.f3), std::fabs(b.f3)))
+          << "blend edge " << edge;
+    }
+    const auto a = w->eval(j - 1e-12), b = w->eval(j + 1e-12);
+    EXPECT_NEAR(a.f2, b.f2, 1e-6 * (1 + std::fabs(a.f2)) + 3e-12 * std::max(std::fabs(a.f3), std::fabs(b.f3)))
+        << "joint " << j;
   }
   // mm: the table is the raw formula; the profile closes the formula's own join steps
   // (<= 1.2e-4 mm) by corrections that fade over the polynomial pieces.
@@ -70,7 +93,10 @@ TEST(Profile, UIC60ArcChainMatchesTheTableAndIsTangent) {
   ASSERT_GT(tab.size(), 500u);
   double maxErr = 0;
   for (auto [y, d] : tab) maxErr = std::max(maxErr, std::fabs(-r->eval(y * 1e-3).f * 1e3 - d));
-  EXPECT_LT(maxErr, 2e-4);  // mm: the table's centre depths are rounded to 1e-4 mm
+  // mm: the table's centre depths are rounded to 1e-4 mm; the curvature blends at the arc
+  // joints (docs/contact-theory.md §3.4) stay within 0.2 um of the arcs.
+  EXPECT_LT(maxErr, 4e-4);
+  EXPECT_LT(r->smoothingDeviation(), 3e-7);
   // Exact tangency: value and slope continuous at every joint.
   // (tolerances allow for the change of f and f' across the 2e-13 probe interval)
   for (double j : r->joints()) {
