@@ -288,6 +288,17 @@ bool WRIElement::response(const std::vector<std::string>& args, std::vector<doub
     const double P = r.Rr[2];
     const double Q = -opt_.setup.side * r.Rr[1];
     out = {P > 0.0 ? Q / P : 0.0, P};
+  } else if (a == "state") {
+    // Everything the kernel saw at the last update, to replay it (tools/wri_continuity_scan
+    // replay): station, wheel and rail-node reference coordinates, u (18), v (18), rolling,
+    // and the rail-profile offset the element derived from the nodes.
+    out = {geom_.xStation};
+    for (const Eigen::Vector3d* x : {&geom_.wheel, &geom_.railI, &geom_.railJ})
+      out.insert(out.end(), {x->x(), x->y(), x->z()});
+    for (int i = 0; i < 18; ++i) out.push_back(u_[i]);
+    for (int i = 0; i < 18; ++i) out.push_back(v_[i]);
+    out.push_back(geom_.rolling ? 1.0 : 0.0);
+    out.push_back(kernel_->setup().railOffset);
   } else if (a == "datum") {
     out = {seatShift_};  // how far -datum contact lowered the wheel to touch [m]
   } else if (a == "segment") {

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "Hertz.h"
 
@@ -291,25 +292,42 @@ void ContactKernel::core(const SegmentGeometry& g, const Eigen::Matrix<T, 18, 1>
       const int m0 = static_cast<int>(std::ceil((std::max(w.xmin, s0 - kWindow)) / kNodeStep));
       const int m1 = static_cast<int>(std::floor((std::min(w.xmax, s0 + kWindow)) / kNodeStep));
       T sumW(0.0), sumWs(0.0), sumWss(0.0), sumWB(0.0);
-      for (int m = m0; m <= m1; ++m) {
-        const double sm = m * kNodeStep;
-        if (stripAt<double>(s_, pd, crd, srd, sm).g <= cutd) continue;  // no weight (and none nearby in AD)
-        const StripValue<T> st = stripAt<T>(s_, p, cr, sr, sm);
-        // The overlap reachable from the peak without going below it: a neighbour's region
-        // beyond a valley counts only up to the valley's level (continuous as valleys move).
-        T reach = st.g;
-        for (int j = 0; j + 1 < np; ++j) {
-          const bool between = sm < s0 ? (j < k && peaks.sValley[j] > sm) : (j >= k && peaks.sValley[j] < sm);
-          if (between && valueOf(gValley[j]) < valueOf(reach)) reach = gValley[j];
+      // Walk out from the peak on both sides: past a node at or below the cut, the overlap
+      // reachable from the peak stays below it (the valley rule below), so the walk stops.
+      const int mc = static_cast<int>(std::lround(s0 / kNodeStep));
+      for (int dir = -1; dir <= 1; dir += 2) {
+        for (int m = dir < 0 ? std::min(mc, m1) : std::max(mc + 1, m0); dir < 0 ? m >= m0 : m <= m1; m += dir) {
+          const double sm = m * kNodeStep;
+          const StripValue<double> sd = stripAt<double>(s_, pd, crd, srd, sm);
+          // The overlap reachable from the peak without going below it: a neighbour's region
+          // beyond a valley counts only up to the valley's level (continuous as valleys move).
+          double reachd = sd.g;
+          int limiting = -1;
+          for (int j = 0; j + 1 < np; ++j) {
+            const bool between = sm < s0 ? (j < k && peaks.sValley[j] > sm) : (j >= k && peaks.sValley[j] < sm);
+            if (between && valueOf(gValley[j]) < reachd) {
+              reachd = valueOf(gValley[j]);
+              limiting = j;
+            }
+          }
+          if (!(reachd > cutd)) break;
+          T reach, B;
+          if constexpr (std::is_same_v<T, double>) {
+            reach = limiting < 0 ? sd.g : gValley[limiting];
+            B = sd.B;
+          } else {
+            const StripValue<T> st = stripAt<T>(s_, p, cr, sr, sm);
+            reach = limiting < 0 ? st.g : gValley[limiting];
+            B = st.B;
+          }
+          // Squared, so that a node entering the region does so with zero slope (C1 sum).
+          const T over = reach - cut;
+          const T wm = over * over / (kRegionFraction * e[k]) * windowTaper<T>(T(sm - sw[k]));
+          sumW += wm;
+          sumWs += wm * sm;
+          sumWss += wm * (sm - s0) * (sm - s0);
+          sumWB += wm * B;
         }
-        if (!(valueOf(reach) > cutd)) continue;
-        // Squared, so that a node entering the region does so with zero slope (C1 sum).
-        const T over = reach - cut;
-        const T wm = over * over / (kRegionFraction * e[k]) * windowTaper<T>(T(sm - sw[k]));
-        sumW += wm;
-        sumWs += wm * sm;
-        sumWss += wm * (sm - s0) * (sm - s0);
-        sumWB += wm * st.B;
       }
       const T full = kPointNodes * kRegionFraction * e[k];
       const T lack = valueOf(sumW) < valueOf(full) ? T(1.0 - sumW / full) : T(0.0);

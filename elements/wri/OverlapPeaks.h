@@ -124,13 +124,13 @@ OverlapPeaks findOverlapPeaks(const F& gapAt, double s0, double s1, int n, doubl
     lowest = std::numeric_limits<double>::infinity();
     offRailSince = false;
   };
-  auto onMin = [&](double s) {
-    const GapSample e = gapAt(s);
-    if (e.g < lowest) {
-      lowest = e.g;
+  auto onLow = [&](double s, double g) {
+    if (g < lowest) {
+      lowest = g;
       lowestS = s;
     }
   };
+  auto onMin = [&](double s) { onLow(s, gapAt(s).g); };
   GapSample prev = gapAt(s0);
   double sPrev = s0;
   if (prev.onRail && prev.g1 < 0) onMax(s0, true);
@@ -142,13 +142,21 @@ OverlapPeaks findOverlapPeaks(const F& gapAt, double s0, double s1, int n, doubl
       if (prev.onRail && prev.g1 > 0) onMax(sPrev, true);
       offRailSince = true;
       if (cur.onRail && cur.g1 < 0) onMax(s, true);
+    } else if (std::max(prev.g, cur.g) + 0.25 * (s - sPrev) * (s - sPrev) * std::max(std::fabs(prev.g2), std::fabs(cur.g2)) <= floor) {
+      // Far from contact: no maximum in this cell can reach the floor (a maximum exceeds the
+      // ends by at most |g''| h^2 / 8; twice that for g'' varying in the cell). Its lowest
+      // point is below the floor, which is all the valley bookkeeping needs to know.
+      onLow(sPrev, prev.g);
+      onLow(s, cur.g);
     } else {
       const double h = s - sPrev;
       const double d0 = prev.g1, d1 = cur.g1;
       if (d0 > 0 && d1 <= 0) {
         onMax(detail::refineCritical(gapAt, sPrev, s, true), false);
       } else if (d0 <= 0 && d1 > 0) {
-        onMin(detail::refineCritical(gapAt, sPrev, s, false));
+        // A minimum below zero separates patches whatever its exact depth.
+        if (std::max(prev.g, cur.g) < 0.0) onLow(prev.g < cur.g ? sPrev : s, std::min(prev.g, cur.g));
+        else onMin(detail::refineCritical(gapAt, sPrev, s, false));
       } else {
         // Same sign at both ends: a max-min pair may sit inside the cell, around an extremum
         // of g'. Where g'' changes sign across the cell (- to + for a positive g'), that
@@ -161,8 +169,10 @@ OverlapPeaks findOverlapPeaks(const F& gapAt, double s0, double s1, int n, doubl
           int side = 0;
           for (int it = 0; it < 12; ++it) {
             const double x = (lo * fhi - hi * flo) / (fhi - flo);
-            const double fx = gapAt(x).g2;
+            const GapSample ex = gapAt(x);
+            const double fx = ex.g2;
             sm = x;
+            if (ex.onRail && (positive ? ex.g1 <= 0 : ex.g1 > 0)) break;  // the pair is found
             if ((fx < 0) == (flo < 0)) {
               lo = x;
               flo = fx;
@@ -174,7 +184,7 @@ OverlapPeaks findOverlapPeaks(const F& gapAt, double s0, double s1, int n, doubl
               if (side == +1) flo *= 0.5;
               side = +1;
             }
-            if (hi - lo < 1e-9) break;
+            if (hi - lo < 1e-6) break;  // g' near its extremum is flat: 1 um is plenty
           }
         } else {
           const double t = detail::hermiteExtremum(d0, d1, prev.g2 * h, cur.g2 * h, positive);

@@ -92,8 +92,9 @@ void PiecewiseProfile::smoothJoints(double tau) {
 }
 
 Profile::Value PiecewiseProfile::eval(double x) const {
-  for (const Blend& b : blends_) {
-    if (x < b.x0 || x > b.x1) continue;
+  for (const Blend& b : blends_) {  // in increasing x
+    if (x < b.x0) break;
+    if (x > b.x1) continue;
     const double h = b.x1 - b.x0, t = (x - b.x0) / h;
     const double* c = b.c;
     Value v;
