@@ -28,7 +28,7 @@ struct OverlapPeaks {
   double sValley[kMaxPeaks] = {};  ///< lowest point between peak k and k + 1
   double gValley[kMaxPeaks] = {};  ///< g there
   bool valleyOffRail[kMaxPeaks] = {};  ///< the rail ends between them: separate patches
-  double gMax = -std::numeric_limits<double>::infinity();  ///< largest g found (any peak)
+  double gMax = -std::numeric_limits<double>::infinity();  ///< largest g found (grid or refined peak)
 };
 
 namespace detail {
@@ -133,10 +133,12 @@ OverlapPeaks findOverlapPeaks(const F& gapAt, double s0, double s1, int n, doubl
   auto onMin = [&](double s) { onLow(s, gapAt(s).g); };
   GapSample prev = gapAt(s0);
   double sPrev = s0;
+  if (prev.onRail) out.gMax = prev.g;
   if (prev.onRail && prev.g1 < 0) onMax(s0, true);
   for (int i = 1; i < n; ++i) {
     const double s = (i == n - 1) ? s1 : s0 + i * ds;
     const GapSample cur = gapAt(s);
+    if (cur.onRail) out.gMax = std::max(out.gMax, cur.g);
     if (!prev.onRail || !cur.onRail) {
       // The rail's end lies in this cell: the on-rail side's end point may be a maximum.
       if (prev.onRail && prev.g1 > 0) onMax(sPrev, true);
