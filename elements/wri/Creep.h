@@ -1,6 +1,6 @@
 // Tangential contact forces on the wheel from creepages: Kalker's linear theory and
 // Polach's method (1999/2000 with spin; 2005 with kA, kS and falling friction).
-// contact-mechanics.md §2.2 and §3; docs/contact-theory.md §4.
+// docs/contact-theory.md §4.
 #pragma once
 #include <cmath>
 
@@ -70,7 +70,7 @@ CreepForces<T> creepForces(CreepLaw law, const KalkerCoefficients<T>& c, const T
   const T F = (2.0 * Q * muEff / M_PI) * (kAe / (1.0 + kAe * kAe) + atan2(T(kS * eps), T(1.0)));
   f.Fx = -F * xi_x / xiC;
   f.Fy = -F * xi_y / xiC;
-  // Spin contribution (Polach 1999, step 6 of contact-mechanics.md §3.1).
+  // Spin contribution (Polach 1999; docs/contact-theory.md §4).
   if (valueOf(phi) != 0.0) {
     const T KM = 1.0 + 6.3 * (1.0 - exp(T(-a / b)));
     const T epsPsi = (8.0 / 3.0) * G * b * sab * c.C23 * abs(xiyC) / (Q * muEff * KM);

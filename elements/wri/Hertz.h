@@ -1,5 +1,5 @@
-// Hertz normal contact with the exact elliptic-integral relations (contact-mechanics.md
-// §1, docs/contact-theory.md §3): ellipse eccentricity from A/B, C_H, semi-axes a, b.
+// Hertz normal contact with the exact elliptic-integral relations (docs/contact-theory.md
+// §3.2): ellipse eccentricity from A/B, C_H, semi-axes a, b.
 #pragma once
 #include <cmath>
 

@@ -6,7 +6,7 @@ namespace {
 
 // Rows a/b = 0.1 ... 1.0, then b/a = 0.9 ... 0.1; columns nu = 0, 0.25, 0.5.
 // C11, C22, C23: Kalker (1990) Table E.3 as transcribed in CONTACT m_hertz.f90 (linrol),
-// with C23(a/b = 0.8, nu = 0.25) = 1.25. C33: contact-mechanics.md marks these as the
+// with C23(a/b = 0.8, nu = 0.25) = 1.25. C33: the
 // commonly reproduced values, not verified against the book.
 constexpr double kC11[19][3] = {
     {2.51, 3.31, 4.85}, {2.59, 3.37, 4.81}, {2.68, 3.44, 4.80}, {2.78, 3.53, 4.82}, {2.88, 3.62, 4.83},

@@ -1,5 +1,5 @@
 // Kalker's linear creep coefficients C11, C22, C23, C33 (Kalker 1990 Table E.3 via
-// contact-mechanics.md §2.3): table for 0.1 <= g <= 1, asymptotes beyond, Poisson interpolation.
+// docs/contact-theory.md §4): table for 0.1 <= g <= 1, asymptotes beyond, Poisson interpolation.
 #pragma once
 #include <array>
 
@@ -36,7 +36,7 @@ KalkerCoefficients<T> KalkerTable::at(const T& a, const T& b) const {
   const double a0 = valueOf(a), b0 = valueOf(b);
   const double g0 = a0 <= b0 ? a0 / b0 : b0 / a0;
   if (g0 < 0.1) {
-    // Asymptotes (contact-mechanics.md §2.3); C33 from the last row.
+    // Asymptotes (docs/contact-theory.md §4); C33 from the last row.
     const T g = a0 <= b0 ? T(a / b) : T(b / a);
     const double nu = nu_;
     if (a0 <= b0) {

@@ -233,7 +233,7 @@ std::vector<double> scalePoly(std::vector<double> c) {
 }  // namespace
 
 std::shared_ptr<PiecewiseProfile> makeS1002() {
-  // contact-mechanics.md §4.1 (DLR/Netter definition), S and F in mm, converted to m.
+  // DLR/Netter piecewise definition of S1002 (docs/contact-theory.md §1), S and F in mm, converted to m.
   auto p = std::make_shared<PiecewiseProfile>();
   p->name = "S1002";
   const double mm = 1e-3;
@@ -323,7 +323,8 @@ std::shared_ptr<PiecewiseProfile> makeArcChainRail(double R0, const std::vector<
 
 std::shared_ptr<PiecewiseProfile> makeUIC60() {
   const double mm = 1e-3;
-  // contact-mechanics.md §4.2, variant fitted to MBench_UIC60_v3 (centre depths from tangency).
+  // UIC60 as tangent arcs, the variant fitted to the Manchester benchmark rail (centre depths from
+  // tangency; docs/contact-theory.md §1).
   return makeArcChainRail(300 * mm, {80 * mm, 13 * mm}, {7.7 * mm, 23.016 * mm}, 20.0, 40 * mm,
                           "UIC60");
 }

@@ -17,7 +17,7 @@ TEST(Kalker, TablePointsAndPoissonInterpolation) {
   auto d = t25.at(1.0, 0.5);  // b/a = 0.5
   EXPECT_NEAR(d.C11, 5.10, 1e-12);
   EXPECT_NEAR(d.C23, 2.62, 1e-12);
-  // nu = 0.3 values computed with CONTACT's rule (contact-mechanics.md table, last columns)
+  // nu = 0.3 values computed with CONTACT's rule (docs/contact-theory.md §4: 1/C quadratic in nu)
   auto e = t30.at(0.5, 1.0);
   EXPECT_NEAR(e.C11, 3.813, 2e-3);
   EXPECT_NEAR(e.C22, 3.036, 2e-3);

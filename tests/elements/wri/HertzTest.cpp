@@ -30,7 +30,8 @@ TEST(Hertz, SphereOnFlat) {
 }
 
 TEST(Hertz, TableH1Coefficients) {
-  // theta, m, n, r from contact-mechanics.md Table H1: cos(theta) = (B - A)/(A + B).
+  // theta, m, n, r from Hertz's table of the ellipse coefficients (Johnson 1985; docs/contact-theory.md
+  // §6): cos(theta) = (B - A)/(A + B).
   const double rows[][4] = {{10, 6.6115, 0.3110, 0.4280}, {30, 2.7306, 0.4931, 0.7263},
                             {60, 1.4858, 0.7171, 0.9376}, {85, 1.0609, 0.9442, 0.9983}};
   const double Estar = 1.0e11, N = 5e4;

@@ -19,7 +19,7 @@ inline ContactSetup s1002Setup(int side, CreepLaw law = CreepLaw::Polach) {
   return s;
 }
 
-/// Standard gauge (contact-mechanics.md §4.4: highest point at 760.54 mm, datum at 750 mm).
+/// Standard gauge (docs/contact-geometry.md: highest point of the head at 760.54 mm, tread datum at 750 mm).
 inline SegmentGeometry s1002Geometry(int side) {
   SegmentGeometry g;
   g.railI = {0.0, side * 0.75304, 0.0};
