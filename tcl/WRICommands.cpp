@@ -15,7 +15,7 @@ namespace {
 /// layout (index y z flag, metres, z from the wheel centre or from the rail node).
 std::shared_ptr<wri::Profile> profileFromFile(Args& a, const std::string& path, bool wheel,
                                               double r0, double railTop, const std::string& units,
-                                              bool flipY) {
+                                              bool flipY, const std::string& datum) {
   int columns = 0;
   std::vector<std::pair<double, double>> pts;
   try {
@@ -23,6 +23,10 @@ std::shared_ptr<wri::Profile> profileFromFile(Args& a, const std::string& path, 
   } catch (const std::invalid_argument& e) {
     a.fail(e.what());
   }
+  bool fromNode = columns == 4;
+  if (datum == "node") fromNode = true;
+  else if (datum == "top") fromNode = false;
+  else if (!datum.empty()) a.fail("-fileDatum: expected node or top, got '" + datum + "'");
   double scale = columns == 4 ? 1.0 : 1e-3;
   if (units == "m") scale = 1.0;
   else if (units == "mm") scale = 1e-3;
@@ -30,9 +34,11 @@ std::shared_ptr<wri::Profile> profileFromFile(Args& a, const std::string& path, 
   for (auto& [y, z] : pts) {
     y *= flipY ? -scale : scale;
     z *= scale;
-    // 4-column files: the wheel's z is measured from its centre (negative below), the
-    // rail's z from the rail node; convert to radius increase / height above the origin.
-    if (columns == 4) z = wheel ? -z - r0 : z - railTop;
+    // docs/wri-element.md, "Profile files": z from the node (wheel: its centre, negative
+    // below; rail: the rail node) or from the top (wheel: radius increase over r0; rail:
+    // height above the running surface, railTop above the node). Four-column files default
+    // to the node, two-column files to the top.
+    if (fromNode) z = wheel ? -z - r0 : z - railTop;
   }
   if (flipY) std::reverse(pts.begin(), pts.end());
   std::vector<double> x, f;
@@ -42,14 +48,21 @@ std::shared_ptr<wri::Profile> profileFromFile(Args& a, const std::string& path, 
   }
   std::shared_ptr<wri::SplineProfile> p;
   try {
-    p = std::make_shared<wri::SplineProfile>(x, f);
+    wri::PointFitReport rep;
+    p = wri::fitPointProfile(x, f, &rep);
     p->name = path;
+    // Not silent: say what was cut and where the corners are (docs/wri-element.md).
+    if (rep.droppedLeft || rep.droppedRight || !rep.corners.empty())
+      std::fprintf(stderr,
+                   "element WRI: profile file '%s': %zu + %zu end points on faces steeper than 80 degrees cut, "
+                   "%zu corner(s) kept as breaks; the profile spans y = %.2f .. %.2f mm\n",
+                   path.c_str(), rep.droppedLeft, rep.droppedRight, rep.corners.size(), 1e3 * p->xmin, 1e3 * p->xmax);
   } catch (const std::invalid_argument& e) {
     a.fail("profile file '" + path + "': " + e.what());
   }
   // A profile in the wrong units still makes a smooth spline: check its width instead
   // (an S1002 wheel is 0.135 m wide, a UIC60 head 0.072 m).
-  const double width = x.back() - x.front();
+  const double width = p->xmax - p->xmin;
   if (width < 0.01 || width > 0.5)
     a.fail("profile file '" + path + "': the profile is " + std::to_string(width) +
            " m wide; expected 0.01-0.5 m (check -fileUnits mm|m; two-column files are read in mm)");
@@ -73,7 +86,7 @@ std::unique_ptr<Element> makeWRI(Session& s, Args& a, int tag) {
   wri::ContactSetup& st = o.setup;
   st.cant = std::atan(1.0 / 40);
   bool haveV = false, haveSide = false;
-  std::string wheelKind = "S1002", railKind = "UIC60", wheelFile, railFile, units;
+  std::string wheelKind = "S1002", railKind = "UIC60", wheelFile, railFile, units, fileDatum;
   double tanGamma = 0, railRadius = 0;
   bool flipY = false, haveTrainAfter = false, haveFallback = false;
   std::string bpPath;
@@ -192,6 +205,8 @@ std::unique_ptr<Element> makeWRI(Session& s, Args& a, int tag) {
     } else if (f == "-perturbStep") {
       o.perturbStep = a.number("-perturbStep");
       if (!(o.perturbStep > 0)) a.fail("-perturbStep must be > 0");
+    } else if (f == "-fileDatum") {
+      fileDatum = a.str("-fileDatum (node or top)");
     } else if (f == "-fileUnits") {
       units = a.str("-fileUnits (mm or m)");
     } else if (f == "-bp") {
@@ -229,12 +244,12 @@ std::unique_ptr<Element> makeWRI(Session& s, Args& a, int tag) {
   if (!haveSide) a.fail("missing -side left|right");
   if (wheelKind == "S1002") st.wheel = wri::makeS1002();
   else if (wheelKind == "conical") st.wheel = wri::makeConicalWheel(tanGamma);
-  else st.wheel = profileFromFile(a, wheelFile, true, st.r0, st.railTop, units, flipY);
+  else st.wheel = profileFromFile(a, wheelFile, true, st.r0, st.railTop, units, flipY, fileDatum);
   if (railKind == "UIC60") st.rail = wri::makeUIC60();
   else if (railKind == "circle") {
     if (!(railRadius > 0)) a.fail("-railProfile circle radius must be > 0");
     st.rail = wri::makeCircleRail(railRadius);
-  } else st.rail = profileFromFile(a, railFile, false, st.r0, st.railTop, units, flipY);
+  } else st.rail = profileFromFile(a, railFile, false, st.r0, st.railTop, units, flipY, fileDatum);
   o.standardGauge = wheelKind == "S1002" && railKind == "UIC60";
   for (int r : rails)
     if (r == wheel) a.fail("-rail: the wheel node " + std::to_string(wheel) + " is also listed as a rail node");

@@ -155,31 +155,103 @@ Profile::Value PiecewiseProfile::evalPieces(double x) const {
   return v;
 }
 
-SplineProfile::SplineProfile(std::vector<double> x, std::vector<double> f)
-    : x_(std::move(x)), f_(std::move(f)) {
+SplineProfile::SplineProfile(std::vector<double> x, std::vector<double> f, std::vector<std::size_t> breaks)
+    : x_(std::move(x)), f_(std::move(f)), breaks_(std::move(breaks)) {
   const std::size_t n = x_.size();
   if (n < 4 || f_.size() != n) throw std::invalid_argument("profile needs at least 4 points");
   for (std::size_t i = 1; i < n; ++i)
     if (!(x_[i] > x_[i - 1]))
       throw std::invalid_argument("profile abscissae must be strictly increasing (point " +
                                   std::to_string(i + 1) + ")");
-  // Natural cubic spline: tridiagonal system for the second derivatives.
+  // Cubic spline per piece between breaks: tridiagonal system for the second derivatives,
+  // whose values at a piece's ends are those of the parabola through its three end points (a
+  // zero there, the "natural" end, would bend a cut rail head or a corner's sides by tens of
+  // micrometres).
   m_.assign(n, 0.0);
+  auto endCurvature = [&](std::size_t i0) {  // parabola through points i0, i0+1, i0+2
+    const double h0 = x_[i0 + 1] - x_[i0], h1 = x_[i0 + 2] - x_[i0 + 1];
+    return 2.0 * ((f_[i0 + 2] - f_[i0 + 1]) / h1 - (f_[i0 + 1] - f_[i0]) / h0) / (h0 + h1);
+  };
+  std::vector<std::size_t> ends{0};
+  for (std::size_t b : breaks_)
+    if (b > ends.back() && b < n - 1) ends.push_back(b);
+  ends.push_back(n - 1);
   std::vector<double> c(n, 0.0), d(n, 0.0);
-  for (std::size_t i = 1; i + 1 < n; ++i) {
-    double h0 = x_[i] - x_[i - 1], h1 = x_[i + 1] - x_[i];
-    double a = h0 / 6, b = (h0 + h1) / 3, cc = h1 / 6;
-    double r = (f_[i + 1] - f_[i]) / h1 - (f_[i] - f_[i - 1]) / h0;
-    double den = b - a * c[i - 1];
-    c[i] = cc / den;
-    d[i] = (r - a * d[i - 1]) / den;
-  }
-  for (std::size_t i = n - 2; i >= 1; --i) {
-    m_[i] = d[i] - c[i] * m_[i + 1];
-    if (i == 1) break;
+  for (std::size_t k = 0; k + 1 < ends.size(); ++k) {
+    const std::size_t lo = ends[k], hi = ends[k + 1];
+    if (hi - lo < 2) continue;  // a straight piece: m = 0
+    const double mLo = endCurvature(lo), mHi = endCurvature(hi - 2);
+    c[lo] = 0.0;
+    d[lo] = mLo;  // m_lo known: the recurrence starts from it
+    for (std::size_t i = lo + 1; i < hi; ++i) {
+      const double h0 = x_[i] - x_[i - 1], h1 = x_[i + 1] - x_[i];
+      const double a = h0 / 6, bb = (h0 + h1) / 3, cc = h1 / 6;
+      double r = (f_[i + 1] - f_[i]) / h1 - (f_[i] - f_[i - 1]) / h0;
+      if (i + 1 == hi) r -= cc * mHi;
+      const double den = bb - a * c[i - 1];
+      c[i] = i + 1 == hi ? 0.0 : cc / den;
+      d[i] = (r - a * d[i - 1]) / den;
+    }
+    m_[hi] = mHi;
+    m_[lo] = mLo;
+    for (std::size_t i = hi - 1; i > lo; --i) m_[i] = d[i] - c[i] * m_[i + 1];
   }
   xmin = x_.front();
   xmax = x_.back();
+}
+
+std::shared_ptr<SplineProfile> fitPointProfile(const std::vector<double>& x, const std::vector<double>& f,
+                                               PointFitReport* report) {
+  const std::size_t n = x.size();
+  if (n < 4 || f.size() != n) throw std::invalid_argument("profile needs at least 4 points");
+  // Usable segments: x increasing and no steeper than kMaxPointSlope. Keep the run of usable
+  // segments with the largest x extent (the running part of a head or a tread).
+  auto usable = [&](std::size_t i) {  // segment i -> i + 1
+    const double dx = x[i + 1] - x[i];
+    return dx > 0 && std::fabs(f[i + 1] - f[i]) <= kMaxPointSlope * dx;
+  };
+  std::size_t bestLo = 0, bestHi = 0, lo = 0;
+  double bestWidth = -1;
+  std::vector<double> widths;  // of every usable run
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    if (!usable(i)) {
+      lo = i + 1;
+      continue;
+    }
+    if (i + 2 >= n || !usable(i + 1)) widths.push_back(x[i + 1] - x[lo]);
+    if (x[i + 1] - x[lo] > bestWidth) {
+      bestWidth = x[i + 1] - x[lo];
+      bestLo = lo;
+      bestHi = i + 1;
+    }
+  }
+  if (bestWidth < 0 || bestHi - bestLo + 1 < 4)
+    throw std::invalid_argument("fewer than 4 points remain once faces steeper than 80 degrees are cut "
+                                "(y must be strictly increasing across the running part; check the column order)");
+  // A second sizeable part means the points go back (or jump) in the middle of the profile:
+  // a data error, not an end face to cut.
+  int sizeable = 0;
+  for (double w : widths) sizeable += w > 0.1 * bestWidth;
+  if (sizeable > 1)
+    throw std::invalid_argument("y must be strictly increasing across the running part: the points go back or "
+                                "rise steeper than 80 degrees inside the profile (point " +
+                                std::to_string(bestLo > 0 ? bestLo : bestHi + 1) + "), leaving two separate parts");
+  std::vector<double> xs(x.begin() + bestLo, x.begin() + bestHi + 1), fs(f.begin() + bestLo, f.begin() + bestHi + 1);
+  std::vector<std::size_t> breaks;
+  PointFitReport rep;
+  for (std::size_t i = 1; i + 1 < xs.size(); ++i) {
+    const double a0 = std::atan2(fs[i] - fs[i - 1], xs[i] - xs[i - 1]);
+    const double a1 = std::atan2(fs[i + 1] - fs[i], xs[i + 1] - xs[i]);
+    if (std::fabs(a1 - a0) > kCornerAngle) {
+      breaks.push_back(i);
+      rep.corners.push_back(xs[i]);
+    }
+  }
+  rep.kept = xs.size();
+  rep.droppedLeft = bestLo;
+  rep.droppedRight = n - 1 - bestHi;
+  if (report) *report = rep;
+  return std::make_shared<SplineProfile>(std::move(xs), std::move(fs), std::move(breaks));
 }
 
 Profile::Value SplineProfile::eval(double x) const {
@@ -397,7 +469,12 @@ std::shared_ptr<SplineProfile> loadProfileFile(const std::string& path, double s
     x.push_back(a);
     f.push_back(b);
   }
-  auto p = std::make_shared<SplineProfile>(x, f);
+  std::shared_ptr<SplineProfile> p;
+  try {
+    p = fitPointProfile(x, f);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("profile file '" + path + "': " + e.what());
+  }
   p->name = path;
   return p;
 }

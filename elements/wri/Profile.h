@@ -67,16 +67,38 @@ class PiecewiseProfile : public Profile {
   double smoothingDeviation_ = 0.0;
 };
 
-/// Natural cubic spline through samples (x increasing).
+/// Natural cubic spline through samples (x increasing), C2 between breaks; at a break (a
+/// corner of the profile) two natural splines meet with value continuity only.
 class SplineProfile : public Profile {
  public:
-  SplineProfile(std::vector<double> x, std::vector<double> f);
+  SplineProfile(std::vector<double> x, std::vector<double> f, std::vector<std::size_t> breaks = {});
   Value eval(double x) const override;
   std::vector<double> joints() const { return x_; }
+  const std::vector<std::size_t>& breaks() const { return breaks_; }
 
  private:
   std::vector<double> x_, f_, m_;  ///< m: second derivatives at the knots
+  std::vector<std::size_t> breaks_;
 };
+
+/// What fitPointProfile did with a point file (docs/wri-element.md, "Profile files").
+struct PointFitReport {
+  std::size_t kept = 0, droppedLeft = 0, droppedRight = 0;  ///< points kept, cut at each end
+  std::vector<double> corners;  ///< x of the corners kept as breaks [m]
+};
+
+/// Segments steeper than this (80 degrees) are faces no wheel can touch (the steepest flange
+/// is ~70 degrees): a point file is cut there, so that a spline never has to follow them.
+constexpr double kMaxPointSlope = 5.67;
+/// A direction change above this between consecutive segments is a corner, kept as a break.
+constexpr double kCornerAngle = 25.0 * 3.14159265358979323846 / 180.0;
+
+/// Profile through measured points (x, f in m): the longest run of segments no steeper than
+/// kMaxPointSlope (x increasing), natural cubic splines between corners (no overshoot at a
+/// vertical face, a corner or uneven spacing). Throws std::invalid_argument when fewer than
+/// 4 points remain.
+std::shared_ptr<SplineProfile> fitPointProfile(const std::vector<double>& x, const std::vector<double>& f,
+                                               PointFitReport* report = nullptr);
 
 /// S1002 wheel (EN 13715), DLR/Netter piecewise definition; s in m, F = radius increase.
 std::shared_ptr<PiecewiseProfile> makeS1002();

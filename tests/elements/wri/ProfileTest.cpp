@@ -132,3 +132,57 @@ TEST(Profile, FileProfileSplineAndErrors) {
   }
   EXPECT_THROW(loadProfileFile(path), std::invalid_argument);
 }
+
+TEST(Profile, PointFilesWithVerticalFacesAndCornersDoNotOvershoot) {
+  // A rail head sampled every 0.5 mm (UIC60, as a point file would give it) with near-vertical
+  // runs of points at both edges, as in published point files: a spline through those made a
+  // 22 mm spike 49 um wide. The faces are cut and the spline follows the head.
+  auto uic = makeUIC60();
+  std::vector<double> x, f;
+  for (int k = 10; k >= 1; --k) {  // left face: 10 points 1 mm apart in height, 1 um apart in y
+    x.push_back(-0.0372 - 1e-6 * k);
+    f.push_back(uic->eval(-0.0372).f - 1e-3 * k);
+  }
+  for (double y = -0.0372; y <= 0.03721; y += 0.0005) {
+    x.push_back(y);
+    f.push_back(uic->eval(y).f);
+  }
+  for (int k = 1; k <= 10; ++k) {
+    x.push_back(0.0372 + 1e-6 * k);
+    f.push_back(uic->eval(0.0372).f - 1e-3 * k);
+  }
+  PointFitReport rep;
+  auto p = fitPointProfile(x, f, &rep);
+  EXPECT_GE(rep.droppedLeft, 10u);
+  EXPECT_GE(rep.droppedRight, 10u);
+  // No overshoot anywhere between the kept points: within the points' own range, and close
+  // to the head up to 56 degrees (steeper, a graph f(y) through 0.5 mm samples of the R13
+  // corner is off by up to 16 um vertically, 5 um along the normal: sampling, not overshoot).
+  double worst = 0, worstRange = 0;
+  for (std::size_t i = 0; i + 1 < x.size(); ++i) {
+    if (x[i] < p->xmin || x[i + 1] > p->xmax) continue;
+    for (int q = 1; q < 8; ++q) {
+      const double y = x[i] + (x[i + 1] - x[i]) * q / 8.0, v = p->eval(y).f;
+      worstRange = std::max(worstRange, std::max(v - std::max(f[i], f[i + 1]), std::min(f[i], f[i + 1]) - v));
+      if (std::fabs(uic->eval(y).f1) < 1.5) worst = std::max(worst, std::fabs(v - uic->eval(y).f));
+    }
+  }
+  EXPECT_LT(worstRange, 2e-6);  // m: at most the arc's own bulge between two points
+  EXPECT_LT(worst, 2e-6);
+  // A corner (flange root without a fillet: slope -0.05 meets slope 1) stays a corner.
+  std::vector<double> cx, cf;
+  for (int k = -40; k <= 20; ++k) {
+    const double s = 0.5e-3 * k;
+    cx.push_back(s);
+    cf.push_back(s < 0 ? -0.05 * s : s);
+  }
+  auto c = fitPointProfile(cx, cf, &rep);
+  ASSERT_EQ(rep.corners.size(), 1u);
+  EXPECT_NEAR(rep.corners[0], 0.0, 1e-15);
+  EXPECT_NEAR(c->eval(-1e-9).f1, -0.05, 1e-6);
+  EXPECT_NEAR(c->eval(1e-9).f1, 1.0, 1e-6);
+  for (double s = -0.0199; s < 0.0099; s += 0.0003) EXPECT_NEAR(c->eval(s).f, s < 0 ? -0.05 * s : s, 1e-12);
+  // Points that go back inside the profile are a data error, not an end face.
+  std::vector<double> bx{0, 1e-3, 2e-3, 3e-3, 2.5e-3, 4e-3, 5e-3, 6e-3, 7e-3}, bf(9, 0.0);
+  EXPECT_THROW(fitPointProfile(bx, bf), std::invalid_argument);
+}
