@@ -82,8 +82,8 @@ Pose<T> makePose(const ContactSetup& s, const SegmentGeometry& g, const V18<T>& 
 
 /// Interpenetration g(s) = h(u_w(s)) - zeta_w(s) and its first two derivatives along the
 /// wheel parameter (double; docs/contact-theory.md §3).
-GapSample gap(const ContactSetup& s, const Pose<double>& p, double cr, double sr, double sw) {
-  const Profile::Value F = s.wheel->eval(sw);
+GapSample gap(const ContactSetup& s, const Pose<double>& p, double cr, double sr, double sw,
+              const Profile::Value& F) {
   const double q1 = s.wheelOffset + sw, q2 = -(s.r0 + F.f), dq2 = -F.f1, ddq2 = -F.f2;
   const double uw = p.c0l + cr * q1 - sr * q2;
   const double zw = p.c0z + sr * q1 + cr * q2;
@@ -100,6 +100,10 @@ GapSample gap(const ContactSetup& s, const Pose<double>& p, double cr, double sr
   e.g1 = h.f1 * uw1 - zw1;
   e.g2 = h.f2 * uw1 * uw1 + h.f1 * uw2 - zw2;
   return e;
+}
+
+GapSample gap(const ContactSetup& s, const Pose<double>& p, double cr, double sr, double sw) {
+  return gap(s, p, cr, sr, sw, s.wheel->eval(sw));
 }
 
 /// g at a fixed wheel parameter with its dependence on the state (AD). At a minimum or
@@ -122,8 +126,8 @@ struct StripValue {
   bool onRail;
 };
 template <class T>
-StripValue<T> stripAt(const ContactSetup& s, const Pose<T>& p, const T& cr, const T& sr, double sw) {
-  const Profile::Value F = s.wheel->eval(sw);
+StripValue<T> stripAt(const ContactSetup& s, const Pose<T>& p, const T& cr, const T& sr, double sw,
+                      const Profile::Value& F) {
   const double q1 = s.wheelOffset + sw, q2 = -(s.r0 + F.f);
   const T uw = p.c0l + cr * q1 - sr * q2;
   if (valueOf(uw) < s.rail->xmin || valueOf(uw) > s.rail->xmax) return {T(-1.0), T(0.0), false};
@@ -185,6 +189,17 @@ double railOriginForGauge(const Profile& rail, double cant, double gauge, double
 ContactKernel::ContactKernel(ContactSetup s) : s_(std::move(s)), kalker_(s_.nu) {
   Estar_ = s_.E / (2.0 * (1.0 - s_.nu * s_.nu));
   G_ = s_.E / (2.0 * (1.0 + s_.nu));
+  // The wheel profile at the search grid and at the region nodes does not depend on the
+  // state: evaluated once (half the cost of a search).
+  const Profile& w = *s_.wheel;
+  const int n = std::max(8, static_cast<int>((w.xmax - w.xmin) / s_.searchStep) + 1);
+  const double ds = (w.xmax - w.xmin) / (n - 1);
+  gridF_.resize(n);
+  for (int i = 0; i < n; ++i) gridF_[i] = w.eval(i == n - 1 ? w.xmax : w.xmin + i * ds);
+  nodeM0_ = static_cast<int>(std::ceil(w.xmin / kNodeStep));
+  const int m1 = static_cast<int>(std::floor(w.xmax / kNodeStep));
+  nodeF_.resize(std::max(0, m1 - nodeM0_ + 1));
+  for (int m = nodeM0_; m <= m1; ++m) nodeF_[m - nodeM0_] = w.eval(m * kNodeStep);
 }
 
 Eigen::Matrix<double, 6, 12> ContactKernel::shapeMatrix(const SegmentGeometry& g, const Vec18& u) const {
@@ -197,9 +212,10 @@ OverlapPeaks ContactKernel::search(const SegmentGeometry& g, const Vec18& u) con
   const Profile& w = *s_.wheel;
   // Grid over the whole wheel profile, no warm start: the S1002/UIC60 contact point jumps
   // (docs/contact-geometry.md), and a new patch may appear anywhere.
-  const int n = std::max(8, static_cast<int>((w.xmax - w.xmin) / s_.searchStep) + 1);
+  const int n = static_cast<int>(gridF_.size());
   auto gapAt = [&](double sw) { return gap(s_, p, cr, sr, sw); };
-  OverlapPeaks peaks = findOverlapPeaks(gapAt, w.xmin, w.xmax, n, kPeakFloor);
+  auto gridAt = [&](int i, double sw) { return gap(s_, p, cr, sr, sw, gridF_[i]); };
+  OverlapPeaks peaks = findOverlapPeaks(gapAt, gridAt, w.xmin, w.xmax, n, kPeakFloor);
   lastClearance_ = std::isfinite(peaks.gMax) ? -peaks.gMax : std::numeric_limits<double>::infinity();
   return peaks;
 }
@@ -298,7 +314,8 @@ void ContactKernel::core(const SegmentGeometry& g, const Eigen::Matrix<T, 18, 1>
       for (int dir = -1; dir <= 1; dir += 2) {
         for (int m = dir < 0 ? std::min(mc, m1) : std::max(mc + 1, m0); dir < 0 ? m >= m0 : m <= m1; m += dir) {
           const double sm = m * kNodeStep;
-          const StripValue<double> sd = stripAt<double>(s_, pd, crd, srd, sm);
+          const Profile::Value& Fm = nodeF_[m - nodeM0_];
+          const StripValue<double> sd = stripAt<double>(s_, pd, crd, srd, sm, Fm);
           // The overlap reachable from the peak without going below it: a neighbour's region
           // beyond a valley counts only up to the valley's level (continuous as valleys move).
           double reachd = sd.g;
@@ -316,7 +333,7 @@ void ContactKernel::core(const SegmentGeometry& g, const Eigen::Matrix<T, 18, 1>
             reach = limiting < 0 ? sd.g : gValley[limiting];
             B = sd.B;
           } else {
-            const StripValue<T> st = stripAt<T>(s_, p, cr, sr, sm);
+            const StripValue<T> st = stripAt<T>(s_, p, cr, sr, sm, Fm);
             reach = limiting < 0 ? st.g : gValley[limiting];
             B = st.B;
           }

@@ -134,6 +134,9 @@ class ContactKernel {
             Eigen::Matrix<T, 6, 1>& Rr) const;
 
   ContactSetup s_;
+  std::vector<Profile::Value> gridF_;  ///< wheel profile at the search grid
+  std::vector<Profile::Value> nodeF_;  ///< ... and at the patch-region nodes m * kNodeStep
+  int nodeM0_ = 0;
   KalkerTable kalker_;
   double Estar_, G_;
 };

@@ -97,13 +97,14 @@ inline double hermiteExtremum(double d0, double d1, double d0s, double d1s, bool
 
 }  // namespace detail
 
-/// Scans g on n grid points over [s0, s1] and refines every local maximum above `floor` and
+/// Scans g on n grid points over [s0, s1] (gridAt(i, s): g at grid point i, which is s; gapAt(s)
+/// anywhere) and refines every local maximum above `floor` and
 /// the minima between them. A maximum and minimum born inside one grid cell are found at the
 /// extremum of g' in the cell (g'' changing sign, or the cubic model of g' through the cell's
 /// ends), so that a new patch is seen while its prominence is still ~0 rather than once it
 /// spans a grid cell.
-template <class F>
-OverlapPeaks findOverlapPeaks(const F& gapAt, double s0, double s1, int n, double floor) {
+template <class F, class G>
+OverlapPeaks findOverlapPeaks(const F& gapAt, const G& gridAt, double s0, double s1, int n, double floor) {
   OverlapPeaks out;
   const double ds = (s1 - s0) / (n - 1);
   double lowest = std::numeric_limits<double>::infinity(), lowestS = 0.0;
@@ -131,13 +132,13 @@ OverlapPeaks findOverlapPeaks(const F& gapAt, double s0, double s1, int n, doubl
     }
   };
   auto onMin = [&](double s) { onLow(s, gapAt(s).g); };
-  GapSample prev = gapAt(s0);
+  GapSample prev = gridAt(0, s0);
   double sPrev = s0;
   if (prev.onRail) out.gMax = prev.g;
   if (prev.onRail && prev.g1 < 0) onMax(s0, true);
   for (int i = 1; i < n; ++i) {
     const double s = (i == n - 1) ? s1 : s0 + i * ds;
-    const GapSample cur = gapAt(s);
+    const GapSample cur = gridAt(i, s);
     if (cur.onRail) out.gMax = std::max(out.gMax, cur.g);
     if (!prev.onRail || !cur.onRail) {
       // The rail's end lies in this cell: the on-rail side's end point may be a maximum.
