@@ -12,6 +12,24 @@ namespace wri {
 
 void PiecewiseProfile::add(const Piece& p) {
   pieces_.push_back(p);
+  Piece& q = pieces_.back();
+  if (q.kind == Piece::Kind::Poly) {
+    // Re-expand about the piece's middle (in long double, once): S1002's 7th-degree pieces in
+    // absolute coordinates sum terms of +-10 m to get millimetres, leaving 1e-14 m of
+    // round-off in every value -- noise that a 1e-10 m difference quotient sees.
+    q.xc = 0.5 * (q.x0 + q.x1);
+    const int n = static_cast<int>(q.c.size());
+    std::vector<long double> d(n, 0.0L);
+    for (int k = 0; k < n; ++k) {
+      long double binom = 1.0L, pw = 1.0L;  // C(k, j) xc^(k - j), j from k down to 0
+      for (int j = k; j >= 0; --j) {
+        d[j] += static_cast<long double>(q.c[k]) * binom * pw;
+        binom = binom * j / (k - j + 1);
+        pw *= q.xc;
+      }
+    }
+    q.local.assign(d.begin(), d.end());
+  }
   xmin = pieces_.front().x0;
   xmax = pieces_.back().x1;
 }
@@ -117,14 +135,15 @@ Profile::Value PiecewiseProfile::evalPieces(double x) const {
     }
   Value v{0, 0, 0, 0};
   if (p->kind == Piece::Kind::Poly) {
-    const auto& c = p->c;
+    const auto& c = p->local;
     const int n = static_cast<int>(c.size());
-    // Horner for f and its derivatives.
+    const double t = x - p->xc;
+    // Horner for f and its derivatives, in the local coordinate.
     for (int k = n - 1; k >= 0; --k) {
-      v.f3 = v.f3 * x + 3 * v.f2;
-      v.f2 = v.f2 * x + 2 * v.f1;
-      v.f1 = v.f1 * x + v.f;
-      v.f = v.f * x + c[k];
+      v.f3 = v.f3 * t + 3 * v.f2;
+      v.f2 = v.f2 * t + 2 * v.f1;
+      v.f1 = v.f1 * t + v.f;
+      v.f = v.f * t + c[k];
     }
     if (p->fix[0] != 0 || p->fix[1] != 0 || p->fix[2] != 0 || p->fix[3] != 0) {
       const double h = p->x1 - p->x0, t = (x - p->x0) / h, t2 = t * t, t3 = t2 * t;

@@ -33,7 +33,8 @@ class PiecewiseProfile : public Profile {
     enum class Kind { Poly, Arc } kind = Kind::Poly;
     double x0 = 0, x1 = 0;
     std::vector<double> c;  ///< Poly: f = sum c_k x^k
-    double xc = 0, fc = 0, R = 0, sign = 1;  ///< Arc: f = fc + sign*sqrt(R^2 - (x - xc)^2)
+    std::vector<double> local;  ///< the same polynomial in (x - xc), set by add()
+    double xc = 0, fc = 0, R = 0, sign = 1;  ///< Arc: f = fc + sign*sqrt(R^2 - (x - xc)^2); Poly: xc = expansion point
     /// Poly: cubic Hermite correction over [x0, x1] that closes the value and slope gaps the
     /// published coefficients leave at its ends (left value, slope; right value, slope).
     double fix[4] = {0, 0, 0, 0};

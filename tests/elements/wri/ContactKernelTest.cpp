@@ -272,3 +272,95 @@ TEST(ContactKernel, ZhaiNormalLawAndForwardDifferences) {
   EXPECT_LT((cts.K - fwd.K).norm() / cts.K.norm(), 1e-5);
   EXPECT_LT((cts.C - fwd.C).norm() / cts.C.norm(), 1e-5);
 }
+
+namespace {
+
+/// Relative error of the CTS against central differences (Taylor test over steps, below).
+double ctsError(const ContactKernel& k, const SegmentGeometry& g, const Vec18& u, const Vec18& v, double hBase) {
+  ContactTangent cts, fd;
+  k.evaluate(g, u, v, TangentMode::CTS, cts);
+  k.evaluate(g, u, v, TangentMode::PerturbCentral, fd, hBase);
+  // C separately: the kernel's velocity step (1e-6 V) is too large for a patch of a few
+  // newtons, whose creep force saturates within a far smaller relative velocity.
+  double eC = (cts.C - fd.C).norm() / std::max(cts.C.norm(), 1e-30);
+  for (double hv : {2e-6, 2e-7}) {
+    if (eC <= 1e-6) break;
+    Mat18 C;
+    for (int j = 0; j < 18; ++j) {
+      Vec18 vp = v, vm = v;
+      vp[j] += hv;
+      vm[j] -= hv;
+      C.col(j) = (k.evaluate(g, u, vp).R - k.evaluate(g, u, vm).R) / (2 * hv);
+    }
+    eC = std::min(eC, (cts.C - C).norm() / std::max(cts.C.norm(), 1e-30));
+  }
+  auto err = [&](const ContactTangent& t) { return std::max((cts.K - t.K).norm() / cts.K.norm(), eC); };
+  double e = err(fd);
+  // A Taylor test where the default step is not good enough: near conformal contact the
+  // truncation constant is large, near first touch round-off (forces of a few newtons) is:
+  // central differences and their Richardson extrapolation over two decades of steps, the
+  // best of which must meet the CTS.
+  for (double f : {10.0, 1.0, 0.3, 0.1, 0.03, 0.01}) {
+    if (e <= 1e-6) break;
+    ContactTangent fa, fb, r;
+    k.evaluate(g, u, v, TangentMode::PerturbCentral, fa, 2 * f * hBase);
+    k.evaluate(g, u, v, TangentMode::PerturbCentral, fb, f * hBase);
+    r.K = (4 * fb.K - fa.K) / 3;
+    r.C = (4 * fb.C - fa.C) / 3;
+    e = std::min({e, err(fb), err(r)});
+  }
+  return e;
+}
+
+}  // namespace
+
+TEST(ContactKernel, CTSAgreesNearPatchMergeAndFirstTouch) {
+  // The states where the robust-contact kernel differs most from a plain Hertz point:
+  // two peaks sharing one overlap region (valley above zero, both carrying load), and first
+  // touch (largest overlap within the normal law's continuation, -0.17 .. 0.5 um).
+  ContactKernel k(s1002Setup(+1));
+  const SegmentGeometry g = geometry(+1);
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> U(-1, 1);
+  int shared = 0, touch = 0;
+  double worstShared = 0, worstTouch = 0;
+  for (int n = 0; n < 4000 && (shared < 40 || touch < 40); ++n) {
+    Vec18 u = Vec18::Zero(), v = Vec18::Zero();
+    const bool wantTouch = n % 2 == 1;
+    u[0] = 0.2 * U(rng);
+    u[1] = wantTouch ? 4e-3 + 4e-3 * U(rng) : 6.2e-3 + 1.2e-3 * U(rng);
+    u[3] = 2e-3 * U(rng);
+    u[5] = 3e-3 * U(rng);
+    for (int i = 6; i < 18; ++i) u[i] = (i % 6 < 3 ? 1e-4 : 5e-4) * U(rng);
+    for (int i = 0; i < 18; ++i) v[i] = (i % 6 < 3 ? 0.05 : 0.02) * U(rng);
+    const double target = wantTouch ? 0.15e-6 + 0.3e-6 * U(rng) : 3e-5 + 2e-5 * (1 + U(rng));
+    u[2] = -0.01;
+    for (int it = 0; it < 8; ++it) {
+      const OverlapPeaks pk = k.search(g, u);
+      if (!std::isfinite(pk.gMax)) break;
+      u[2] += (pk.gMax - target) / std::cos(0.025);
+    }
+    const ContactResult r = k.evaluate(g, u, v);
+    if (r.nPatches == 0) continue;
+    const OverlapPeaks pk = k.search(g, u);
+    if (wantTouch) {
+      if (touch >= 40 || !(pk.gMax < 0.5e-6)) continue;
+      const double e = ctsError(k, g, u, v, 1e-10);
+      worstTouch = std::max(worstTouch, e);
+      EXPECT_LT(e, 1e-6) << "first touch, u_y " << u[1] << " overlap " << pk.gMax;
+      ++touch;
+    } else {
+      bool sharing = false;
+      for (int j = 0; j + 1 < pk.n; ++j) sharing |= !pk.valleyOffRail[j] && pk.gValley[j] > 1e-6;
+      if (shared >= 40 || !sharing || r.nPatches < 2) continue;
+      const double e = ctsError(k, g, u, v, 1e-3 * r.patch[0].normalApproach);
+      worstShared = std::max(worstShared, e);
+      EXPECT_LT(e, 1e-6) << "shared overlap, u_y " << u[1];
+      ++shared;
+    }
+  }
+  std::printf("CTS vs central differences: %d states with a shared overlap (worst %.2e), %d at first touch (worst %.2e)\n",
+              shared, worstShared, touch, worstTouch);
+  EXPECT_GE(shared, 40);
+  EXPECT_GE(touch, 40);
+}
