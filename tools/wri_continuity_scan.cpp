@@ -184,13 +184,6 @@ PathResult runPath(const ContactKernel& k, const SegmentGeometry& g, int regime,
               std::printf("\n");
             }
           }
-          if (std::getenv("WRI_SCAN_PROFILE") && q == s) {
-            for (double sw = -0.0386; sw < -0.0376; sw += 0.00005) {
-              const OverlapPeaks one = k.search(g, uq);
-              (void)one;
-              std::printf("      s %.3f mm  g %s\n", sw * 1e3, k.gapReport(g, uq, sw).c_str());
-            }
-          }
         }
       }
     }

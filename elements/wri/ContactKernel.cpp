@@ -170,6 +170,96 @@ constexpr double kMinCurvatureRatio = 1e-3;
 /// cos of the contact angle, no kept peak below it can reach the first-touch margin).
 constexpr double kPeakFloor = -10.0 * kTouchMargin;
 
+template <class T>
+struct Region {
+  T sBar, B;      ///< centroid and mean lateral curvature sum
+  bool regional;  ///< false: no weight at all (the peak point's values are used)
+};
+
+/// A patch's region (docs/contact-theory.md §3.3) for peak k with share e_k > 0: weights on
+/// the fixed nodes (wheel profile tabulated in nodeF_ from index nodeM0_), centroid, mean
+/// curvature and the conformal cap.
+template <class T>
+Region<T> patchRegion(const ContactSetup& s_, const std::vector<Profile::Value>& nodeF_, int nodeM0_,
+                      const Pose<T>& p, const T& cr, const T& sr, const Pose<double>& pd,
+                      const OverlapPeaks& peaks, int k, const T* gPeak, const T* gValley, const T* e,
+                      const T* sw) {
+  // docs/contact-theory.md §3.3. Called only for e_k > 0.
+  using std::sqrt;
+  const int np = peaks.n;
+  Region<T> out{sw[k], T(0.0), false};
+    const double crd = std::cos(pd.rho), srd = std::sin(pd.rho);
+    const T cut = gPeak[k] - kRegionFraction * e[k];
+    const double cutd = valueOf(cut), s0 = peaks.s[k];
+    const Profile& w = *s_.wheel;
+    const int m0 = static_cast<int>(std::ceil((std::max(w.xmin, s0 - kWindow)) / kNodeStep));
+    const int m1 = static_cast<int>(std::floor((std::min(w.xmax, s0 + kWindow)) / kNodeStep));
+    T sumW(0.0), sumWs(0.0), sumWss(0.0), sumWB(0.0);
+    // Walk out from the peak on both sides: past a node at or below the cut, the overlap
+    // reachable from the peak stays below it (the valley rule below), so the walk stops.
+    const int mc = static_cast<int>(std::lround(s0 / kNodeStep));
+    for (int dir = -1; dir <= 1; dir += 2) {
+      for (int m = dir < 0 ? std::min(mc, m1) : std::max(mc + 1, m0); dir < 0 ? m >= m0 : m <= m1; m += dir) {
+        const double sm = m * kNodeStep;
+        const Profile::Value& Fm = nodeF_[m - nodeM0_];
+        const StripValue<double> sd = stripAt<double>(s_, pd, crd, srd, sm, Fm);
+        // The overlap reachable from the peak without going below it: a neighbour's region
+        // beyond a valley counts only up to the valley's level (continuous as valleys move).
+        double reachd = sd.g;
+        int limiting = -1;
+        for (int j = 0; j + 1 < np; ++j) {
+          const bool between = sm < s0 ? (j < k && peaks.sValley[j] > sm) : (j >= k && peaks.sValley[j] < sm);
+          if (between && valueOf(gValley[j]) < reachd) {
+            reachd = valueOf(gValley[j]);
+            limiting = j;
+          }
+        }
+        if (!(reachd > cutd)) break;
+        T reach, B;
+        if constexpr (std::is_same_v<T, double>) {
+          reach = limiting < 0 ? sd.g : gValley[limiting];
+          B = sd.B;
+        } else {
+          const StripValue<T> st = stripAt<T>(s_, p, cr, sr, sm, Fm);
+          reach = limiting < 0 ? st.g : gValley[limiting];
+          B = st.B;
+        }
+        // Squared, so that a node entering the region does so with zero slope (C1 sum).
+        const T over = reach - cut;
+        const T wm = over * over / (kRegionFraction * e[k]) * windowTaper<T>(T(sm - sw[k]));
+        sumW += wm;
+        sumWs += wm * sm;
+        sumWss += wm * (sm - s0) * (sm - s0);
+        sumWB += wm * B;
+      }
+    }
+    const T full = kPointNodes * kRegionFraction * e[k];
+    const T lack = valueOf(sumW) < valueOf(full) ? T(1.0 - sumW / full) : T(0.0);
+    const T W0 = kRegionFraction * e[k] * lack * lack;
+    // The point's own curvature, for the share W0.
+    const Jet<T> F0 = jet(*s_.wheel, sw[k]);
+    const T uw0 = p.c0l + cr * (s_.wheelOffset + sw[k]) - sr * (-(s_.r0 + F0.f));
+    const Jet<T> h0 = jet(*s_.rail, uw0);
+    const T cw0 = 1.0 / sqrt(1.0 + F0.f1 * F0.f1), cg0 = 1.0 / sqrt(1.0 + h0.f1 * h0.f1);
+    const T B0 = 0.5 * (-F0.f2 * cw0 * cw0 * cw0 - h0.f2 * cg0 * cg0 * cg0);
+    const T total = W0 + sumW;
+    if (valueOf(total) > 0.0) {
+      out.sBar = (W0 * sw[k] + sumWs) / total;
+      out.B = (W0 * B0 + sumWB) / total;
+      out.regional = true;
+      // Conformal patches: the ellipse is no wider than the region (docs/contact-theory.md
+      // §3.3). A parabolic overlap of depth e whose top eps e spans +-l has the s-curvature
+      // eps e / l^2, and with these weights l^2 = 7 var(s); the node spacing's own h^2/12
+      // keeps small regions' variance honest. Below kConformalCap of that, B rises smoothly to it.
+      const T ds0 = out.sBar - s0;
+      const T var = (W0 * (sw[k] - s0) * (sw[k] - s0) + sumWss) / total - ds0 * ds0 + kNodeStep * kNodeStep / 12.0;
+      const T cgR = 1.0 / sqrt(1.0 + jet(*s_.rail, uw0).f1 * jet(*s_.rail, uw0).f1);
+      const T Breg = kConformalCap * 0.5 * kRegionFraction * e[k] / (7.0 * var) * cgR * cgR * cgR;
+      if (valueOf(out.B) < valueOf(Breg)) out.B = out.B + (Breg - out.B) * (Breg - out.B) / Breg;
+    }
+  return out;
+}
+
 }  // namespace
 
 double railOriginForGauge(const Profile& rail, double cant, double gauge, double depth) {
@@ -218,14 +308,6 @@ OverlapPeaks ContactKernel::search(const SegmentGeometry& g, const Vec18& u) con
   OverlapPeaks peaks = findOverlapPeaks(gapAt, gridAt, w.xmin, w.xmax, n, kPeakFloor);
   lastClearance_ = std::isfinite(peaks.gMax) ? -peaks.gMax : std::numeric_limits<double>::infinity();
   return peaks;
-}
-
-std::string ContactKernel::gapReport(const SegmentGeometry& g, const Vec18& u, double sw) const {
-  const Pose<double> p = makePose<double>(s_, g, u, Vec18::Zero());
-  const GapSample e = gap(s_, p, std::cos(p.rho), std::sin(p.rho), sw);
-  char b[128];
-  std::snprintf(b, sizeof b, "%.4f um g' %.5f g'' %.3f %s", e.g * 1e6, e.g1, e.g2, e.onRail ? "" : "off");
-  return b;
 }
 
 double ContactKernel::touchingShift(const SegmentGeometry& g) const {
@@ -301,75 +383,10 @@ void ContactKernel::core(const SegmentGeometry& g, const Eigen::Matrix<T, 18, 1>
         pd = makePose<double>(s_, g, ud, vd);
         havePd = true;
       }
-      const double crd = std::cos(pd.rho), srd = std::sin(pd.rho);
-      const T cut = gPeak[k] - kRegionFraction * e[k];
-      const double cutd = valueOf(cut), s0 = peaks.s[k];
-      const Profile& w = *s_.wheel;
-      const int m0 = static_cast<int>(std::ceil((std::max(w.xmin, s0 - kWindow)) / kNodeStep));
-      const int m1 = static_cast<int>(std::floor((std::min(w.xmax, s0 + kWindow)) / kNodeStep));
-      T sumW(0.0), sumWs(0.0), sumWss(0.0), sumWB(0.0);
-      // Walk out from the peak on both sides: past a node at or below the cut, the overlap
-      // reachable from the peak stays below it (the valley rule below), so the walk stops.
-      const int mc = static_cast<int>(std::lround(s0 / kNodeStep));
-      for (int dir = -1; dir <= 1; dir += 2) {
-        for (int m = dir < 0 ? std::min(mc, m1) : std::max(mc + 1, m0); dir < 0 ? m >= m0 : m <= m1; m += dir) {
-          const double sm = m * kNodeStep;
-          const Profile::Value& Fm = nodeF_[m - nodeM0_];
-          const StripValue<double> sd = stripAt<double>(s_, pd, crd, srd, sm, Fm);
-          // The overlap reachable from the peak without going below it: a neighbour's region
-          // beyond a valley counts only up to the valley's level (continuous as valleys move).
-          double reachd = sd.g;
-          int limiting = -1;
-          for (int j = 0; j + 1 < np; ++j) {
-            const bool between = sm < s0 ? (j < k && peaks.sValley[j] > sm) : (j >= k && peaks.sValley[j] < sm);
-            if (between && valueOf(gValley[j]) < reachd) {
-              reachd = valueOf(gValley[j]);
-              limiting = j;
-            }
-          }
-          if (!(reachd > cutd)) break;
-          T reach, B;
-          if constexpr (std::is_same_v<T, double>) {
-            reach = limiting < 0 ? sd.g : gValley[limiting];
-            B = sd.B;
-          } else {
-            const StripValue<T> st = stripAt<T>(s_, p, cr, sr, sm, Fm);
-            reach = limiting < 0 ? st.g : gValley[limiting];
-            B = st.B;
-          }
-          // Squared, so that a node entering the region does so with zero slope (C1 sum).
-          const T over = reach - cut;
-          const T wm = over * over / (kRegionFraction * e[k]) * windowTaper<T>(T(sm - sw[k]));
-          sumW += wm;
-          sumWs += wm * sm;
-          sumWss += wm * (sm - s0) * (sm - s0);
-          sumWB += wm * B;
-        }
-      }
-      const T full = kPointNodes * kRegionFraction * e[k];
-      const T lack = valueOf(sumW) < valueOf(full) ? T(1.0 - sumW / full) : T(0.0);
-      const T W0 = kRegionFraction * e[k] * lack * lack;
-      // The point's own curvature, for the share W0.
-      const Jet<T> F0 = jet(*s_.wheel, sw[k]);
-      const T uw0 = p.c0l + cr * (s_.wheelOffset + sw[k]) - sr * (-(s_.r0 + F0.f));
-      const Jet<T> h0 = jet(*s_.rail, uw0);
-      const T cw0 = 1.0 / sqrt(1.0 + F0.f1 * F0.f1), cg0 = 1.0 / sqrt(1.0 + h0.f1 * h0.f1);
-      const T B0 = 0.5 * (-F0.f2 * cw0 * cw0 * cw0 - h0.f2 * cg0 * cg0 * cg0);
-      const T total = W0 + sumW;
-      if (valueOf(total) > 0.0) {
-        sBar = (W0 * sw[k] + sumWs) / total;
-        Bbar = (W0 * B0 + sumWB) / total;
-        regional = true;
-        // Conformal patches: the ellipse is no wider than the region (docs/contact-theory.md
-        // §3.3). A parabolic overlap of depth e whose top eps e spans +-l has the s-curvature
-        // eps e / l^2, and with these weights l^2 = 7 var(s); the node spacing's own h^2/12
-        // keeps small regions' variance honest. Below kConformalCap of that, B rises smoothly to it.
-        const T ds0 = sBar - s0;
-        const T var = (W0 * (sw[k] - s0) * (sw[k] - s0) + sumWss) / total - ds0 * ds0 + kNodeStep * kNodeStep / 12.0;
-        const T cgR = 1.0 / sqrt(1.0 + jet(*s_.rail, uw0).f1 * jet(*s_.rail, uw0).f1);
-        const T Breg = kConformalCap * 0.5 * kRegionFraction * e[k] / (7.0 * var) * cgR * cgR * cgR;
-        if (valueOf(Bbar) < valueOf(Breg)) Bbar = Bbar + (Breg - Bbar) * (Breg - Bbar) / Breg;
-      }
+      const Region<T> reg = patchRegion(s_, nodeF_, nodeM0_, p, cr, sr, pd, peaks, k, gPeak, gValley, e, sw);
+      sBar = reg.sBar;
+      Bbar = reg.B;
+      regional = reg.regional;
     }
     const Jet<T> F = jet(*s_.wheel, sBar);
     const T q1 = s_.wheelOffset + sBar, q2 = -(s_.r0 + F.f);

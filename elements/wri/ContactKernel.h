@@ -123,7 +123,6 @@ class ContactKernel {
   /// Vertical shift of the wheel that makes the reference state (u = 0) just touch [m]:
   /// positive when the wheel must come down (docs/wri-element.md, "Vertical datum").
   double touchingShift(const SegmentGeometry& g) const;
-  std::string gapReport(const SegmentGeometry& g, const Vec18& u, double s) const;
 
  private:
   mutable double lastClearance_ = 0.0;
