@@ -2,7 +2,12 @@
 // forces, left/right mirror symmetry, CTS against central differences (K and C), lift-off.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
 #include <random>
 
 #include "ContactKernel.h"
@@ -363,4 +368,75 @@ TEST(ContactKernel, CTSAgreesNearPatchMergeAndFirstTouch) {
               shared, worstShared, touch, worstTouch);
   EXPECT_GE(shared, 40);
   EXPECT_GE(touch, 40);
+}
+
+TEST(ContactKernel, ReplayOfTheWheelsetsHardestFlangeStep) {
+  // data/states/wheelset_flange_t1849.txt: the states of both wheels before and after the
+  // step of the wheelset regression that needs the most Newton iterations. At each: the CTS
+  // agrees with central differences, and 50 random straight paths through it (1 um / 1 urad
+  // steps) have no step above 10x its neighbours that the exact tangent does not explain.
+  std::ifstream in(std::string(WRISEES_DATA_DIR) + "/states/wheelset_flange_t1849.txt");
+  ASSERT_TRUE(in.good());
+  std::string line;
+  int states = 0;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> U(-1, 1);
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ss(line);
+    int tag;
+    ss >> tag;
+    std::vector<double> x;
+    for (double d; ss >> d;) x.push_back(d);
+    ASSERT_EQ(x.size(), 1u + 9u + 36u + 2u);
+    ContactSetup s = s1002Setup(tag == 90011 ? +1 : -1);
+    s.E = 2.06e11;
+    s.nu = 0.296;
+    s.railOffset = x[47];
+    const ContactKernel k(s);
+    SegmentGeometry g;
+    g.xStation = x[0];
+    g.wheel = {x[1], x[2], x[3]};
+    g.railI = {x[4], x[5], x[6]};
+    g.railJ = {x[7], x[8], x[9]};
+    g.rolling = x[46] != 0.0;
+    Vec18 u, v;
+    for (int i = 0; i < 18; ++i) {
+      u[i] = x[10 + i];
+      v[i] = x[28 + i];
+    }
+    const ContactResult r = k.evaluate(g, u, v);
+    ASSERT_GT(r.nPatches, 0);
+    ++states;
+    EXPECT_LT(ctsError(k, g, u, v, 1e-3 * r.patch[0].normalApproach), 1e-6) << "element " << tag;
+    int jumps = 0;
+    for (int path = 0; path < 50; ++path) {
+      Vec18 dir;
+      for (int i = 0; i < 18; ++i) dir[i] = 1e-6 * U(rng);
+      std::vector<double> d;
+      Vec18 up = u - 100 * dir;
+      ContactResult prev = k.evaluate(g, up, v);
+      for (int st = 0; st < 200; ++st) {
+        up += dir;
+        const ContactResult rq = k.evaluate(g, up, v);
+        d.push_back((rq.R - prev.R).norm());
+        prev = rq;
+      }
+      for (int st = 0; st < 200; ++st) {
+        std::vector<double> nb;
+        for (int j = std::max(0, st - 5); j <= std::min(199, st + 5); ++j)
+          if (j != st && d[j] > 0) nb.push_back(d[j]);
+        if (nb.empty()) continue;
+        std::nth_element(nb.begin(), nb.begin() + nb.size() / 2, nb.end());
+        if (d[st] <= 10 * nb[nb.size() / 2] + 1e-9) continue;
+        const Vec18 u0 = u - 100 * dir + st * dir;
+        ContactTangent t0, t1;
+        k.evaluate(g, u0, v, TangentMode::CTS, t0);
+        k.evaluate(g, u0 + dir, v, TangentMode::CTS, t1);
+        if (d[st] > 3 * std::max((t0.K * dir).norm(), (t1.K * dir).norm())) ++jumps;
+      }
+    }
+    EXPECT_EQ(jumps, 0) << "element " << tag;
+  }
+  EXPECT_EQ(states, 4);
 }
