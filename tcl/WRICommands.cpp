@@ -24,9 +24,13 @@ std::shared_ptr<wri::Profile> profileFromFile(Args& a, const std::string& path, 
     a.fail(e.what());
   }
   bool fromNode = columns == 4;
-  if (datum == "node") fromNode = true;
-  else if (datum == "top") fromNode = false;
-  else if (!datum.empty()) a.fail("-fileDatum: expected node or top, got '" + datum + "'");
+  const char* opt = wheel ? "-wheelFileDatum" : "-railFileDatum";
+  const char* nodeWord = wheel ? "centre" : "node";
+  const char* topWord = wheel ? "tread" : "top";
+  if (datum == nodeWord) fromNode = true;
+  else if (datum == topWord) fromNode = false;
+  else if (!datum.empty())
+    a.fail(std::string(opt) + ": expected " + nodeWord + " or " + topWord + ", got '" + datum + "'");
   double scale = columns == 4 ? 1.0 : 1e-3;
   if (units == "m") scale = 1.0;
   else if (units == "mm") scale = 1e-3;
@@ -86,7 +90,7 @@ std::unique_ptr<Element> makeWRI(Session& s, Args& a, int tag) {
   wri::ContactSetup& st = o.setup;
   st.cant = std::atan(1.0 / 40);
   bool haveV = false, haveSide = false;
-  std::string wheelKind = "S1002", railKind = "UIC60", wheelFile, railFile, units, fileDatum;
+  std::string wheelKind = "S1002", railKind = "UIC60", wheelFile, railFile, units, wheelDatum, railDatum;
   double tanGamma = 0, railRadius = 0;
   bool flipY = false, haveTrainAfter = false, haveFallback = false;
   std::string bpPath;
@@ -205,8 +209,10 @@ std::unique_ptr<Element> makeWRI(Session& s, Args& a, int tag) {
     } else if (f == "-perturbStep") {
       o.perturbStep = a.number("-perturbStep");
       if (!(o.perturbStep > 0)) a.fail("-perturbStep must be > 0");
-    } else if (f == "-fileDatum") {
-      fileDatum = a.str("-fileDatum (node or top)");
+    } else if (f == "-wheelFileDatum") {
+      wheelDatum = a.str("-wheelFileDatum (centre or tread)");
+    } else if (f == "-railFileDatum") {
+      railDatum = a.str("-railFileDatum (node or top)");
     } else if (f == "-fileUnits") {
       units = a.str("-fileUnits (mm or m)");
     } else if (f == "-bp") {
@@ -244,12 +250,12 @@ std::unique_ptr<Element> makeWRI(Session& s, Args& a, int tag) {
   if (!haveSide) a.fail("missing -side left|right");
   if (wheelKind == "S1002") st.wheel = wri::makeS1002();
   else if (wheelKind == "conical") st.wheel = wri::makeConicalWheel(tanGamma);
-  else st.wheel = profileFromFile(a, wheelFile, true, st.r0, st.railTop, units, flipY, fileDatum);
+  else st.wheel = profileFromFile(a, wheelFile, true, st.r0, st.railTop, units, flipY, wheelDatum);
   if (railKind == "UIC60") st.rail = wri::makeUIC60();
   else if (railKind == "circle") {
     if (!(railRadius > 0)) a.fail("-railProfile circle radius must be > 0");
     st.rail = wri::makeCircleRail(railRadius);
-  } else st.rail = profileFromFile(a, railFile, false, st.r0, st.railTop, units, flipY, fileDatum);
+  } else st.rail = profileFromFile(a, railFile, false, st.r0, st.railTop, units, flipY, railDatum);
   o.standardGauge = wheelKind == "S1002" && railKind == "UIC60";
   for (int r : rails)
     if (r == wheel) a.fail("-rail: the wheel node " + std::to_string(wheel) + " is also listed as a rail node");

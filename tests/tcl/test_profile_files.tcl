@@ -1,5 +1,5 @@
 # Profile point files (docs/wri-element.md, "Profile files"): the vertical datum of a file is
-# explicit (-fileDatum node|top), so both layouts of a four-column rail file reproduce the
+# explicit (-railFileDatum node|top), so both layouts of a four-column rail file reproduce the
 # built-in circular crown; a wrong datum is caught as a placement error, not run.
 source testlib.tcl
 set R 0.3; set railTop 0.15
@@ -34,19 +34,19 @@ proc approach {railOptions} {
   return [list [expr {-[nodeDisp 10 3]}] [lindex [eleResponse 1 datum] 0]]
 }
 lassign [approach [list -railProfile circle $R]] dBuiltIn sBuiltIn
-lassign [approach [list -railProfile file $::outDir/crown_top.txt -fileDatum top]] dTop sTop
+lassign [approach [list -railProfile file $::outDir/crown_top.txt -railFileDatum top]] dTop sTop
 lassign [approach [list -railProfile file $::outDir/crown_node.txt]] dNode sNode
-lassign [approach [list -railProfile file $::outDir/crown_node.txt -fileDatum node]] dNode2 sNode2
+lassign [approach [list -railProfile file $::outDir/crown_node.txt -railFileDatum node]] dNode2 sNode2
 puts "approach: built-in [format %.6e $dBuiltIn], file z from the top [format %.6e $dTop], from the node [format %.6e $dNode] m; seat shifts $sBuiltIn $sTop $sNode"
 # The spline through 0.5 mm samples of the crown is within ~1e-10 m of it near the top.
 assertClose "file measured from the top" $dTop $dBuiltIn 1e-5
 assertClose "file measured from the node (4-column default)" $dNode $dBuiltIn 1e-5
-assertClose "-fileDatum node = the 4-column default" $dNode2 $dNode 1e-12
+assertClose "-railFileDatum node = the 4-column default" $dNode2 $dNode 1e-12
 assertClose "seat shift, top layout" $sTop $sBuiltIn 0 1e-9
 assertClose "seat shift, node layout" $sNode $sBuiltIn 0 1e-9
 # The published layout (z from the top) read as if from the node puts the head 0.15 m low:
-expectError "wrong datum" {approach [list -railProfile file $::outDir/crown_top.txt -fileDatum node]} \
+expectError "wrong datum" {approach [list -railProfile file $::outDir/crown_top.txt -railFileDatum node]} \
     "*the wheel node is 150.00 mm above the rail*"
-expectError "bad -fileDatum" {approach [list -railProfile file $::outDir/crown_top.txt -fileDatum rail]} \
-    "*-fileDatum: expected node or top, got 'rail'*"
+expectError "bad -fileDatum" {approach [list -railProfile file $::outDir/crown_top.txt -railFileDatum rail]} \
+    "*-railFileDatum: expected node or top, got 'rail'*"
 done
