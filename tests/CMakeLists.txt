@@ -13,7 +13,13 @@ foreach(script ${TCL_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME tcl.${name} COMMAND wrisees ${script} ${CMAKE_CURRENT_BINARY_DIR}/tcl_out
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tcl)
-  set_tests_properties(tcl.${name} PROPERTIES TIMEOUT 300)
+  # A hang must fail; a sanitizer Debug build runs the AD-heavy scripts (test_bpts trains
+  # networks on CTS samples) 50-100x slower than Release, hence its longer limit.
+  if(WRISEES_SANITIZE)
+    set_tests_properties(tcl.${name} PROPERTIES TIMEOUT 1800)
+  else()
+    set_tests_properties(tcl.${name} PROPERTIES TIMEOUT 300)
+  endif()
 endforeach()
 # The fuzz script is also run on the sanitizer build by .ci/run (ctest -L fuzz).
 set_tests_properties(tcl.test_fuzz PROPERTIES LABELS fuzz)
