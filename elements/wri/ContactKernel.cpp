@@ -513,13 +513,18 @@ ContactResult ContactKernel::evaluate(const SegmentGeometry& g, const Vec18& u, 
   // Finite differences of the full evaluation (search included), docs/contact-theory.md §6.
   // Step rule: N ~ delta^1.5 has a third derivative ~ delta^-1.5, so a central difference
   // with h = 1e-3 * delta has truncation ~ (h/delta)^2/6 ~ 2e-7 relative, while round-off
-  // stays ~ eps/1e-3. Velocities: creep forces vary on the scale of V * creepage.
+  // stays ~ eps/1e-3.
   const bool central = mode == TangentMode::PerturbCentral;
   ContactResult base = evaluate(g, u, v);
   double dmax = 0.0;
   for (int k = 0; k < base.nPatches; ++k) dmax = std::max(dmax, base.patch[k].normalApproach);
   const double hu = h > 0 ? h : (dmax > 0 ? std::max(1e-11, (central ? 1e-3 : 1e-6) * dmax) : 1e-7);
-  const double hv = (central ? 1e-6 : 1e-8) * std::max(1.0, s_.V);
+  // Velocities: creep forces saturate within a creepage ~ 3 mu N / (G a b c) ~ N^(1/3) (a b ~
+  // N^(2/3)), so the step shrinks with the patch below 10 kN (a 2 N patch needs 1/17 of it).
+  double nmax = 0.0;
+  for (int k = 0; k < base.nPatches; ++k) nmax = std::max(nmax, base.patch[k].N);
+  const double creepScale = std::clamp(std::cbrt(nmax / 1e4), 1e-3, 1.0);
+  const double hv = (central ? 1e-6 : 1e-8) * std::max(1.0, s_.V) * creepScale;
   for (int j = 0; j < 36; ++j) {
     const double step = j < 18 ? hu : hv;
     Vec18 up = u, vp = v;
