@@ -12,8 +12,9 @@ enum class NormalLaw { Hertz, Zhai };
 
 /// Approach below which the exact law is continued by a parabola down to -kTouchApproach/3
 /// [m]: the tangent at first touch is then a quarter of the law's tangent at kTouchApproach
-/// instead of zero. 0.5 um is the Hertz approach of S1002 on UIC60 under ~70 N, so every
-/// wheel load of 100 N and more sees the exact law (docs/contact-theory.md §3.2).
+/// instead of zero. 0.5 um is the Hertz approach of the circular-crown test pair (cylinder
+/// r0 0.45 m on a 0.3 m crown) under 32 N, so loads of 100 N and more see the exact law
+/// (docs/contact-theory.md §3.2; tests/tcl/test_first_touch.tcl).
 constexpr double kTouchApproach = 0.5e-6;
 /// Where the continuation reaches zero force: patches further apart than this carry nothing.
 constexpr double kTouchMargin = kTouchApproach / 3.0;
