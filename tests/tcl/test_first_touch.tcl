@@ -6,34 +6,7 @@
 source testlib.tcl
 set E 2.06e11; set nu 0.3; set r0 0.45; set R 0.3
 
-# Hertz for a cylinder r0 on a crown R (exact elliptic integrals by the AGM, independent of the
-# kernel): returns {C_H} with N = C_H delta^1.5.
-proc agm {m} {
-  set a 1.0; set b [expr {sqrt(1-$m)}]; set s [expr {0.5*$m}]; set p 0.5
-  for {set i 0} {$i < 30} {incr i} {
-    set an [expr {0.5*($a+$b)}]; set bn [expr {sqrt($a*$b)}]; set c [expr {0.5*($a-$b)}]
-    set p [expr {2*$p}]; set s [expr {$s + $p*$c*$c}]; set a $an; set b $bn
-  }
-  set K [expr {acos(-1)/(2*$a)}]
-  return [list $K [expr {$K*(1-$s)}]]
-}
-proc hertzCH {r0 R E nu} {
-  set A [expr {1/(2*$r0)}]; set B [expr {1/(2*$R)}]; set q [expr {$A/$B}]
-  set lo 0.0; set hi 0.999999999
-  for {set i 0} {$i < 100} {incr i} {
-    set m [expr {0.5*($lo+$hi)}]
-    lassign [agm $m] K Ei
-    set qm [expr {(1-$m)*($K-$Ei)/($Ei-(1-$m)*$K)}]
-    if {$qm > $q} { set lo $m } else { set hi $m }
-  }
-  lassign [agm $m] K Ei
-  set mM [expr {pow(2*$Ei/(acos(-1)*(1-$m)), 1.0/3)}]
-  set nm [expr {$mM*sqrt(1-$m)}]
-  set rr [expr {$K*$nm*$nm/$Ei}]
-  set Es [expr {$E/(2*(1-$nu*$nu))}]
-  return [expr {(4.0*$Es/3.0)/(pow($rr, 1.5)*sqrt($A+$B))}]
-}
-set CH [hertzCH $r0 $R $E $nu]
+set CH [dict get [hertzCylinderOnCrown $r0 $R $E $nu] CH]  ;# testlib.tcl
 set d0 0.5e-6
 
 proc crownModel {P datum} {

@@ -23,29 +23,9 @@ test NormUnbalance 1e-6 20 0; algorithm Newton; integrator LoadControl 0.25
 analysis Static
 assertTrue "analyze" {[analyze 4] == 0}
 
-# Independent Hertz: A = 1/(2 r0), B = 1/(2 R); q = A/B; e^2 from q = (1-m)(K-E)/(E-(1-m)K).
-proc agm {m} {
-  set a 1.0; set b [expr {sqrt(1-$m)}]; set s [expr {0.5*$m}]; set p 0.5
-  for {set i 0} {$i < 30} {incr i} {
-    set an [expr {0.5*($a+$b)}]; set bn [expr {sqrt($a*$b)}]; set c [expr {0.5*($a-$b)}]
-    set p [expr {2*$p}]; set s [expr {$s + $p*$c*$c}]; set a $an; set b $bn
-  }
-  set K [expr {acos(-1)/(2*$a)}]
-  return [list $K [expr {$K*(1-$s)}]]
-}
-set A [expr {1/(2*$r0)}]; set B [expr {1/(2*$R)}]; set q [expr {$A/$B}]
-set lo 0.0; set hi 0.999999999
-for {set i 0} {$i < 100} {incr i} {
-  set m [expr {0.5*($lo+$hi)}]
-  lassign [agm $m] K Ei
-  set qm [expr {(1-$m)*($K-$Ei)/($Ei-(1-$m)*$K)}]
-  if {$qm > $q} { set lo $m } else { set hi $m }
-}
-lassign [agm $m] K Ei
-set mM [expr {pow(2*$Ei/(acos(-1)*(1-$m)), 1.0/3)}]
-set nm [expr {$mM*sqrt(1-$m)}]
-set rr [expr {$K*$nm*$nm/$Ei}]
-set Es [expr {$E/(2*(1-$nu*$nu))}]
+# Independent Hertz (testlib.tcl).
+set hz [hertzCylinderOnCrown $r0 $R $E $nu]
+dict with hz {}
 set delta [expr {$rr*pow(pow(3*$P/(4*$Es), 2)*($A+$B), 1.0/3)}]
 puts "Hertz approach: closed form $delta m, wrisees [expr {$d0 - [nodeDisp 10 3]}] m"
 assertClose "approach" [expr {$d0 - [nodeDisp 10 3]}] $delta 1e-8

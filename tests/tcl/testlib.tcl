@@ -22,3 +22,34 @@ proc expectError {what script pattern} {
   if {![string match $pattern $msg]} { error "FAIL $what: message '$msg' does not match '$pattern'" }
 }
 proc done {} { puts stdout "ok: $::nChecks checks" }
+
+# Independent Hertz for a cylinder r0 on a circular crown R (exact elliptic integrals by the
+# arithmetic-geometric mean, written here apart from the kernel): A = 1/(2 r0), B = 1/(2 R),
+# q = A/B, e^2 from q = (1-m)(K-E)/(E-(1-m)K). Returns a dict with A, B, Es = E/(2(1-nu^2)),
+# the coefficients mM, nm, r and CH (N = CH delta^1.5).
+proc agm {m} {
+  set a 1.0; set b [expr {sqrt(1-$m)}]; set s [expr {0.5*$m}]; set p 0.5
+  for {set i 0} {$i < 30} {incr i} {
+    set an [expr {0.5*($a+$b)}]; set bn [expr {sqrt($a*$b)}]; set c [expr {0.5*($a-$b)}]
+    set p [expr {2*$p}]; set s [expr {$s + $p*$c*$c}]; set a $an; set b $bn
+  }
+  set K [expr {acos(-1)/(2*$a)}]
+  return [list $K [expr {$K*(1-$s)}]]
+}
+proc hertzCylinderOnCrown {r0 R E nu} {
+  set A [expr {1/(2*$r0)}]; set B [expr {1/(2*$R)}]; set q [expr {$A/$B}]
+  set lo 0.0; set hi 0.999999999
+  for {set i 0} {$i < 100} {incr i} {
+    set m [expr {0.5*($lo+$hi)}]
+    lassign [agm $m] K Ei
+    set qm [expr {(1-$m)*($K-$Ei)/($Ei-(1-$m)*$K)}]
+    if {$qm > $q} { set lo $m } else { set hi $m }
+  }
+  lassign [agm $m] K Ei
+  set mM [expr {pow(2*$Ei/(acos(-1)*(1-$m)), 1.0/3)}]
+  set nm [expr {$mM*sqrt(1-$m)}]
+  set rr [expr {$K*$nm*$nm/$Ei}]
+  set Es [expr {$E/(2*(1-$nu*$nu))}]
+  set CH [expr {(4.0*$Es/3.0)/(pow($rr, 1.5)*sqrt($A+$B))}]
+  return [dict create A $A B $B Es $Es mM $mM nm $nm rr $rr CH $CH]
+}
