@@ -253,8 +253,7 @@ Region<T> patchRegion(const ContactSetup& s_, const std::vector<Profile::Value>&
       // keeps small regions' variance honest. Below kConformalCap of that, B rises smoothly to it.
       const T ds0 = out.sBar - s0;
       const T var = (W0 * (sw[k] - s0) * (sw[k] - s0) + sumWss) / total - ds0 * ds0 + kNodeStep * kNodeStep / 12.0;
-      const T cgR = 1.0 / sqrt(1.0 + jet(*s_.rail, uw0).f1 * jet(*s_.rail, uw0).f1);
-      const T Breg = kConformalCap * 0.5 * kRegionFraction * e[k] / (7.0 * var) * cgR * cgR * cgR;
+      const T Breg = kConformalCap * 0.5 * kRegionFraction * e[k] / (7.0 * var) * cg0 * cg0 * cg0;
       if (valueOf(out.B) < valueOf(Breg)) out.B = out.B + (Breg - out.B) * (Breg - out.B) / Breg;
     }
   return out;
@@ -375,12 +374,16 @@ void ContactKernel::core(const SegmentGeometry& g, const Eigen::Matrix<T, 18, 1>
     bool regional = false;
     if (valueOf(e[k]) > 0.0) {
       if (!havePd) {
-        Vec18 ud, vd;
-        for (int i = 0; i < 18; ++i) {
-          ud[i] = valueOf(u[i]);
-          vd[i] = valueOf(v[i]);
+        if constexpr (std::is_same_v<T, double>) {
+          pd = p;
+        } else {
+          Vec18 ud, vd;
+          for (int i = 0; i < 18; ++i) {
+            ud[i] = valueOf(u[i]);
+            vd[i] = valueOf(v[i]);
+          }
+          pd = makePose<double>(s_, g, ud, vd);
         }
-        pd = makePose<double>(s_, g, ud, vd);
         havePd = true;
       }
       const Region<T> reg = patchRegion(s_, nodeF_, nodeM0_, p, cr, sr, pd, peaks, k, gPeak, gValley, e, sw);
