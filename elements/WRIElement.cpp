@@ -180,7 +180,8 @@ void WRIElement::ensureTangent() {
     tangentValid_ = true;
     return;
   }
-  kernel_->evaluate(geom_, u_, v_, opt_.tangent, tan_, opt_.perturbStep);
+  // Same state as the last update: its search is reused.
+  kernel_->evaluate(geom_, u_, v_, opt_.tangent, tan_, opt_.perturbStep, &result_.peaks);
   K_ = tan_.K;
   C_ = tan_.C;
   tangentValid_ = true;

@@ -476,10 +476,10 @@ void ContactKernel::core(const SegmentGeometry& g, const Eigen::Matrix<T, 18, 1>
 
 ContactResult ContactKernel::evaluate(const SegmentGeometry& g, const Vec18& u, const Vec18& v) const {
   ContactResult out;
-  const OverlapPeaks peaks = search(g, u);
+  out.peaks = search(g, u);
   Vec18 R;
   Vec6 Rw, Rr;
-  core<double>(g, u, v, peaks, out, R, Rw, Rr);
+  core<double>(g, u, v, out.peaks, out, R, Rw, Rr);
   out.R = R;
   out.Rw = Rw;
   out.Rr = Rr;
@@ -487,10 +487,12 @@ ContactResult ContactKernel::evaluate(const SegmentGeometry& g, const Vec18& u, 
 }
 
 ContactResult ContactKernel::evaluate(const SegmentGeometry& g, const Vec18& u, const Vec18& v,
-                                      TangentMode mode, ContactTangent& t, double h) const {
+                                      TangentMode mode, ContactTangent& t, double h,
+                                      const OverlapPeaks* known) const {
   if (mode == TangentMode::CTS) {
     ContactResult out;
-    const OverlapPeaks peaks = search(g, u);
+    out.peaks = known ? *known : search(g, u);
+    const OverlapPeaks& peaks = out.peaks;
     Eigen::Matrix<AD, 18, 1> ua, va, R;
     Eigen::Matrix<AD, 6, 1> Rw, Rr;
     for (int i = 0; i < 18; ++i) {

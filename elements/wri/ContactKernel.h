@@ -68,6 +68,7 @@ struct ContactResult {
   Vec18 R = Vec18::Zero();  ///< [wheel; rail i; rail j]
   Vec6 Rw = Vec6::Zero(), Rr = Vec6::Zero();  ///< wheel node and virtual rail node
   double xi = 0.0;  ///< local coordinate of the station in the segment (0..1)
+  OverlapPeaks peaks;  ///< the search this result came from (reused for the tangent at the same state)
 };
 
 struct ContactTangent {
@@ -109,8 +110,9 @@ class ContactKernel {
   /// Resisting force only.
   ContactResult evaluate(const SegmentGeometry& g, const Vec18& u, const Vec18& v) const;
   /// Resisting force and tangents by the chosen mode. h: perturbation step (0: default).
+  /// known: the peaks of an evaluation at this very state (the CTS then skips the search).
   ContactResult evaluate(const SegmentGeometry& g, const Vec18& u, const Vec18& v, TangentMode mode,
-                         ContactTangent& t, double h = 0.0) const;
+                         ContactTangent& t, double h = 0.0, const OverlapPeaks* known = nullptr) const;
 
   /// Virtual-rail-node DOFs from the two rail nodes' DOFs (paper Eq. 1), at the station.
   Eigen::Matrix<double, 6, 12> shapeMatrix(const SegmentGeometry& g, const Vec18& u) const;
