@@ -51,6 +51,7 @@ if {[set k [lsearch -exact $sysOpts -numberer]] >= 0} {
 file mkdir $outDir
 
 source [file join [file dirname [info script]] .. bridge seven_span_model.tcl]
+source [file join [file dirname [info script]] .. common transient_driver.tcl]
 wipe
 buildSevenSpan $le0
 
@@ -108,55 +109,12 @@ constraints Transformation; numberer $numberer; system SparseGeneral {*}$sysOpts
 set maxIter [expr {$tangent in {BP auto} ? 60 : 20}]
 test NormUnbalance 0.1 $maxIter; algorithm Newton; integrator Newmark 0.5 0.25
 analysis Transient
-set fn [open $outDir/unbalance_norms.out w]
-# Newton as in the paper. A step where Newton cycles (the S1002/UIC60 contact point jumps,
-# docs/wri-element.md) is retried with a line search, then in 2, 4 and 8 sub-steps (recorders
-# then also write the sub-step times; the report compares at the 1 ms times); every fallback is
-# counted in the summary lines. A step that none of them converges ends the run: no tolerance
-# is relaxed to get past it (a step accepted out of balance would be a wrong answer).
-set iters 0; set t0 [clock milliseconds]; set failed 0; set retries 0; set substepped 0
-set dt 0.001
-progress -total $nSteps -label "wheelset ($tangent)"
-proc reachTime {target h} {
-  global iters
-  while {[getTime] < $target - 1e-9} {
-    if {[analyze 1 [expr {min($h, $target - [getTime])}]] != 0} { return -1 }
-    incr iters [llength [testNorms]]
-  }
-  return 0
-}
-for {set i 1} {$i <= $nSteps} {incr i} {
-  set target [expr {$i * $dt}]
-  if {[analyze 1 $dt] != 0} {
-    incr retries
-    algorithm NewtonLineSearch
-    set rc [analyze 1 $dt]
-    algorithm Newton
-    if {$rc != 0} {
-      incr substepped
-      foreach k {2 4 8} {
-        if {[set rc [reachTime $target [expr {$dt / $k}]]] == 0} { break }
-      }
-      if {$rc != 0} {
-        set failed $i
-        foreach e {90011 90012} {
-          puts "wheelset: at the failure, WRI $e: patches [eleResponse $e patches], contactForce [eleResponse $e contactForce], contactPoint [eleResponse $e contactPoint]"
-        }
-        break
-      }
-      set n [testNorms]
-      puts $fn "[format %.3f [getTime]] $n"
-      continue
-    }
-  }
-  set n [testNorms]
-  incr iters [llength $n]
-  puts $fn "[format %.3f [getTime]] $n"
-}
-close $fn
-progress off
-set wall [expr {([clock milliseconds] - $t0) / 1000.0}]
-set done [expr {$failed ? $failed - 1 : $nSteps}]
+# Newton as in the paper; a step where Newton cycles is retried with a line search, then in
+# 2, 4 and 8 sub-steps (examples/common/transient_driver.tcl; recorders then also write the
+# sub-step times, the report compares at the 1 ms times). A step that none of them converges
+# ends the run: no tolerance is relaxed to get past it.
+set result [runTransient $nSteps 0.001 $outDir/unbalance_norms.out "wheelset ($tangent)" {90011 90012}]
+dict with result {}
 puts "wheelset ($tangent): $done steps, $iters iterations, [format %.2f [expr {double($iters)/max(1,$done)}]] per step, $retries steps retried with a line search, wall time [format %.1f $wall] s[expr {$failed ? " -- step $failed did not converge" : ""}]"
 set st [analysisStats]
 set bp [eleResponse 90011 bpStats]

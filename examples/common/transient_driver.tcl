@@ -1,0 +1,60 @@
+# The examples' transient loop: Newton as in the paper, and for a step where Newton does not
+# converge, a retry with a line search, then 2, 4 and 8 sub-steps. A step that none of these
+# converges ends the run: no tolerance is relaxed to get past it (docs/wri-element.md).
+#
+# runTransient nSteps dt normsFile label wriTags -> dict done iters retries substepped failed wall
+#   normsFile gets one line per step: time and the unbalance norm of every iteration (the last
+#   try's for a retried step); recorders write sub-step times too. At a failure the WRI
+#   elements' patches, forces and contact points are printed.
+proc runTransientReach {target h} {
+  upvar 1 iters iters
+  while {[getTime] < $target - 1e-9} {
+    if {[analyze 1 [expr {min($h, $target - [getTime])}]] != 0} { return -1 }
+    incr iters [llength [testNorms]]
+  }
+  return 0
+}
+
+proc runTransient {nSteps dt normsFile label wriTags} {
+  set fn [open $normsFile w]
+  set iters 0; set failed 0; set retries 0; set substepped 0
+  set t0 [clock milliseconds]
+  progress -total $nSteps -label $label
+  for {set i 1} {$i <= $nSteps} {incr i} {
+    set target [expr {$i * $dt}]
+    if {[analyze 1 $dt] == 0} {
+      set n [testNorms]
+      incr iters [llength $n]
+      puts $fn "[format %.3f [getTime]] $n"
+      continue
+    }
+    incr retries
+    algorithm NewtonLineSearch
+    set rc [analyze 1 $dt]
+    algorithm Newton
+    if {$rc == 0} {
+      set n [testNorms]
+      incr iters [llength $n]
+      puts $fn "[format %.3f [getTime]] $n"
+      continue
+    }
+    incr substepped
+    foreach k {2 4 8} {
+      if {[set rc [runTransientReach $target [expr {$dt / $k}]]] == 0} { break }
+    }
+    if {$rc != 0} {
+      set failed $i
+      foreach e $wriTags {
+        puts "$label: at the failure, WRI $e: patches [eleResponse $e patches], contactForce [eleResponse $e contactForce], contactPoint [eleResponse $e contactPoint]"
+      }
+      break
+    }
+    puts $fn "[format %.3f [getTime]] [testNorms]"
+  }
+  close $fn
+  progress off
+  set wall [expr {([clock milliseconds] - $t0) / 1000.0}]
+  set done [expr {$failed ? $failed - 1 : $nSteps}]
+  return [dict create done $done iters $iters retries $retries substepped $substepped \
+      failed $failed wall $wall]
+}

@@ -1,0 +1,198 @@
+# Report of examples/vehicle/compare_cts_bpts (args: outDir speed wheelsetNets): run summary
+# next to the paper's wall times, history differences, unbalance norms at t = 0.5, 1.5, 2.5 s
+# (Tables 7-8), training metrics, per-wheel peak Y/Q and dQ/Q0, car-body peak accelerations,
+# the lateral motion's period; PNGs (Figs. 15-16) with gnuplot when available.
+set out [lindex $argv 0]
+set speed [lindex $argv 1]
+set wsnets [lindex $argv 2]
+set runs {cts bp_reuse bp_own}
+set label(cts) "CTS"
+set label(bp_reuse) "BPTS, wheelset networks reused"
+set label(bp_own) "BPTS, vehicle-trained networks"
+# the paper's wall times (§3.4; CTS / BPTS, run length not stated)
+set paper(30) {11508 8264}
+set paper(50) {16528 13004}
+
+proc readRows {file} {
+  set rows {}
+  if {![file exists $file]} { return $rows }
+  set f [open $file]
+  while {[gets $f line] >= 0} { if {[string trim $line] ne "" && [string index $line 0] ne "#"} { lappend rows $line } }
+  close $f
+  return $rows
+}
+proc slurp {file} {
+  if {![file exists $file]} { return "" }
+  set f [open $file]; set t [read $f]; close $f; return $t
+}
+# rows of b at the times of a (b may hold extra sub-step rows)
+proc atTimesOf {a b} {
+  set at {}
+  foreach row $b { dict set at [format %.4f [lindex $row 0]] $row }
+  set r {}
+  foreach row $a {
+    set k [format %.4f [lindex $row 0]]
+    if {[dict exists $at $k]} { lappend r [list $row [dict get $at $k]] }
+  }
+  return $r
+}
+# steps iterations perStep retried substepped wall failure fallbacks abandoned
+proc summary {log} {
+  set r {0 0 0 0 0 0 "no summary line" 0 0}
+  set txt [slurp $log]
+  if {[regexp {ml95 \([^)]*\): (\d+) steps, (\d+) iterations, ([\d.]+) per step, (\d+) steps retried with a line search, (\d+) sub-stepped, wall time ([\d.]+) s( -- step \d+ did not converge)?} $txt -> steps its per retr sub wall tail]} {
+    set r [list $steps $its $per $retr $sub $wall [string trim $tail " -"] 0 0]
+  }
+  if {[regexp {steps redone with the CTS (\d+) \(abandoned iterations (\d+)\)} $txt -> fb ab]} {
+    lset r 7 $fb; lset r 8 $ab
+  }
+  return $r
+}
+foreach v $runs { set S($v) [summary $out/$v.log] }
+
+set md [open $out/report.md w]
+puts $md "# CTS vs BPTS: the ML95 vehicle over the seven-span bridge at $speed m/s\n"
+puts $md "Produced by `examples/vehicle/compare_cts_bpts` ([clock format [clock seconds] -format %Y-%m-%d]); the model is `examples/vehicle/ml95.tcl` (assumptions in its header and docs/vehicle.md). Every step converges to 0.1 N; a BPTS step that 25 BP iterations do not converge is redone with the CTS (`-fallback 25`) and counted; a step Newton does not converge is retried with a line search, then in 2, 4, 8 sub-steps (counted), and a step none of them converges ends the run. Reused networks: `$wsnets.left|right` (virtual layout)."
+set head "| | [join [lmap v $runs {set label($v)}] { | }] |"
+puts $md "\n$head\n|---[string repeat |--- [llength $runs]]|"
+foreach {name idx} {"steps" 0 "Newton iterations (converged attempts)" 1 "iterations per step" 2 "steps redone with the CTS (fallback)" 7 "iterations of the abandoned BP attempts" 8 "steps retried with a line search" 3 "steps sub-stepped" 4 "wall time \[s\]" 5} {
+  puts $md "| $name | [join [lmap v $runs {lindex $S($v) $idx}] { | }] |"
+}
+lassign $S(cts) cs - - - - cw
+set row "| wall time per step / CTS | 1"
+foreach v [lrange $runs 1 end] {
+  lassign $S($v) bs - - - - bw
+  append row " | [expr {$cs > 0 && $bs > 0 ? [format %.3f [expr {($bw / $bs) / ($cw / $cs)}]] : "-"}]"
+}
+puts $md "$row |"
+if {[info exists paper($speed)]} {
+  lassign $paper($speed) pc pb
+  puts $md "| paper: wall time \[s\] (CTS, BPTS) | $pc | $pb | |"
+  puts $md "| paper: BPTS / CTS | 1 | [format %.3f [expr {double($pb) / $pc}]] | |"
+}
+foreach v $runs { if {[lindex $S($v) 6] ne ""} { puts $md "\n$label($v): [lindex $S($v) 6]." } }
+set txt [slurp $out/cts.log]
+foreach pat {{ml95: static wheel loads[^\n]*} {ml95: sum of wheel loads[^\n]*} {ml95: time in element state[^\n]*}} {
+  if {[regexp $pat $txt line]} { puts $md "\n`[string range $line 6 end]` (CTS run)" }
+}
+
+# --- histories ---
+puts $md "\n## Histories, difference from the CTS (Figs. 15-16)\n"
+puts $md "| run | quantity | steps compared | max abs diff | RMS diff | peak (CTS) |\n|---|---|---|---|---|---|"
+foreach v [lrange $runs 1 end] {
+  foreach {file col what unit} {wheelset1_left_disp.out 1 "wheelset 1, left wheel, lateral" m car_disp.out 1 "car body, lateral" m car_accel.out 1 "car body, lateral acceleration" m/s²} {
+    set pairs [atTimesOf [readRows $out/cts/$file] [readRows $out/$v/$file]]
+    set n 0; set mx 0.0; set s 0.0; set pk 0.0
+    foreach p $pairs {
+      lassign $p ra rb
+      set x [lindex $ra $col]; set d [expr {abs($x - [lindex $rb $col])}]
+      incr n; set mx [expr {max($mx, $d)}]; set s [expr {$s + $d * $d}]; set pk [expr {max($pk, abs($x))}]
+    }
+    puts $md "| $label($v) | $what \[$unit\] | $n | [format %.3e $mx] | [format %.3e [expr {$n ? sqrt($s / $n) : 0}]] | [format %.3e $pk] |"
+  }
+}
+
+# --- the lateral motion: period from upward crossings of the mean of the last 2/3 of the run,
+# counted only after the signal went below mean - amplitude/3 (so that ripple on a slow drift
+# is not read as a period) ---
+proc motion {rows col} {
+  set n [llength $rows]
+  if {$n < 10} { return [list "-" 0.0] }
+  set part [lrange $rows [expr {$n / 3}] end]
+  set xs [lmap r $part {lindex $r $col}]
+  set mean [expr {[tcl::mathop::+ {*}$xs] / [llength $xs]}]
+  set amp [expr {max([tcl::mathfunc::max {*}$xs] - $mean, $mean - [tcl::mathfunc::min {*}$xs])}]
+  set cross {}; set armed 0; set prev {}
+  foreach r $part {
+    lassign $r t x
+    set x [lindex $r $col]
+    if {$x < $mean - $amp / 3} { set armed 1 }
+    if {$armed && $prev ne "" && [lindex $prev 1] < $mean && $x >= $mean} {
+      lassign $prev tp xp
+      lappend cross [expr {$tp + ($t - $tp) * ($mean - $xp) / ($x - $xp)}]
+      set armed 0
+    }
+    set prev [list $t $x]
+  }
+  if {[llength $cross] < 2} { return [list "-" $amp] }
+  return [list [expr {([lindex $cross end] - [lindex $cross 0]) / ([llength $cross] - 1)}] $amp]
+}
+puts $md "\n## What the vehicle does (CTS run)\n"
+puts $md "| body | peak lateral \[mm\] | period of the lateral motion over the last 2/3 of the run \[s\] | wavelength V·T \[m\] | amplitude about its mean \[mm\] |\n|---|---|---|---|---|"
+foreach {file col what} {wheelset1_left_disp.out 1 "wheelset 1 (left wheel)" wheelsets_lateral.out 4 "wheelset 4" bogies_disp.out 1 "front bogie" car_disp.out 1 "car body"} {
+  set rows [readRows $out/cts/$file]
+  if {![llength $rows]} { continue }
+  set pk [tcl::mathfunc::max {*}[lmap r $rows {expr {abs([lindex $r $col])}}]]
+  lassign [motion $rows $col] T amp
+  puts $md "| $what | [format %.3f [expr {$pk * 1e3}]] | [expr {$T eq "-" ? "- (less than a period)" : [format %.3f $T]}] | [expr {$T eq "-" ? "-" : [format %.1f [expr {$speed * $T}]]}] | [format %.3f [expr {$amp * 1e3}]] |"
+}
+
+# --- safety-related peaks: Y/Q and dQ/Q0 per wheel, car-body accelerations ---
+puts $md "\n## Per wheel: peak Y/Q and dQ/Q0 (CTS run; instantaneous, no sliding mean)\n"
+set loads {}
+regexp {static wheel loads \(N, L1 R1 L2 R2 L3 R3 L4 R4\): ([^\n]*)} $txt -> loads
+set qp [readRows $out/cts/QP.out]
+puts $md "| wheel | static load Q0 \[N\] | peak abs Y/Q | at t \[s\] | peak abs dQ/Q0 | at t \[s\] |\n|---|---|---|---|---|---|"
+set names {L1 R1 L2 R2 L3 R3 L4 R4}
+for {set w 0} {$w < 8} {incr w} {
+  set q0 [lindex $loads $w]
+  if {$q0 eq "" || ![llength $qp]} { break }
+  set yq 0.0; set tyq 0; set dq 0.0; set tdq 0
+  foreach r $qp {
+    set ratio [lindex $r [expr {1 + 2 * $w}]]; set P [lindex $r [expr {2 + 2 * $w}]]
+    if {abs($ratio) > $yq} { set yq [expr {abs($ratio)}]; set tyq [lindex $r 0] }
+    set d [expr {abs($P - $q0) / $q0}]
+    if {$d > $dq} { set dq $d; set tdq [lindex $r 0] }
+  }
+  puts $md "| [lindex $names $w] | $q0 | [format %.4f $yq] | $tyq | [format %.4f $dq] | $tdq |"
+}
+set acc [readRows $out/cts/car_accel.out]
+if {[llength $acc]} {
+  set ay 0.0; set az 0.0
+  foreach r $acc { set ay [expr {max($ay, abs([lindex $r 1]))}]; set az [expr {max($az, abs([lindex $r 2]))}] }
+  puts $md "\nCar body (at its CG, unfiltered): peak lateral acceleration [format %.4f $ay] m/s², peak vertical [format %.4f $az] m/s². (A verdict against the limits of EN 14363 / EN 1990 A2 needs the filters and sliding means of the safety issue; these are raw peaks.)"
+}
+
+# --- convergence, Tables 7-8 ---
+puts $md "\n## Unbalance norm per iteration (paper Tables 7-8)\n"
+puts $md "| t \[s\] | run | norms \[N\] |\n|---|---|---|"
+foreach t {0.500 1.500 2.500} {
+  foreach v $runs {
+    set line ""
+    foreach row [readRows $out/$v/unbalance_norms.out] { if {[lindex $row 0] eq $t} { set line [lrange $row 1 end] } }
+    puts $md "| $t | $label($v) | [join [lmap x $line {format %.3g $x}] {, }] |"
+  }
+}
+
+# --- training ---
+if {[file exists $out/training.own.txt]} {
+  puts $md "\n## Training on the vehicle's samples\n"
+  puts $md "Block error = ‖K̂ − K‖/‖K‖ of the stacked 12×18 \[∂R_w/∂u; ∂R_r/∂u\] (C likewise), median / 95th percentile; MAPE of Eq. (10) with true values below 1e-6 of the component's maximum left out.\n"
+  puts $md "| side | samples | train time \[s\] | MAPE dRw1/du1, dRr2/du2, dRr4/du16 | block error K | block error C |\n|---|---|---|---|---|---|"
+  set f [open $out/training.own.txt]
+  while {[gets $f line] >= 0} {
+    lassign $line side r
+    lassign [dict get $r blockError] k50 k95 c50 c95
+    puts $md "| $side | [dict get $r samples] | [format %.0f [dict get $r seconds]] | [join [lmap m [dict get $r mape] {format %.3g%% $m}] {, }] | [format %.3f $k50] / [format %.3f $k95] | [format %.3f $c50] / [format %.3f $c95] |"
+  }
+  close $f
+}
+
+# --- plots ---
+if {[auto_execok gnuplot] ne ""} {
+  set gp [open $out/plots.gp w]
+  puts $gp "set terminal pngcairo size 1200,900 font 'Sans,11'\nset grid\nset key top left\nset xlabel 'time \[s\]'"
+  foreach {png file what} {fig15_wheelset1_left_lateral.png wheelset1_left_disp.out "wheelset 1, left wheel: lateral displacement \[mm\]" fig16_car_body_lateral.png car_disp.out "car body: lateral displacement \[mm\]"} {
+    set p "'$out/cts/$file' using 1:(\$2*1e3) with lines lw 4 lc rgb '#999999' title 'CTS'"
+    foreach v [lrange $runs 1 end] {
+      if {[file exists $out/$v/$file]} { append p ", '$out/$v/$file' using 1:(\$2*1e3) with lines lw 1 title '$label($v)'" }
+    }
+    puts $gp "set output '$out/$png'\nset title '$speed m/s'\nset ylabel '$what'\nplot $p"
+  }
+  puts $gp "set output '$out/lateral_all_bodies.png'\nset title 'CTS, $speed m/s'\nset ylabel 'lateral displacement \[mm\]'"
+  puts $gp "plot '$out/cts/wheelsets_lateral.out' using 1:(\$2*1e3) with lines title 'wheelset 1', '' using 1:(\$5*1e3) with lines title 'wheelset 4', '$out/cts/bogies_disp.out' using 1:(\$2*1e3) with lines title 'front bogie', '$out/cts/car_disp.out' using 1:(\$2*1e3) with lines lw 2 title 'car body'"
+  close $gp
+  exec gnuplot $out/plots.gp
+  puts $md "\n!\[Fig. 15\](fig15_wheelset1_left_lateral.png)\n\n!\[Fig. 16\](fig16_car_body_lateral.png)\n\n!\[all bodies\](lateral_all_bodies.png)"
+}
+close $md

@@ -1,0 +1,104 @@
+# The ML95 vehicle example (examples/vehicle/ml95.tcl) on the seven-span bridge:
+# (a) the static wheel loads sum to the vehicle's weight, 18 856 kg x 9.81 (Table 3 and
+#     docs/vehicle.md §1, summed here), to 1e-6 relative;
+# (b) a short run at 30 m/s with the CTS equals the perturbation-tangent run (the converged
+#     steps of two tangents differ by what the 0.1 N tolerance allows: displacements by 1e-6
+#     of each history's range, contact forces by 0.1 N) with the same Newton iteration counts;
+# (c) bad options are errors before anything is built or analysed.
+source testlib.tcl
+set nSteps 60
+set example [file normalize [file join [pwd] .. .. examples vehicle ml95.tcl]]
+set exe [info nameofexecutable]
+proc runExample {args} {
+  global exe example
+  return [exec $exe $example {*}$args 2>@1]
+}
+proc lineMatching {text pattern} {
+  foreach line [split $text \n] { if {[string match $pattern $line]} { return $line } }
+  error "FAIL no output line matches '$pattern' in:\n$text"
+}
+
+set outC [runExample 30 CTS $nSteps $::outDir/ml95_cts]
+set outP [runExample 30 perturb $nSteps $::outDir/ml95_perturb]
+
+# (a)
+set weight [expr {(11160.0 + 2 * 1982.0 + 4 * 933.0) * 9.81}]
+foreach out [list $outC $outP] {
+  regexp {sum of wheel loads ([-0-9.e+]+) N, vehicle weight ([-0-9.e+]+) N} \
+      [lineMatching $out "*sum of wheel loads*"] -> sumQ w
+  assertClose "vehicle weight printed" $w $weight 1e-9
+  assertClose "sum of the 8 static wheel loads" $sumQ $weight 1e-6
+  set loads [lindex [split [lineMatching $out "*static wheel loads*"] :] end]
+  assertTrue "8 static wheel loads" {[llength $loads] == 8}
+  # every wheel carries about an eighth of the weight (the 1 mm offset shifts load across)
+  foreach q $loads { assertClose "static wheel load $q" $q [expr {$weight / 8}] 0.1 }
+}
+
+# (b)
+proc iterCount {out} {
+  regexp {: (\d+) steps, (\d+) iterations} [lineMatching $out "ml95 (*steps,*"] -> steps its
+  return [list $steps $its]
+}
+lassign [iterCount $outC] sc ic
+lassign [iterCount $outP] sp ip
+assertTrue "both runs complete ($sc, $sp steps)" {$sc == $nSteps && $sp == $nSteps}
+assertTrue "same Newton iterations (CTS $ic, perturb $ip)" {$ic == $ip}
+proc readRows {file} {
+  set f [open $file]; set rows {}
+  while {[gets $f line] >= 0} { if {[string trim $line] ne ""} { lappend rows $line } }
+  close $f
+  return $rows
+}
+foreach file {wheelset1_left_disp.out car_disp.out bogies_disp.out wheelsets_lateral.out} {
+  set a [readRows $::outDir/ml95_cts/$file]
+  set b [readRows $::outDir/ml95_perturb/$file]
+  assertTrue "$file: $nSteps records in both" {[llength $a] == $nSteps && [llength $b] == $nSteps}
+  set ncol [llength [lindex $a 0]]
+  for {set c 1} {$c < $ncol} {incr c} {
+    set scale 0.0; set worst 0.0
+    foreach ra $a rb $b {
+      set x [lindex $ra $c]; set y [lindex $rb $c]
+      set scale [expr {max($scale, abs($x))}]
+      set worst [expr {max($worst, abs($x - $y))}]
+    }
+    assertTrue "$file column $c: CTS and perturbation histories agree (diff $worst, scale $scale)" \
+        {$worst <= 1e-6 * $scale}
+  }
+}
+
+# QP: per wheel Q/P and P; the lateral force Q = (Q/P) P and P itself within the tolerance
+set a [readRows $::outDir/ml95_cts/QP.out]
+set b [readRows $::outDir/ml95_perturb/QP.out]
+assertTrue "QP.out: $nSteps records in both" {[llength $a] == $nSteps && [llength $b] == $nSteps}
+set worstQ 0.0; set worstP 0.0
+foreach ra $a rb $b {
+  foreach {qa pa} [lrange $ra 1 end] {qb pb} [lrange $rb 1 end] {
+    set worstQ [expr {max($worstQ, abs($qa * $pa - $qb * $pb))}]
+    set worstP [expr {max($worstP, abs($pa - $pb))}]
+  }
+}
+puts "CTS vs perturbation: largest difference of a lateral wheel force $worstQ N, of a wheel load $worstP N"
+assertTrue "lateral wheel forces agree to the 0.1 N tolerance ($worstQ N)" {$worstQ <= 0.1}
+assertTrue "wheel loads agree to the 0.1 N tolerance ($worstP N)" {$worstP <= 0.1}
+
+# (c) every error comes before the model is built: no model line in the output
+foreach {what args pattern} {
+  "speed zero" {0} "*speed must be a number of m/s in (0, 150], got '0'*"
+  "negative speed" {-30} "*speed must be*got '-30'*"
+  "unknown tangent" {30 Secant} "*tangent must be CTS, perturb, BP or auto, got 'Secant'*"
+  "bad step count" {30 CTS 1.5} "*nSteps must be a positive integer or 'crossing', got '1.5'*"
+  "BP without networks" {30 BP 10} "*tangent BP needs -bp prefix*"
+  "missing network file" {30 BP 10 x {-bp /nonexistent/net}} "*-bp: network file '/nonexistent/net.left' does not exist*"
+  "unknown option" {30 CTS 10 x {-friction 0.3}} "*unknown option '-friction' (expected one of*"
+  "odd option list" {30 CTS 10 x {-mu}} "*options must be option/value pairs*"
+  "friction out of range" {30 CTS 10 x {-mu 2}} "*-mu must be a number in \\\[0.01, 1.0\\\], got '2'*"
+  "missing profile file" {30 CTS 10 x {-profiles {/no/wheel /no/rail}}} "*-profiles: cannot read '/no/wheel'*"
+  "run past the bridge" {50 CTS 5000} "*past the bridge end*at most*steps*"
+  "-bp with the CTS" {30 CTS 10 x {-bp net}} "*-bp is for tangent BP or auto, not CTS*"
+} {
+  incr ::nChecks
+  if {[catch {runExample {*}$args} msg] == 0} { error "FAIL $what: no error (output '$msg')" }
+  if {![string match $pattern $msg]} { error "FAIL $what: message '$msg' does not match '$pattern'" }
+  if {[string match "*static wheel loads*" $msg]} { error "FAIL $what: the analysis ran before the error" }
+}
+done
