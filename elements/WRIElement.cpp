@@ -117,6 +117,18 @@ void WRIElement::locate(double x, double ux) {
                       std::to_string(ux) + " m carries the contact more than " +
                       std::to_string(kRailEndTolerance) + " m past the end of the rail (a diverging iteration)" +
                       range());
+  // docs/wri-element.md, "Irregularity": the file must cover every station the wheel reaches.
+  if (const auto& irr = opt_.setup.irregularity) {
+    if (x < irr->xmin() - 1e-12 || x > irr->xmax() + 1e-12)
+      throw InputError("element WRI " + std::to_string(tag()) + ": the wheel's station x = " + std::to_string(x) +
+                       " m at t = " + std::to_string(domain_ ? domain_->time : 0.0) +
+                       " s is outside its -irregularity file (x from " + std::to_string(irr->xmin()) + " to " +
+                       std::to_string(irr->xmax()) + " m); extend the file or stop the run earlier");
+    if (x + ux < irr->xmin() - kRailEndTolerance || x + ux > irr->xmax() + kRailEndTolerance)
+      throw StepFailure("element WRI " + std::to_string(tag()) + ": the trial wheel displacement ux = " +
+                        std::to_string(ux) + " m carries the contact past the end of its -irregularity file "
+                        "(a diverging iteration)");
+  }
   x += ux;
   int k = seg_;
   while (k > 0 && x < railX_[k]) --k;

@@ -219,6 +219,13 @@ std::unique_ptr<Element> makeWRI(Session& s, Args& a, int tag) {
       bpPath = a.str("-bp network file");
     } else if (f == "-record") {
       o.recordFile = a.str("-record file");
+    } else if (f == "-irregularity") {
+      const std::string path = a.str("-irregularity file (rows x z y in m)");
+      try {
+        st.irregularity = wri::loadIrregularityFile(path);
+      } catch (const std::exception& e) {
+        a.fail(std::string("-irregularity: ") + e.what());
+      }
     } else if (f == "-fileFlipY") {
       flipY = true;
     } else {

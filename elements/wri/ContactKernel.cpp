@@ -71,8 +71,19 @@ Pose<T> makePose(const ContactSetup& s, const SegmentGeometry& g, const V18<T>& 
   p.rhoR = rhoRail + s.cant;
   p.rho = m * u[3] - p.rhoR;
   const T cr = cos(rhoRail), sr = sin(rhoRail);
-  p.Opl = m * p.Yr + cr * s.railOffset - sr * s.railTop;
-  p.Opz = p.Zr + sr * s.railOffset + cr * s.railTop;
+  // The irregularity moves the running surface, not the rail axis (the moment arm of the rail
+  // forces stays the beam's): the profile origin at the moving station, exact in u_x through
+  // the first derivative (docs/contact-theory.md §2.1).
+  T Ys = p.Yr, Zs = p.Zr;
+  if (s.irregularity) {
+    const double x0 = valueOf(p.x);
+    const RailIrregularity::Value d = s.irregularity->eval(x0);
+    const T dx = p.x - x0;
+    Ys += d.y + d.y1 * dx;
+    Zs += d.z + d.z1 * dx;
+  }
+  p.Opl = m * Ys + cr * s.railOffset - sr * s.railTop;
+  p.Opz = Zs + sr * s.railOffset + cr * s.railTop;
   const T dl = m * p.Yw - p.Opl, dz = p.Zw - p.Opz;
   const T cR = cos(p.rhoR), sR = sin(p.rhoR);
   p.c0l = cR * dl + sR * dz;

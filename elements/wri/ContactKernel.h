@@ -11,6 +11,7 @@
 #include "NormalLaw.h"
 #include "OverlapPeaks.h"
 #include "Profile.h"
+#include "RailIrregularity.h"
 #include "Scalar.h"
 
 namespace wri {
@@ -37,6 +38,9 @@ struct ContactSetup {
   Polach2005Params polach2005;
   double V = 0.0;         ///< train speed [m/s]; 0: no creep forces (static)
   double searchStep = 1.0e-3;  ///< grid step of the contact search along the wheel [m]
+  /// Deviation of this rail's running surface along x (null: none); the caller keeps the
+  /// station inside its range (docs/contact-theory.md §2.1).
+  std::shared_ptr<const RailIrregularity> irregularity;
 };
 
 /// Geometry of the active portion: reference coordinates and the contact station.

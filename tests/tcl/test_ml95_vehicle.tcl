@@ -4,7 +4,9 @@
 # (b) a short run at 30 m/s with the CTS equals the perturbation-tangent run (the converged
 #     steps of two tangents differ by what the 0.1 N tolerance allows: displacements by 1e-6
 #     of each history's range, contact forces by 0.1 N) with the same Newton iteration counts;
-# (c) bad options are errors before anything is built or analysed.
+# (c) bad options are errors before anything is built or analysed;
+# (d) a user's own profile point files (-profiles, the published example's four-column layout:
+#     here a 1:20 cone and a circular crown, written by the test) run with the rail canted 1:20.
 source testlib.tcl
 set nSteps 60
 set example [file normalize [file join [pwd] .. .. examples vehicle ml95.tcl]]
@@ -101,4 +103,25 @@ foreach {what args pattern} {
   if {![string match $pattern $msg]} { error "FAIL $what: message '$msg' does not match '$pattern'" }
   if {[string match "*static wheel loads*" $msg]} { error "FAIL $what: the analysis ran before the error" }
 }
+# (d)
+proc writePoints {path fn} {
+  set f [open $path w]
+  set i 0
+  for {set k -60} {$k <= 70} {incr k} {
+    set y [expr {1e-3 * $k}]
+    puts $f "[incr i] $y [$fn $y] 0"
+  }
+  close $f
+}
+proc coneFromCentre {y} { expr {-(0.43 - 0.05 * $y)} }
+proc crownFromTop {y} { expr {$y > 0.035 || $y < -0.035 ? [crownFromTop [expr {$y > 0 ? 0.035 : -0.035}]] - 10 * (abs($y) - 0.035) : -(0.3 - sqrt(0.09 - $y * $y))} }
+writePoints $::outDir/cone20.txt coneFromCentre
+set f [open $::outDir/crown.txt w]; set i 0
+for {set k -35} {$k <= 35} {incr k} { set y [expr {1e-3 * $k}]; puts $f "[incr i] $y [crownFromTop $y] 0" }
+close $f
+set outF [runExample 30 CTS 20 $::outDir/ml95_files [list -profiles [list $::outDir/cone20.txt $::outDir/crown.txt]]]
+regexp {sum of wheel loads ([-0-9.e+]+) N} [lineMatching $outF "*sum of wheel loads*"] -> sumF
+assertClose "point-file profiles: sum of the static wheel loads" $sumF $weight 1e-6
+lassign [iterCount $outF] sf itf
+assertTrue "point-file profiles: 20 steps" {$sf == 20}
 done

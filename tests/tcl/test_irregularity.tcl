@@ -1,0 +1,83 @@
+# Rail irregularity on the WRI element (docs/wri-element.md, "Irregularity"): a cylinder rolling
+# slowly on a rigid crown over a vertical sine follows it — z_w(t) - z_w(0) equals
+# z_irr(x(t)) - z_irr(x0), the closed form of the kinematics, to the dynamic correction
+# (m w^2 A against the contact stiffness: < 0.05 um here); then the errors: a wheel that
+# runs past the file's range, bad files, and an irregularity given in millimetres.
+source testlib.tcl
+set A 1.0e-3; set lambda 4.0; set V 2.0; set x0 1.0; set m 1000.0; set g 9.81
+set pi [expr {acos(-1)}]
+proc zIrr {x} { global A lambda pi; expr {$A * sin(2 * $pi * $x / $lambda)} }
+set f [open $::outDir/irr_sine.txt w]
+puts $f "# x z y \[m\]: a vertical sine A = $A m, wavelength $lambda m"
+for {set i 0} {$i <= 260} {incr i} {
+  set x [expr {-1.0 + 0.05 * $i}]
+  puts $f "$x [zIrr $x] 0.0"
+}
+close $f
+
+proc build {irrFile {steps 0}} {
+  global x0 m g
+  wipe
+  model BasicBuilder -ndm 3 -ndf 6
+  node 1 0.0 0.75 0.0; node 2 20.0 0.75 0.0
+  node 10 $x0 0.75 0.45 -mass $m $m $m 0 0 0
+  fix 1 1 1 1 1 1 1; fix 2 1 1 1 1 1 1; fix 10 1 1 0 1 1 1
+  element WRI 1 10 -rail 1 2 -v 2.0 -side left -wheel conical 0.0 -cant 0 -r0 0.45 \
+      -railProfile circle 0.3 -creep none -irregularity $irrFile
+  timeSeries Constant 1
+  pattern Plain 1 1 { load 10 0 0 [expr {-$m * $g}] 0 0 0 }
+  constraints Transformation; numberer RCM; system UmfPack
+  test NormUnbalance 1e-6 30 0; algorithm Newton; integrator LoadControl 1.0
+  analysis Static
+  if {[analyze 1] != 0} { error "static stage failed" }
+  loadConst -time 0.0
+  wipeAnalysis
+  constraints Transformation; numberer RCM; system UmfPack
+  test NormUnbalance 1e-6 30 0; algorithm Newton; integrator Newmark 0.5 0.25
+  analysis Transient
+}
+build $::outDir/irr_sine.txt
+set z0 [nodeDisp 10 3]
+set worst 0.0; set peak 0.0
+for {set i 1} {$i <= 400} {incr i} {
+  if {[analyze 1 0.01] != 0} { error "step $i failed" }
+  set x [expr {$x0 + $V * [getTime]}]
+  set want [expr {[zIrr $x] - [zIrr $x0]}]
+  set worst [expr {max($worst, abs([nodeDisp 10 3] - $z0 - $want))}]
+  set peak [expr {max($peak, abs($want))}]
+}
+puts "wheel over a ${A} m vertical sine: largest deviation from the irregularity's own path [format %.3e $worst] m (path range [format %.3e $peak] m)"
+assertTrue "the path spans the sine" {$peak > 1.9 * $A}
+assertTrue "the wheel follows the irregularity to 0.05 um" {$worst < 5e-8}
+# the element's datum (seat) absorbs the irregularity at the reference station
+assertClose "seat shift includes z_irr(x0)" [expr {[eleResponse 1 datum] - 0.0}] [expr {-[zIrr $x0]}] 1e-9 1e-12
+
+# running past the file: the station leaves x = 12 m at t = 5.5 s
+set f [open $::outDir/irr_short.txt w]
+foreach x {-1 0 2 4 6} { puts $f "$x 0 0" }
+close $f
+build $::outDir/irr_short.txt
+expectError "station past the irregularity file" {
+  for {set i 0} {$i < 400} {incr i} { analyze 1 0.01 }
+} "*element WRI 1: the wheel's station x = 6.0* is outside its -irregularity file (x from -1.0* to 6.0* m)*"
+assertTrue "steps before the end were committed" {[getTime] > 2.49 && [getTime] < 2.51}
+
+# bad files are errors of the element command naming the option
+proc wri {file} {
+  wipe
+  model BasicBuilder -ndm 3 -ndf 6
+  node 1 0.0 0.75 0.0; node 2 20.0 0.75 0.0; node 10 1.0 0.75 0.45
+  element WRI 1 10 -rail 1 2 -v 2.0 -side left -wheel conical 0.0 -cant 0 -r0 0.45 -railProfile circle 0.3 -irregularity $file
+}
+foreach {name text pattern} {
+  unsorted "0 0 0\n2 0 0\n1 0 0\n3 0 0\n" "*-irregularity: irregularity file '*': x must increase strictly: point 3 (x = 1.0*"
+  nan "0 0 0\n1 nan 0\n2 0 0\n3 0 0\n" "*-irregularity: irregularity file '*': point 2 is not a finite number*"
+  few "0 0 0\n1 0 0\n2 0 0\n" "*-irregularity: *needs at least 4 points (or 2: a straight line), got 3*"
+  mm "0 0 0\n1 1.5 0\n2 0 0\n3 0 0\n" "*-irregularity: *a deviation of 1.5* m is more than 0.05* m: the file must be in metres*"
+  columns "0 0\n1 0\n" "*-irregularity: *line 1: expected 3 columns (x z y) or 4 (x z y 0), got 2*"
+} {
+  set f [open $::outDir/irr_$name.txt w]; puts -nonewline $f [subst -nocommands -novariables $text]; close $f
+  expectError "irregularity file: $name" {wri $::outDir/irr_$name.txt} $pattern
+}
+expectError "missing irregularity file" {wri $::outDir/no_such_irregularity.txt} "*-irregularity: cannot open irregularity file*no_such_irregularity.txt*"
+done
