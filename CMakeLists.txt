@@ -72,6 +72,11 @@ add_executable(wri_train tools/wri_train.cpp)
 target_link_libraries(wri_train PRIVATE wricore)
 set_target_properties(wri_train PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
+# Track irregularity files from a PSD (same code and options as `trackIrregularity`).
+add_executable(track_irregularity tools/track_irregularity.cpp)
+target_link_libraries(track_irregularity PRIVATE wricore)
+set_target_properties(track_irregularity PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
 # Continuity scan of the contact force over the lateral position (docs/wri-element.md).
 add_executable(wri_continuity_scan tools/wri_continuity_scan.cpp)
 target_include_directories(wri_continuity_scan PRIVATE elements/wri)

@@ -10,6 +10,21 @@
 
 namespace wrisees {
 
+namespace {
+
+/// The low-rank shortcut residual assumes the last solve was exact (docs/fe-core.md §5b). When
+/// it is not (an ill-conditioned capacitance matrix from a poor BP tangent, a wheel jumping
+/// off its segment in a diverging iterate), the shortcut can report convergence far from
+/// equilibrium — measured: a step accepted at norm 0.0 with every wheel of the ML95 vehicle
+/// off its rail. So a step is never accepted on it: when the shortcut passes the test's
+/// tolerance, the full residual is formed and that is what the test measures (one assembly per
+/// converged step; the element updates it needs are due before the commit anyway).
+void confirmResidual(AnalysisModel& m, Integrator& in, ConvergenceTest* test, const Eigen::VectorXd& dx) {
+  if (m.residualIsShortcut() && test->measure(m.R, dx) <= test->tolerance()) in.formUnbalance(m);
+}
+
+}  // namespace
+
 int LinearAlgorithm::solveStep(AnalysisModel& m, Integrator& in, ConvergenceTest*) {
   in.formUnbalance(m);
   if (!(factorOnce_ && factored_)) {
@@ -41,6 +56,7 @@ int NewtonAlgorithm::solveStep(AnalysisModel& m, Integrator& in, ConvergenceTest
     m.solve();
     in.update(m);
     in.formUnbalance(m);
+    confirmResidual(m, in, test, m.dU);
     result = test->test(m.R, m.dU);
     ++iter;
   } while (result == -1);
@@ -88,6 +104,7 @@ int KrylovNewtonAlgorithm::solveStep(AnalysisModel& m, Integrator& in, Convergen
     m.dU = r;
     in.update(m);
     in.formUnbalance(m);
+    confirmResidual(m, in, test, soeX);
     result = test->test(m.R, soeX);
     ++iter;
     if (result == -1 && dim > maxDim_) {
@@ -114,6 +131,7 @@ int NewtonLineSearchAlgorithm::solveStep(AnalysisModel& m, Integrator& in, Conve
     const double sInit = -dx_.dot(m.R);
     in.update(m);
     in.formUnbalance(m);
+    confirmResidual(m, in, test, dx_);
     // OpenSees asks a copy of the test; the measure alone avoids copying its history
     // (an allocation per iteration) and printing the probe's lines.
     const bool converged = test->measure(m.R, dx_) <= test->tolerance();
@@ -152,6 +170,7 @@ int NewtonLineSearchAlgorithm::solveStep(AnalysisModel& m, Integrator& in, Conve
         m.dU = (etaNew - etaPrev) * dx_;
         in.update(m);
         in.formUnbalance(m);
+        confirmResidual(m, in, test, dx_);
         s = -dx_.dot(m.R);
         r = sInit != 0.0 ? std::fabs(s / sInit) : 0.0;
         etaPrev = eta = etaNew;

@@ -61,6 +61,7 @@ CommandRegistry& theRegistry() {
     registerOutputCommands(r);
     registerWRICommands(r);
     registerBPTSCommands(r);
+    registerTrackCommands(r);
     filled = true;
   }
   return r;

@@ -49,6 +49,9 @@ class AnalysisModel {
   void pushCorrection(bool withRates, double c1, double c2, double c3);
   /// Bring every element up to the nodes' trial state (before a commit or a full residual).
   void syncElements();
+  /// R was formed by the low-rank shortcut (on the active set alone): exact only as far as the
+  /// last solve was, so a step is not accepted on it (docs/fe-core.md §5b).
+  bool residualIsShortcut() const { return residualSparse_; }
   /// After a predictor (newStep): as pushTrial, but when the displacements and prescribed values
   /// are those every element was last updated with, only elements whose state depends on rates
   /// are updated (Newmark and LoadControl keep U in the predictor).

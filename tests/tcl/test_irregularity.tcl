@@ -2,7 +2,9 @@
 # slowly on a rigid crown over a vertical sine follows it — z_w(t) - z_w(0) equals
 # z_irr(x(t)) - z_irr(x0), the closed form of the kinematics, to the dynamic correction
 # (m w^2 A against the contact stiffness: < 0.05 um here); then the errors: a wheel that
-# runs past the file's range, bad files, and an irregularity given in millimetres.
+# runs past the file's range, bad files, and an irregularity given in millimetres; the
+# generator (`trackIrregularity` and build/track_irregularity: one code path, the same files
+# for the same seed) and its option errors.
 source testlib.tcl
 set A 1.0e-3; set lambda 4.0; set V 2.0; set x0 1.0; set m 1000.0; set g 9.81
 set pi [expr {acos(-1)}]
@@ -79,5 +81,42 @@ foreach {name text pattern} {
   set f [open $::outDir/irr_$name.txt w]; puts -nonewline $f [subst -nocommands -novariables $text]; close $f
   expectError "irregularity file: $name" {wri $::outDir/irr_$name.txt} $pattern
 }
+# --- generator ---
+set gen [trackIrregularity -psd germanLow -length 60 -dx 0.25 -lambda 2 50 -seed 3 -out $::outDir/gen_tcl]
+assertTrue "generator result" {[dict get $gen points] == 241 && [llength [dict get $gen files]] == 2}
+assertTrue "RMS vertical of a German low-disturbance sample is a few mm" {[dict get $gen rmsVertical] > 2e-4 && [dict get $gen rmsVertical] < 1e-2}
+set tool [file join [file dirname [info nameofexecutable]] track_irregularity]
+exec $tool -psd germanLow -length 60 -dx 0.25 -lambda 2 50 -seed 3 -out $::outDir/gen_tool
+proc slurp {f} { set h [open $f]; set t [read $h]; close $h; return $t }
+foreach side {left right} {
+  assertTrue "tool and command write the same $side file" {[slurp $::outDir/gen_tcl.$side] eq [slurp $::outDir/gen_tool.$side]}
+}
+trackIrregularity -psd germanLow -length 60 -dx 0.25 -lambda 2 50 -seed 4 -out $::outDir/gen_seed4
+assertTrue "another seed, another sample" {[slurp $::outDir/gen_tcl.left] ne [slurp $::outDir/gen_seed4.left]}
+# a generated file drives the element: the cylinder follows the left rail's vertical deviation
+build $::outDir/gen_tcl.left
+proc zFile {x} {
+  set best {}
+  foreach line [split [slurp $::outDir/gen_tcl.left] \n] {
+    if {[string index $line 0] eq "#" || [string trim $line] eq ""} { continue }
+    lassign $line xi zi
+    if {abs($xi - $x) < 1e-9} { return $zi }
+  }
+  error "no row at x = $x"
+}
+set z0 [nodeDisp 10 3]
+for {set i 1} {$i <= 100} {incr i} { if {[analyze 1 0.01] != 0} { error "generated irregularity: step $i failed" } }
+# x = 1 + 2 * 1.0 = 3.0 m is a row of the file (dx 0.25). The wheel starts at rest on a
+# sloped profile, so the undamped contact mode (160 Hz, not resolved by dt = 0.01 s) carries a
+# transient of slope x V / omega_n ~ 2 um: the check is to 5 um of a ~1 mm motion.
+set moved [expr {[zFile 3.0] - [zFile 1.0]}]
+assertTrue "the generated profile moves the wheel by more than 0.1 mm here" {abs($moved) > 1e-4}
+assertClose "the wheel follows the generated profile" [expr {[nodeDisp 10 3] - $z0}] $moved 0 5e-6
+expectError "generator: unknown spectrum" {trackIrregularity -psd germanMedium -length 10 -out $::outDir/x} \
+    "trackIrregularity: -psd: expected germanLow, germanHigh, fra1 ... fra6 or file path, got 'germanMedium'*"
+expectError "generator: no length" {trackIrregularity -psd fra5 -out $::outDir/x} "*missing -length L (m)*"
+expectError "generator: band below the step" {trackIrregularity -psd fra5 -length 10 -dx 1 -lambda 1 20 -out $::outDir/x} \
+    "*-lambda min 1.0* m is shorter than 4 -dx*"
+expectError "generator: unwritable output" {trackIrregularity -psd fra5 -length 10 -out /no/such/dir/x} "*-out: cannot write '/no/such/dir/x.left'*"
 expectError "missing irregularity file" {wri $::outDir/no_such_irregularity.txt} "*-irregularity: cannot open irregularity file*no_such_irregularity.txt*"
 done
