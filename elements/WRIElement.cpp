@@ -1,5 +1,6 @@
 #include "WRIElement.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -312,6 +313,13 @@ bool WRIElement::response(const std::vector<std::string>& args, std::vector<doub
     for (int i = 0; i < 18; ++i) out.push_back(v_[i]);
     out.push_back(geom_.rolling ? 1.0 : 0.0);
     out.push_back(kernel_->setup().railOffset);
+  } else if (a == "flangeAngle") {
+    // The wheel profile's steepest flange-face angle to the axle [rad] (Nadal's beta): sampled
+    // every 0.05 mm where the radius grows towards the flange (dF/ds < 0).
+    const wri::Profile& w = *opt_.setup.wheel;
+    double beta = 0.0;
+    for (double s = w.xmin; s <= w.xmax; s += 5e-5) beta = std::max(beta, std::atan(-w.eval(s).f1));
+    out = {beta};
   } else if (a == "datum") {
     out = {seatShift_};  // how far -datum contact lowered the wheel to touch [m]
   } else if (a == "segment") {

@@ -23,6 +23,9 @@
 #   -record prefix        record BPTS samples of every wheel to prefix.w<k>.left|right
 #   -fallback n|off       BP: redo a step with the CTS after n BP iterations (default 25)
 #   -wri {options}        more WRI options for all 8 wheels (e.g. {-creep kalker})
+#   -irregularity prefix  rail irregularity files prefix.left and prefix.right (rows x z y in m,
+#                         e.g. from trackIrregularity; docs/irregularity.md), covering every
+#                         station of the run
 #   -ySecondary 1.0       lateral semi-spacing of the secondary spring-dampers [m]
 #   -railElement 0.6      rail element length [m]
 #
@@ -75,7 +78,7 @@ if {$nSteps ne "crossing" && (![string is integer -strict $nSteps] || $nSteps < 
 }
 if {[llength $opts] % 2} { ml95Fail "options must be option/value pairs, got '$opts'" }
 array set o {-mu 0.3 -misalignment 1.0e-3 -profiles {} -cant 20 -bp {} -record {} -fallback 25
-             -wri {} -ySecondary 1.0 -railElement 0.6}
+             -wri {} -ySecondary 1.0 -railElement 0.6 -irregularity {}}
 foreach {k v} $opts {
   if {![info exists o($k)]} {
     ml95Fail "unknown option '$k' (expected one of [join [lsort [array names o]] {, }])"
@@ -126,6 +129,11 @@ if {$tangent eq "BP"} {
 if {$o(-record) ne "" && $tangent in {BP auto}} {
   ml95Fail "-record needs a reference tangent (CTS or perturb), not $tangent"
 }
+if {$o(-irregularity) ne ""} {
+  foreach side {left right} {
+    if {![file isfile $o(-irregularity).$side]} { ml95Fail "-irregularity: cannot read '$o(-irregularity).$side'" }
+  }
+}
 set ::ml95::ySecondary $o(-ySecondary)
 
 # --- model ---
@@ -148,10 +156,12 @@ if {$tangent eq "auto"} { lappend wriCommon -fallback $o(-fallback) }
 # per-wheel BPTS files (each element has its own -bp / -record)
 proc ml95WheelOptions {w side} {
   global tangent o
-  if {$tangent eq "BP"} { return [list -bp [ml95Network $w $side]] }
-  if {$tangent eq "auto"} { return [list -bp $o(-bp).w$w.$side] }
-  if {$o(-record) ne ""} { return [list -record $o(-record).w$w.$side] }
-  return {}
+  set r {}
+  if {$tangent eq "BP"} { lappend r -bp [ml95Network $w $side] }
+  if {$tangent eq "auto"} { lappend r -bp $o(-bp).w$w.$side }
+  if {$o(-record) ne ""} { lappend r -record $o(-record).w$w.$side }
+  if {$o(-irregularity) ne ""} { lappend r -irregularity $o(-irregularity).$side }
+  return $r
 }
 buildML95 $x0 $zRail [list $leftRail $rightRail] $wriCommon ml95WheelOptions
 puts "ml95: [llength [getNodeTags]] nodes, [llength [getEleTags]] elements, vehicle [format %.1f $ml95(mass)] kg, V = $speed m/s, $nSteps steps"
@@ -180,6 +190,12 @@ puts "ml95: sum of wheel loads [format %.3f $sumQ] N, vehicle weight [format %.3
 set lat {}
 foreach c $ml95(centres) { lappend lat [format %.1f [nodeReaction $c 2]] }
 puts "ml95: static lateral forces holding the [format %g [expr {$o(-misalignment) * 1e3}]] mm misalignment (N, wheelsets 1-4): $lat"
+# what the safety report (examples/vehicle/safety_report.tcl) needs besides the recorders
+set fh [open $outDir/run_info.tcl w]
+puts $fh [list speed $speed mu $o(-mu) staticLoads $loads wheels {L1 R1 L2 R2 L3 R3 L4 R4} \
+    flangeAngle [eleResponse [lindex $ml95(wri) 0] flangeAngle] dt 0.001 \
+    irregularity $o(-irregularity) tangent $tangent]
+close $fh
 loadConst -time 0.0
 remove loadPattern 2
 wipeAnalysis
@@ -193,6 +209,8 @@ recorder Node -file $outDir/car_accel.out -precision 12 -time -node $ml95(car) -
 recorder Node -file $outDir/bogies_disp.out -precision 12 -time -node {*}$ml95(bogies) -dof 2 3 disp
 recorder Element -file $outDir/QP.out -precision 10 -time -ele {*}$ml95(wri) QP
 recorder Element -file $outDir/contact.out -precision 10 -time -ele {*}$ml95(wri) contactForce
+recorder Element -file $outDir/wheel_force.out -precision 10 -time -ele {*}$ml95(wri) globalForce
+recorder Node -file $outDir/deck_accel.out -precision 10 -time -node {*}$midNodes -dof 3 accel
 constraints Transformation; numberer RCM; system SparseGeneral
 set maxIter [expr {$tangent in {BP auto} ? 60 : 20}]
 test NormUnbalance 0.1 $maxIter; algorithm Newton; integrator Newmark 0.5 0.25

@@ -1,0 +1,188 @@
+# Running safety, comfort and deck verdict of an ML95 run (docs/safety.md for every definition):
+#   wrisees examples/vehicle/safety_report.tcl runDir ?title?
+# runDir is an outDir of examples/vehicle/ml95.tcl (its recorders and run_info.tcl). Writes
+# runDir/safety.md (a table with limits and pass/fail) and runDir/safety.png.
+set dir [lindex $argv 0]
+set title [expr {$argc > 1 ? [lindex $argv 1] : $dir}]
+if {![file isfile $dir/run_info.tcl]} { error "safety_report.tcl: '$dir' holds no run_info.tcl (not an ml95.tcl output folder)" }
+set f [open $dir/run_info.tcl]; set info [read $f]; close $f
+dict with info {}
+set pi [expr {acos(-1)}]
+
+proc readRows {file} {
+  if {![file isfile $file]} { error "safety_report.tcl: missing $file" }
+  set rows {}
+  set f [open $file]
+  while {[gets $f line] >= 0} { if {[string trim $line] ne ""} { lappend rows $line } }
+  close $f
+  return $rows
+}
+# Rows at the whole steps only (a sub-stepped retry also records its sub-step times).
+proc onSteps {rows dt} {
+  set out {}
+  foreach r $rows {
+    set t [lindex $r 0]
+    if {abs($t / $dt - round($t / $dt)) < 1e-6} { lappend out $r }
+  }
+  return $out
+}
+# Largest |mean| over windows of `win` samples moved by `step` samples (EN 14363's 2 m sliding
+# mean in 0.5 m steps, in samples at the run's speed).
+proc slidingMeanMax {xs win step} {
+  set n [llength $xs]
+  if {$n < $win} { set win $n }
+  set best 0.0; set at 0
+  set sum 0.0
+  for {set i 0} {$i < $win} {incr i} { set sum [expr {$sum + [lindex $xs $i]}] }
+  set i0 0
+  while {1} {
+    set m [expr {abs($sum / $win)}]
+    if {$m > $best} { set best $m; set at $i0 }
+    if {$i0 + $step + $win > $n} { break }
+    for {set k 0} {$k < $step} {incr k} {
+      set sum [expr {$sum - [lindex $xs [expr {$i0 + $k}]] + [lindex $xs [expr {$i0 + $win + $k}]]}]
+    }
+    incr i0 $step
+  }
+  return [list $best $at]
+}
+# Discrete Fourier coefficients X_k, k = 0..kmax, of xs (direct sums; kmax is small).
+proc dft {xs kmax} {
+  global pi
+  set n [llength $xs]
+  set out {}
+  for {set k 0} {$k <= $kmax} {incr k} {
+    set re 0.0; set im 0.0
+    set w [expr {2 * $pi * $k / $n}]
+    set i 0
+    foreach x $xs {
+      set re [expr {$re + $x * cos($w * $i)}]
+      set im [expr {$im - $x * sin($w * $i)}]
+      incr i
+    }
+    lappend out [list $re $im]
+  }
+  return $out
+}
+# Low-pass by truncating the DFT above fc (the record's own spectrum, no phase shift).
+proc lowPass {xs dt fc} {
+  global pi
+  set n [llength $xs]
+  set kmax [expr {int(floor($fc * $n * $dt))}]
+  set X [dft $xs $kmax]
+  set out {}
+  for {set i 0} {$i < $n} {incr i} {
+    set v [expr {[lindex $X 0 0] / $n}]
+    for {set k 1} {$k <= $kmax} {incr k} {
+      lassign [lindex $X $k] re im
+      set a [expr {2 * $pi * $k * $i / $n}]
+      set v [expr {$v + 2.0 / $n * ($re * cos($a) - $im * sin($a))}]
+    }
+    lappend out $v
+  }
+  return $out
+}
+# Sperling's ride index: Wz = 0.896 (sum_k A_k^3 F(f_k) / f_k)^0.1, A_k the amplitude of the
+# line at f_k in cm/s^2, 0.5-30 Hz (docs/safety.md).
+proc sperling {xs dt dir} {
+  set n [llength $xs]
+  set kmax [expr {int(floor(30.0 * $n * $dt))}]
+  set X [dft $xs $kmax]
+  set s 0.0
+  for {set k 1} {$k <= $kmax} {incr k} {
+    set fk [expr {$k / ($n * $dt)}]
+    if {$fk < 0.5} { continue }
+    lassign [lindex $X $k] re im
+    set A [expr {100.0 * 2.0 * sqrt($re * $re + $im * $im) / $n}]
+    if {$dir eq "vertical"} {
+      set F [expr {$fk < 5.9 ? 0.325 * $fk * $fk : ($fk < 20 ? 400.0 / ($fk * $fk) : 1.0)}]
+    } else {
+      set F [expr {$fk < 5.4 ? 0.8 * $fk * $fk : ($fk < 26 ? 650.0 / ($fk * $fk) : 1.0)}]
+    }
+    set s [expr {$s + $A ** 3 * $F / $fk}]
+  }
+  return [expr {$s > 0 ? 0.896 * $s ** 0.1 : 0.0}]
+}
+proc pf {ok} { return [expr {$ok ? "pass" : "**FAIL**"}] }
+
+set qp [onSteps [readRows $dir/QP.out] $dt]
+set wf [onSteps [readRows $dir/wheel_force.out] $dt]
+set acc [onSteps [readRows $dir/car_accel.out] $dt]
+set deck [onSteps [readRows $dir/deck_accel.out] $dt]
+set n [llength $qp]
+if {$n < 10} { error "safety_report.tcl: only $n recorded steps in $dir" }
+set win [expr {max(1, int(round(2.0 / ($speed * $dt))))}]
+set step [expr {max(1, int(round(0.5 / ($speed * $dt))))}]
+set tanB [expr {tan($flangeAngle)}]
+set nadal [expr {($tanB - $mu) / (1 + $mu * $tanB)}]
+
+set md [open $dir/safety.md w]
+puts $md "# Running safety, comfort and deck: $title\n"
+puts $md "Run: $tangent, [format %g $speed] m/s, $n steps of [format %g $dt] s ([format %.1f [expr {$n * $dt * $speed}]] m), μ = $mu, irregularity [expr {$irregularity eq "" ? "none" : "`[file tail $irregularity]`"}]. Definitions, sources and what is simplified: docs/safety.md. Sliding means: 2 m in 0.5 m steps ($win and $step samples at this speed). Records this short give maxima, not EN 14363's percentiles over 100 m+ sections.\n"
+puts $md "| quantity | wheel / wheelset | value | limit | verdict |\n|---|---|---|---|---|"
+set data [open $dir/safety_yq.dat w]
+set worstYQ 0.0
+for {set w 0} {$w < 8} {incr w} {
+  set name [lindex $wheels $w]
+  set yq [lmap r $qp {lindex $r [expr {1 + 2 * $w}]}]
+  set P [lmap r $qp {lindex $r [expr {2 + 2 * $w}]}]
+  set q0 [lindex $staticLoads $w]
+  lassign [slidingMeanMax $yq $win $step] yqMean
+  set yqPeak [tcl::mathfunc::max {*}[lmap v $yq {expr {abs($v)}}]]
+  set unload [tcl::mathfunc::max {*}[lmap p $P {expr {($q0 - $p) / $q0}}]]
+  set worstYQ [expr {max($worstYQ, $yqMean)}]
+  puts $md "| Y/Q, 2 m mean | $name | [format %.3f $yqMean] (peak [format %.3f $yqPeak]) | 0.8 (EN 14363); Nadal [format %.3f $nadal] | [pf [expr {$yqMean <= min(0.8, $nadal)}]] |"
+  puts $md "| ΔQ/Q₀ (unloading) | $name | [format %.3f $unload] (Q₀ [format %.0f $q0] N) | 0.6 | [pf [expr {$unload <= 0.6}]] |"
+}
+# the Y/Q histories of wheelset 1 for the plot
+foreach r $qp { puts $data "[lindex $r 0] [lindex $r 1] [lindex $r 3]" }
+close $data
+for {set k 0} {$k < 4} {incr k} {
+  # force on the track (global y) = minus the rail's force on both wheels
+  set sy [lmap r $wf {expr {-([lindex $r [expr {2 + 12 * $k}]] + [lindex $r [expr {8 + 12 * $k}]])}}]
+  lassign [slidingMeanMax $sy $win $step] syMean
+  set axle [expr {([lindex $staticLoads [expr {2 * $k}]] + [lindex $staticLoads [expr {2 * $k + 1}]]) / 1000.0}]
+  set lim [expr {10.0 + $axle / 3.0}]
+  puts $md "| track shift force ΣY, 2 m mean | wheelset [expr {$k + 1}] | [format %.2f [expr {$syMean / 1000}]] kN | α(10 + 2Q₀/3) = [format %.2f $lim] kN (α = 1, 2Q₀ = [format %.1f $axle] kN) | [pf [expr {$syMean / 1000 <= $lim}]] |"
+}
+set ay [lmap r $acc {lindex $r 1}]
+set az [lmap r $acc {lindex $r 2}]
+set azPeak [tcl::mathfunc::max {*}[lmap v [lowPass $az $dt 20.0] {expr {abs($v)}}]]
+set ayPeak [tcl::mathfunc::max {*}[lmap v [lowPass $ay $dt 20.0] {expr {abs($v)}}]]
+set level [expr {$azPeak <= 1.0 ? "very good" : ($azPeak <= 1.3 ? "good" : ($azPeak <= 2.0 ? "acceptable" : "not acceptable"))}]
+puts $md "| car-body vertical acceleration b_v (≤ 20 Hz) | car body | [format %.3f $azPeak] m/s² | 1.0 very good / 1.3 good / 2.0 acceptable (EN 1990 A2.4.4.3) | [pf [expr {$azPeak <= 2.0}]] ($level) |"
+puts $md "| car-body lateral acceleration (≤ 20 Hz) | car body | [format %.3f $ayPeak] m/s² | none in EN 1990 A2 (reported) | — |"
+set wzV [sperling $az $dt vertical]
+set wzL [sperling $ay $dt lateral]
+foreach {d wz} [list vertical $wzV lateral $wzL] {
+  set q [expr {$wz < 2.5 ? "excellent" : ($wz < 2.75 ? "good" : ($wz < 3.0 ? "acceptable" : "poor"))}]
+  puts $md "| Sperling Wz, $d | car body | [format %.2f $wz] | < 2.5 excellent, 2.75 good, 3.0 acceptable | [pf [expr {$wz < 3.0}]] ($q) |"
+}
+set dk [open $dir/safety_deck.dat w]
+set filtered {}
+set ncol [llength [lindex $deck 0]]
+for {set c 1} {$c < $ncol} {incr c} {
+  set a [lowPass [lmap r $deck {lindex $r $c}] $dt 30.0]
+  lappend filtered $a
+  set pk [tcl::mathfunc::max {*}[lmap v $a {expr {abs($v)}}]]
+  puts $md "| deck vertical acceleration (≤ 30 Hz), mid-span | span $c | [format %.3f $pk] m/s² | 5.0 direct fastening (3.5 ballasted) (EN 1990 A2.4.4.2.1) | [pf [expr {$pk <= 5.0}]] |"
+}
+for {set i 0} {$i < [llength $deck]} {incr i} {
+  puts $dk "[lindex $deck $i 0] [join [lmap a $filtered {lindex $a $i}]]"
+}
+close $dk
+puts $md "\nNadal's limit from the wheel profile's steepest flange angle β = [format %.2f [expr {$flangeAngle * 180 / $pi}]]° (eleResponse flangeAngle) and μ = $mu: (tan β − μ)/(1 + μ tan β) = [format %.3f $nadal]."
+if {[auto_execok gnuplot] ne ""} {
+  set gp [open $dir/safety.gp w]
+  puts $gp "set terminal pngcairo size 1200,1000 font 'Sans,10'\nset output '$dir/safety.png'\nset multiplot layout 3,1 title '[string map {' {}} $title]'\nset grid\nset xlabel 'time \[s\]'\nset key top right"
+  puts $gp "set ylabel 'Y/Q, wheelset 1'\nplot '$dir/safety_yq.dat' using 1:2 with lines title 'left', '' using 1:3 with lines title 'right'"
+  puts $gp "set ylabel 'car body acceleration \[m/s^2\]'\nplot '$dir/car_accel.out' using 1:3 with lines title 'vertical', '' using 1:2 with lines title 'lateral'"
+  set p {}
+  for {set c 1} {$c < $ncol} {incr c} { lappend p "'$dir/safety_deck.dat' using 1:[expr {$c + 1}] with lines title 'span $c'" }
+  puts $gp "set ylabel 'deck vertical acceleration (<= 30 Hz) \[m/s^2\]'\nplot [join $p {, }]\nunset multiplot"
+  close $gp
+  exec gnuplot $dir/safety.gp
+  puts $md "\n!\[safety\](safety.png)"
+}
+close $md
+puts "safety_report: $dir/safety.md (worst Y/Q 2 m mean [format %.3f $worstYQ], car body b_v [format %.3f $azPeak] m/s², Wz [format %.2f $wzV] / [format %.2f $wzL])"

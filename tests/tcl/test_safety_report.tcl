@@ -1,0 +1,62 @@
+# The safety post-processor (examples/vehicle/safety_report.tcl, docs/safety.md) on a synthetic
+# run folder whose signals have closed-form answers: constant Y/Q and forces (sliding means equal
+# the values), a wheel unloaded by 30 %, a 4 Hz car-body acceleration of 0.5 m/s² on an exact DFT
+# line (Sperling: Wz = 0.896 (A³ F(f)/f)^0.1 with A = 50 cm/s², F = 0.325 f²), and a deck signal
+# of 1.0 m/s² at 2 Hz plus 3.0 m/s² at 50 Hz (the 30 Hz low-pass leaves a 1.0 m/s² peak).
+source testlib.tcl
+set d $::outDir/safety_synthetic
+file mkdir $d
+set pi [expr {acos(-1)}]
+set n 2000; set dt 0.001
+set q0 {23000 22000 23000 22000 23000 22000 23000 22000}
+set f [open $d/run_info.tcl w]
+puts $f [list speed 30.0 mu 0.3 staticLoads $q0 wheels {L1 R1 L2 R2 L3 R3 L4 R4} flangeAngle [expr {70 * $pi / 180}] \
+    dt $dt irregularity {} tangent CTS]
+close $f
+foreach name {QP wheel_force car_accel deck_accel} { set h($name) [open $d/$name.out w] }
+for {set i 1} {$i <= $n} {incr i} {
+  set t [expr {$i * $dt}]
+  set row [list $t]
+  for {set w 0} {$w < 8} {incr w} {
+    set P [lindex $q0 $w]
+    if {$w == 3} { set P [expr {0.7 * $P}] }
+    lappend row [expr {0.05 * ($w + 1)}] $P
+  }
+  puts $h(QP) $row
+  set row [list $t]
+  for {set w 0} {$w < 8} {incr w} { lappend row 0 [expr {$w % 2 ? -1000.0 : -2000.0}] 20000 0 0 0 }
+  puts $h(wheel_force) $row
+  puts $h(car_accel) "$t 0.0 [expr {0.5 * sin(2 * $pi * 4 * $t)}]"
+  puts $h(deck_accel) "$t [expr {sin(2 * $pi * 2 * $t) + 3 * sin(2 * $pi * 50 * $t)}] 0.0"
+}
+foreach name {QP wheel_force car_accel deck_accel} { close $h($name) }
+set report [file normalize [file join [pwd] .. .. examples vehicle safety_report.tcl]]
+exec [info nameofexecutable] $report $d synthetic 2>@1
+set f [open $d/safety.md]; set md [read $f]; close $f
+proc cell {md pattern} {
+  foreach line [split $md \n] {
+    if {[string match $pattern $line]} { return [string trim [lindex [split $line |] 3]] }
+  }
+  error "FAIL no row matching '$pattern'"
+}
+assertClose "Y/Q of L1 (constant 0.05)" [lindex [cell $md "| Y/Q, 2 m mean | L1 |*"] 0] 0.05 1e-9
+assertClose "Y/Q of R4 (constant 0.40)" [lindex [cell $md "| Y/Q, 2 m mean | R4 |*"] 0] 0.40 1e-9
+assertClose "unloading of R2 (30 %)" [lindex [cell $md "| ΔQ/Q₀ (unloading) | R2 |*"] 0] 0.300 1e-9
+assertClose "no unloading of L1" [lindex [cell $md "| ΔQ/Q₀ (unloading) | L1 |*"] 0] 0.0 0 1e-9
+assertClose "track shift force (2 + 1 kN)" [lindex [cell $md "| track shift force*| wheelset 2 |*"] 0] 3.00 1e-9
+set A 50.0; set fq 4.0
+set wz [expr {0.896 * ($A ** 3 * 0.325 * $fq * $fq / $fq) ** 0.1}]
+assertClose "Sperling Wz vertical, closed form [format %.3f $wz]" [cell $md "| Sperling Wz, vertical |*"] $wz 0 0.006
+assertClose "car-body b_v (0.5 m/s² at 4 Hz)" [lindex [cell $md "| car-body vertical acceleration*"] 0] 0.5 0 1e-3
+assertClose "deck peak after the 30 Hz low-pass" [lindex [cell $md "| deck vertical acceleration*| span 1 |*"] 0] 1.0 0 2e-3
+assertTrue "Y/Q 0.05 passes" {[string match "*| pass |" [lsearch -inline -glob [split $md \n] "| Y/Q, 2 m mean | L1 |*"]]}
+# a Y/Q above Nadal fails
+set f [open $d/QP.out]; set rows [split [string trim [read $f]] \n]; close $f
+set f [open $d/QP.out w]
+foreach r $rows { puts $f [lreplace $r 1 1 1.5] }
+close $f
+exec [info nameofexecutable] $report $d synthetic 2>@1
+set f [open $d/safety.md]; set md [read $f]; close $f
+assertTrue "Y/Q 1.5 > Nadal fails" {[string match "*FAIL*" [lsearch -inline -glob [split $md \n] "| Y/Q, 2 m mean | L1 |*"]]}
+expectError "not a run folder" {exec [info nameofexecutable] $report $::outDir/no_such_run} "*holds no run_info.tcl*"
+done
