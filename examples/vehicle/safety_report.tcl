@@ -1,9 +1,14 @@
 # Running safety, comfort and deck verdict of an ML95 run (docs/safety.md for every definition):
-#   wrisees examples/vehicle/safety_report.tcl runDir ?title?
+#   wrisees examples/vehicle/safety_report.tcl runDir ?title? ?runIn?
 # runDir is an outDir of examples/vehicle/ml95.tcl (its recorders and run_info.tcl). Writes
-# runDir/safety.md (a table with limits and pass/fail) and runDir/safety.png.
+# runDir/safety.md (a table with limits and pass/fail) and runDir/safety.png. runIn [m, default
+# 5]: the first metres of the run are left out of the evaluation — the start transient of the
+# released misalignment and of creep starting at t = 0 (no initial-acceleration solve, as in
+# OpenSees) is not a property of the track.
 set dir [lindex $argv 0]
 set title [expr {$argc > 1 ? [lindex $argv 1] : $dir}]
+set runIn [expr {$argc > 2 ? [lindex $argv 2] : 5.0}]
+if {![string is double -strict $runIn] || $runIn < 0} { error "safety_report.tcl: runIn must be a distance >= 0 in m, got '$runIn'" }
 if {![file isfile $dir/run_info.tcl]} { error "safety_report.tcl: '$dir' holds no run_info.tcl (not an ml95.tcl output folder)" }
 set f [open $dir/run_info.tcl]; set info [read $f]; close $f
 dict with info {}
@@ -17,12 +22,14 @@ proc readRows {file} {
   close $f
   return $rows
 }
-# Rows at the whole steps only (a sub-stepped retry also records its sub-step times).
+# Rows at the whole steps only (a sub-stepped retry also records its sub-step times), after the
+# run-in.
 proc onSteps {rows dt} {
+  global runIn speed
   set out {}
   foreach r $rows {
     set t [lindex $r 0]
-    if {abs($t / $dt - round($t / $dt)) < 1e-6} { lappend out $r }
+    if {abs($t / $dt - round($t / $dt)) < 1e-6 && $t * $speed >= $runIn - 1e-9} { lappend out $r }
   }
   return $out
 }
@@ -118,7 +125,7 @@ set nadal [expr {($tanB - $mu) / (1 + $mu * $tanB)}]
 
 set md [open $dir/safety.md w]
 puts $md "# Running safety, comfort and deck: $title\n"
-puts $md "Run: $tangent, [format %g $speed] m/s, $n steps of [format %g $dt] s ([format %.1f [expr {$n * $dt * $speed}]] m), μ = $mu, irregularity [expr {$irregularity eq "" ? "none" : "`[file tail $irregularity]`"}]. Definitions, sources and what is simplified: docs/safety.md. Sliding means: 2 m in 0.5 m steps ($win and $step samples at this speed). Records this short give maxima, not EN 14363's percentiles over 100 m+ sections.\n"
+puts $md "Run: $tangent, [format %g $speed] m/s, $n steps of [format %g $dt] s evaluated ([format %.1f [expr {$n * $dt * $speed}]] m after a run-in of [format %g $runIn] m), μ = $mu, irregularity [expr {$irregularity eq "" ? "none" : "`[file tail $irregularity]`"}]. Definitions, sources and what is simplified: docs/safety.md. Sliding means: 2 m in 0.5 m steps ($win and $step samples at this speed). Records this short give maxima, not EN 14363's percentiles over 100 m+ sections.\n"
 puts $md "| quantity | wheel / wheelset | value | limit | verdict |\n|---|---|---|---|---|"
 set data [open $dir/safety_yq.dat w]
 set worstYQ 0.0
@@ -129,7 +136,7 @@ for {set w 0} {$w < 8} {incr w} {
   set q0 [lindex $staticLoads $w]
   lassign [slidingMeanMax $yq $win $step] yqMean
   set yqPeak [tcl::mathfunc::max {*}[lmap v $yq {expr {abs($v)}}]]
-  set unload [tcl::mathfunc::max {*}[lmap p $P {expr {($q0 - $p) / $q0}}]]
+  set unload [tcl::mathfunc::max {*}[lmap p $P {expr {(double($q0) - $p) / $q0}}]]
   set worstYQ [expr {max($worstYQ, $yqMean)}]
   puts $md "| Y/Q, 2 m mean | $name | [format %.3f $yqMean] (peak [format %.3f $yqPeak]) | 0.8 (EN 14363); Nadal [format %.3f $nadal] | [pf [expr {$yqMean <= min(0.8, $nadal)}]] |"
   puts $md "| ΔQ/Q₀ (unloading) | $name | [format %.3f $unload] (Q₀ [format %.0f $q0] N) | 0.6 | [pf [expr {$unload <= 0.6}]] |"

@@ -31,7 +31,7 @@ for {set i 1} {$i <= $n} {incr i} {
 }
 foreach name {QP wheel_force car_accel deck_accel} { close $h($name) }
 set report [file normalize [file join [pwd] .. .. examples vehicle safety_report.tcl]]
-exec [info nameofexecutable] $report $d synthetic 2>@1
+exec [info nameofexecutable] $report $d synthetic 0 2>@1
 set f [open $d/safety.md]; set md [read $f]; close $f
 proc cell {md pattern} {
   foreach line [split $md \n] {
@@ -55,8 +55,19 @@ set f [open $d/QP.out]; set rows [split [string trim [read $f]] \n]; close $f
 set f [open $d/QP.out w]
 foreach r $rows { puts $f [lreplace $r 1 1 1.5] }
 close $f
-exec [info nameofexecutable] $report $d synthetic 2>@1
+exec [info nameofexecutable] $report $d synthetic 0 2>@1
 set f [open $d/safety.md]; set md [read $f]; close $f
 assertTrue "Y/Q 1.5 > Nadal fails" {[string match "*FAIL*" [lsearch -inline -glob [split $md \n] "| Y/Q, 2 m mean | L1 |*"]]}
+# the run-in leaves the first metres out: a 90 % unloading in the first 3 m is not reported
+set f [open $d/QP.out]; set rows [split [string trim [read $f]] \n]; close $f
+set f [open $d/QP.out w]
+foreach r $rows { puts $f [expr {[lindex $r 0] < 0.1 ? [lreplace $r 2 2 2300] : $r}] }
+close $f
+exec [info nameofexecutable] $report $d synthetic 0 2>@1
+set f [open $d/safety.md]; set md [read $f]; close $f
+assertClose "unloading inside the run-in, counted without it" [lindex [cell $md "| ΔQ/Q₀ (unloading) | L1 |*"] 0] 0.9 1e-9
+exec [info nameofexecutable] $report $d synthetic 5 2>@1
+set f [open $d/safety.md]; set md [read $f]; close $f
+assertClose "unloading inside a 5 m run-in, left out" [lindex [cell $md "| ΔQ/Q₀ (unloading) | L1 |*"] 0] 0.0 0 1e-9
 expectError "not a run folder" {exec [info nameofexecutable] $report $::outDir/no_such_run} "*holds no run_info.tcl*"
 done
