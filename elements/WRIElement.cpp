@@ -313,6 +313,19 @@ bool WRIElement::response(const std::vector<std::string>& args, std::vector<doub
     for (int i = 0; i < 18; ++i) out.push_back(v_[i]);
     out.push_back(geom_.rolling ? 1.0 : 0.0);
     out.push_back(kernel_->setup().railOffset);
+  } else if (a == "patchForce") {
+    // Force of the wheel on the rail of the two largest patches in global (= track) axes:
+    // -(N n + Fx t1 + Fy t2), t1 = x, t2 = n x t1 (docs/wri-element.md).
+    for (int k = 0; k < 2; ++k) {
+      const wri::PatchInfo& q = r.patch[k];
+      if (k >= r.nPatches) {
+        out.insert(out.end(), {0.0, 0.0, 0.0});
+        continue;
+      }
+      const Eigen::Vector3d t1(1.0, 0.0, 0.0), t2 = q.normal.cross(t1);
+      const Eigen::Vector3d F = -(q.N * q.normal + q.Fx * t1 + q.Fy * t2);
+      out.insert(out.end(), {F.x(), F.y(), F.z()});
+    }
   } else if (a == "flangeAngle") {
     // The wheel profile's steepest flange-face angle to the axle [rad] (Nadal's beta): sampled
     // every 0.05 mm where the radius grows towards the flange (dF/ds < 0).

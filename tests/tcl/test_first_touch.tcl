@@ -78,6 +78,16 @@ s1002Model 0.43 {} 1
 set ok 1
 for {set i 0} {$i < 50} {incr i} { if {[analyze 1 1.0e-3] != 0} { set ok 0; break } }
 assertTrue "S1002 nominal height, transient (load applied at once): 50 steps" {$ok}
+# the patch forces on the rail (track axes) add up to minus the rail's force on the wheel, and
+# Q / P from them is the element's QP (the safety report's inputs, docs/safety.md)
+set pf [eleResponse 1 patchForce]
+set gf [eleResponse 1 globalForce]
+for {set i 0} {$i < 3} {incr i} {
+  assertClose "patch forces sum, component $i" [expr {[lindex $pf $i] + [lindex $pf [expr {$i + 3}]]}] [expr {-[lindex $gf $i]}] 1e-9 1e-9
+}
+lassign [eleResponse 1 QP] qp P
+# (Y towards the field side, +y for a left wheel; Q the load, the downward force on the rail)
+assertClose "QP from the patch forces (left wheel: field side +y)" [expr {([lindex $pf 1] + [lindex $pf 4]) / -([lindex $pf 2] + [lindex $pf 5])}] $qp 1e-9 1e-12
 assertTrue "S1002 transient: the wheel is on the rail" {[lindex [eleResponse 1 patches] 0] >= 1}
 
 # 3. One millimetre above nominal: the default datum seats it (1.09 mm), the load converges.
