@@ -76,6 +76,32 @@ foreach pat {{ml95: static wheel loads[^\n]*} {ml95: sum of wheel loads[^\n]*} {
   if {[regexp $pat $txt line]} { puts $md "\n`[string range $line 6 end]` (CTS run)" }
 }
 
+# --- timing, when the CTS and the vehicle-trained BPTS were rerun back to back (timing_*.log) ---
+proc phases {log} {
+  set txt [slurp $log]
+  set r {}
+  if {[regexp {time in element state ([\d.]+) s, residual ([\d.]+) s, tangent \+ factorisation ([\d.]+) s, solves ([\d.]+) s, commit \+ recorders ([\d.]+) s} $txt -> e res tan sol com]} {
+    set r [list $e $res $tan $sol $com]
+  }
+  return $r
+}
+if {[file exists $out/timing_cts.log] && [file exists $out/timing_bp_own.log]} {
+  puts $md "\n## Run time, CTS and BPTS back to back\n"
+  puts $md "The wall times above come from runs that shared the 2 cores with training and other runs. Rerun one after the other with nothing else running (`timing_cts`, `timing_bp_own`; same networks):\n"
+  puts $md "| | steps | iterations per step | wall time \[s\] | element \[s\] | residual \[s\] | tangent + capacitance LU \[s\] | solves \[s\] | commit \[s\] | ms per iteration |\n|---|---|---|---|---|---|---|---|---|---|"
+  foreach {v name} {timing_cts CTS timing_bp_own "BPTS, vehicle-trained"} {
+    lassign [summary $out/$v.log] st it per - - wall
+    lassign [phases $out/$v.log] e res tan sol com
+    puts $md "| $name | $st | $per | $wall | $e | $res | $tan | $sol | $com | [expr {$it > 0 ? [format %.3f [expr {1000.0 * $wall / $it}]] : "-"}] |"
+    set timing($v) [list $st $wall]
+  }
+  lassign $timing(timing_cts) s1 w1
+  lassign $timing(timing_bp_own) s2 w2
+  if {$s1 > 0 && $s2 > 0} {
+    puts $md "\nBPTS / CTS wall time per step: **[format %.3f [expr {($w2 / $s2) / ($w1 / $s1)}]]** (the paper: [expr {[info exists paper($speed)] ? [format %.3f [expr {double([lindex $paper($speed) 1]) / [lindex $paper($speed) 0]}]] : "-"}])."
+  }
+}
+
 # --- histories ---
 puts $md "\n## Histories, difference from the CTS (Figs. 15-16)\n"
 puts $md "| run | quantity | steps compared | max abs diff | RMS diff | peak (CTS) |\n|---|---|---|---|---|---|"
@@ -150,7 +176,7 @@ set acc [readRows $out/cts/car_accel.out]
 if {[llength $acc]} {
   set ay 0.0; set az 0.0
   foreach r $acc { set ay [expr {max($ay, abs([lindex $r 1]))}]; set az [expr {max($az, abs([lindex $r 2]))}] }
-  puts $md "\nCar body (at its CG, unfiltered): peak lateral acceleration [format %.4f $ay] m/s², peak vertical [format %.4f $az] m/s². (A verdict against the limits of EN 14363 / EN 1990 A2 needs the filters and sliding means of the safety issue; these are raw peaks.)"
+  puts $md "\nCar body (at its CG, unfiltered): peak lateral acceleration [format %.4f $ay] m/s², peak vertical [format %.4f $az] m/s². (Raw peaks; the verdict with the filters, sliding means and limits is `examples/vehicle/safety_report.tcl`, docs/safety.md.)"
 }
 
 # --- convergence, Tables 7-8 ---
