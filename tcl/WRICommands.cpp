@@ -1,6 +1,7 @@
 // `element WRI tag wheelNode -rail n1 ... nN -v V -side left|right [options]`: the
 // wheel-rail interaction element (docs/commands.md §WRI, docs/wri-element.md).
 #include <cmath>
+#include <cstdio>
 
 #include "CommandRegistry.h"
 #include "Session.h"
@@ -263,6 +264,31 @@ std::unique_ptr<Element> makeWRI(Session& s, Args& a, int tag) {
     if (!(railRadius > 0)) a.fail("-railProfile circle radius must be > 0");
     st.rail = wri::makeCircleRail(railRadius);
   } else st.rail = profileFromFile(a, railFile, false, st.r0, st.railTop, units, flipY, railDatum);
+  if (wheelKind == "file") {
+    // docs/wri-element.md, "Profile files": s grows towards the field side, so the flange lies
+    // at s < 0. A flange found at s > 0 is a file whose y axis runs the other way (the
+    // published example's left-wheel file is one): the wheel would stand on the rail's field
+    // shoulder, flange outwards — a silent wrong model, so it is an error.
+    const wri::Profile& w = *st.wheel;
+    double sTop = 0.0, fTop = -1e9;
+    for (double x = w.xmin; x <= w.xmax; x += 1e-4) {
+      const double f = w.eval(x).f;
+      if (f > fTop) {
+        fTop = f;
+        sTop = x;
+      }
+    }
+    const double f0 = w.xmin <= 0.0 && w.xmax >= 0.0 ? w.eval(0.0).f : fTop;
+    if (sTop > 0.0 && fTop - f0 > 5e-3) {
+      char msg[400];
+      std::snprintf(msg, sizeof msg,
+                    "-wheel file '%s': the flange (%.1f mm above the tread datum, at y = %+.1f mm) is on the field side; "
+                    "this element takes y positive towards the field side, flange at y < 0. The file's y axis runs "
+                    "the other way: give -fileFlipY (it mirrors the rail file too; a symmetric head is unchanged)",
+                    wheelFile.c_str(), 1e3 * (fTop - f0), 1e3 * sTop);
+      a.fail(msg);
+    }
+  }
   o.standardGauge = wheelKind == "S1002" && railKind == "UIC60";
   for (int r : rails)
     if (r == wheel) a.fail("-rail: the wheel node " + std::to_string(wheel) + " is also listed as a rail node");
