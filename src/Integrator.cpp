@@ -55,7 +55,7 @@ void LoadControl::update(AnalysisModel& m) {
   m.pushCorrection(false, c1_, c2_, c3_);
 }
 
-Newmark::Newmark(double gamma, double beta) : gamma_(gamma), beta_(beta) {
+Newmark::Newmark(double gamma, double beta, Predictor p) : gamma_(gamma), beta_(beta), predictor_(p) {
   if (beta <= 0.0) throw InputError("integrator Newmark: beta must be > 0 for the displacement form");
 }
 
@@ -64,10 +64,18 @@ void Newmark::newStep(AnalysisModel& m, double dt) {
   c1_ = 1.0;
   c2_ = gamma_ / (beta_ * dt);
   c3_ = 1.0 / (beta_ * dt * dt);
-  // Predictor with the displacement kept (OpenSees Newmark::newStep).
+  // Predictor with the displacement kept (OpenSees Newmark::newStep), V and A from Newmark's
+  // relations for it; or U extrapolated, dU = dt V + dt^2/2 A, and V, A from the same relations
+  // (for gamma 1/2, beta 1/4: V + dt A and A) — docs/fe-core.md §4.
   m.U = m.Uc;
   m.V = (1.0 - gamma_ / beta_) * m.Vc + dt * (1.0 - 0.5 * gamma_ / beta_) * m.Ac;
   m.A = (1.0 - 0.5 / beta_) * m.Ac - m.Vc / (beta_ * dt);
+  if (predictor_ == Predictor::Extrapolated) {
+    // in place, no temporary: U += dU, V += c2 dU, A += c3 dU with dU = dt Vc + dt^2/2 Ac
+    m.U.noalias() += dt * m.Vc;
+    m.V.noalias() += c2_ * (dt * m.Vc);
+    m.A.noalias() += c3_ * (dt * m.Vc);
+  }
   m.domain.time = m.domain.committedTime + dt;
   m.domain.applyLoads(m.domain.time);
   m.pushPredictor(true);

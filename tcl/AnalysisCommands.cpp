@@ -189,15 +189,26 @@ void cmdIntegrator(Session& s, Args& a) {
     in = std::make_unique<LoadControl>(dl, Jd, mn, mx);
   } else if (type == "Newmark") {
     double g = a.number("gamma"), b = a.number("beta");
-    if (a.accept("-form")) {
-      std::string f = a.str("-form");
-      if (f != "D" && f != "d" && f != "displacement")
-        a.fail("-form " + f + " is not supported; only the displacement form D");
+    Newmark::Predictor pred = Newmark::Predictor::Kept;
+    while (a.more()) {
+      if (a.accept("-form")) {
+        std::string f = a.str("-form");
+        if (f != "D" && f != "d" && f != "displacement")
+          a.fail("-form " + f + " is not supported; only the displacement form D");
+      } else if (a.accept("-predictor")) {
+        // wrisees only (docs/fe-core.md §4): where Newton starts each step
+        const std::string p = a.str("-predictor (kept or extrapolated)");
+        if (p == "kept") pred = Newmark::Predictor::Kept;
+        else if (p == "extrapolated") pred = Newmark::Predictor::Extrapolated;
+        else a.fail("-predictor: expected kept (U of the last step, as OpenSees) or extrapolated, got '" + p + "'");
+      } else {
+        break;
+      }
     }
     noMore(a);
     if (b <= 0) a.fail("beta must be > 0");
     if (g <= 0) a.fail("gamma must be > 0");
-    in = std::make_unique<Newmark>(g, b);
+    in = std::make_unique<Newmark>(g, b, pred);
   } else {
     a.fail("unsupported integrator '" + type + "'; expected LoadControl or Newmark");
   }

@@ -26,6 +26,8 @@
 #   -irregularity prefix  rail irregularity files prefix.left and prefix.right (rows x z y in m,
 #                         e.g. from trackIrregularity; docs/irregularity.md), covering every
 #                         station of the run
+#   -predictor kept       Newmark's predictor: kept (U of the last step, as OpenSees) or
+#                         extrapolated (docs/fe-core.md §4; same converged steps, fewer iterations)
 #   -ySecondary 1.0       lateral semi-spacing of the secondary spring-dampers [m]
 #   -railElement 0.6      rail element length [m]
 #
@@ -78,7 +80,7 @@ if {$nSteps ne "crossing" && (![string is integer -strict $nSteps] || $nSteps < 
 }
 if {[llength $opts] % 2} { ml95Fail "options must be option/value pairs, got '$opts'" }
 array set o {-mu 0.3 -misalignment 1.0e-3 -profiles {} -cant 20 -bp {} -record {} -fallback 25
-             -wri {} -ySecondary 1.0 -railElement 0.6 -irregularity {}}
+             -wri {} -ySecondary 1.0 -railElement 0.6 -irregularity {} -predictor kept}
 foreach {k v} $opts {
   if {![info exists o($k)]} {
     ml95Fail "unknown option '$k' (expected one of [join [lsort [array names o]] {, }])"
@@ -129,6 +131,7 @@ if {$tangent eq "BP"} {
 if {$o(-record) ne "" && $tangent in {BP auto}} {
   ml95Fail "-record needs a reference tangent (CTS or perturb), not $tangent"
 }
+if {$o(-predictor) ni {kept extrapolated}} { ml95Fail "-predictor must be kept or extrapolated, got '$o(-predictor)'" }
 if {$o(-irregularity) ne ""} {
   foreach side {left right} {
     if {![file isfile $o(-irregularity).$side]} { ml95Fail "-irregularity: cannot read '$o(-irregularity).$side'" }
@@ -213,7 +216,7 @@ recorder Element -file $outDir/wheel_force.out -precision 10 -time -ele {*}$ml95
 recorder Node -file $outDir/deck_accel.out -precision 10 -time -node {*}$midNodes -dof 3 accel
 constraints Transformation; numberer RCM; system SparseGeneral
 set maxIter [expr {$tangent in {BP auto} ? 60 : 20}]
-test NormUnbalance 0.1 $maxIter; algorithm Newton; integrator Newmark 0.5 0.25
+test NormUnbalance 0.1 $maxIter; algorithm Newton; integrator Newmark 0.5 0.25 -predictor $o(-predictor)
 analysis Transient
 set result [runTransient $nSteps 0.001 $outDir/unbalance_norms.out "ml95 ($tangent, $speed m/s)" $ml95(wri)]
 dict with result {}

@@ -45,7 +45,11 @@ class LoadControl : public Integrator {
 
 class Newmark : public Integrator {
  public:
-  Newmark(double gamma, double beta);
+  /// Where Newton starts a step: U of the last step (OpenSees), or U extrapolated with the last
+  /// step's velocity and acceleration, U + dt V + dt^2/2 A (docs/fe-core.md §4). Same converged
+  /// steps; the second starts closer to them when the motion is smooth.
+  enum class Predictor { Kept, Extrapolated };
+  Newmark(double gamma, double beta, Predictor p = Predictor::Kept);
   bool isTransient() const override { return true; }
   void newStep(AnalysisModel& m, double dt) override;
   void update(AnalysisModel& m) override;
@@ -54,6 +58,7 @@ class Newmark : public Integrator {
 
  private:
   double gamma_, beta_;
+  Predictor predictor_;
 };
 
 }  // namespace wrisees

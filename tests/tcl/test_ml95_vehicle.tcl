@@ -4,6 +4,7 @@
 # (b) a short run at 30 m/s with the CTS equals the perturbation-tangent run (the converged
 #     steps of two tangents differ by what the 0.1 N tolerance allows: displacements by 1e-6
 #     of each history's range, contact forces by 0.1 N) with the same Newton iteration counts;
+# (b2) with the extrapolated predictor (docs/fe-core.md §4) the same steps, in fewer iterations;
 # (c) bad options are errors before anything is built or analysed;
 # (d) a user's own profile point files (-profiles, the published example's four-column layout:
 #     here a 1:20 cone and a circular crown, written by the test) run with the rail canted 1:20.
@@ -83,6 +84,27 @@ puts "CTS vs perturbation: largest difference of a lateral wheel force $worstQ N
 assertTrue "lateral wheel forces agree to the 0.1 N tolerance ($worstQ N)" {$worstQ <= 0.1}
 assertTrue "wheel loads agree to the 0.1 N tolerance ($worstP N)" {$worstP <= 0.1}
 
+# (b2)
+set outX [runExample 30 CTS $nSteps $::outDir/ml95_extrapolated {-predictor extrapolated}]
+lassign [iterCount $outX] sx ix
+puts "Newton iterations over $nSteps steps: predictor kept $ic, extrapolated $ix"
+assertTrue "extrapolated predictor: all steps" {$sx == $nSteps}
+assertTrue "extrapolated predictor: at most 60 % of the iterations ($ix against $ic)" {$ix <= 0.6 * $ic}
+foreach file {wheelset1_left_disp.out car_disp.out} {
+  set a [readRows $::outDir/ml95_cts/$file]
+  set b [readRows $::outDir/ml95_extrapolated/$file]
+  set ncol [llength [lindex $a 0]]
+  for {set c 1} {$c < $ncol} {incr c} {
+    set scale 0.0; set worst 0.0
+    foreach ra $a rb $b {
+      set scale [expr {max($scale, abs([lindex $ra $c]))}]
+      set worst [expr {max($worst, abs([lindex $ra $c] - [lindex $rb $c]))}]
+    }
+    assertTrue "$file column $c: both predictors converge to the same steps (diff $worst, scale $scale)" \
+        {$worst <= 1e-5 * $scale}
+  }
+}
+
 # (c) every error comes before the model is built: no model line in the output
 foreach {what args pattern} {
   "speed zero" {0} "*speed must be a number of m/s in (0, 150], got '0'*"
@@ -97,6 +119,7 @@ foreach {what args pattern} {
   "missing profile file" {30 CTS 10 x {-profiles {/no/wheel /no/rail}}} "*-profiles: cannot read '/no/wheel'*"
   "run past the bridge" {50 CTS 5000} "*past the bridge end*at most*steps*"
   "-bp with the CTS" {30 CTS 10 x {-bp net}} "*-bp is for tangent BP or auto, not CTS*"
+  "bad predictor" {30 CTS 10 x {-predictor linear}} "*-predictor must be kept or extrapolated, got 'linear'*"
 } {
   incr ::nChecks
   if {[catch {runExample {*}$args} msg] == 0} { error "FAIL $what: no error (output '$msg')" }

@@ -23,7 +23,7 @@ proc recurrence {m c k} {
   return $out
 }
 
-proc model1 {mode} {
+proc model1 {mode {predictor kept}} {
   global m k c P
   wipe
   model BasicBuilder -ndm 1 -ndf 1
@@ -39,18 +39,24 @@ proc model1 {mode} {
   timeSeries Linear 1 -factor $P
   pattern Plain 1 1 { load 2 1.0 }
   constraints Plain; numberer Plain; system BandGeneral
-  test NormUnbalance 1e-9 10; algorithm Newton; integrator Newmark 0.5 0.25
+  test NormUnbalance 1e-9 10; algorithm Newton; integrator Newmark 0.5 0.25 -predictor $predictor
   analysis Transient
 }
 
-foreach mode {dashpot alphaM betaK} {
-  model1 $mode
-  set ref [recurrence $m $c $k]
-  for {set i 0} {$i < $nSteps} {incr i} {
-    analyze 1 $dt
-    assertClose "$mode step [expr {$i+1}]" [nodeDisp 2 1] [lindex $ref $i] 1e-9 1e-12
+# The predictor (wrisees: -predictor kept, OpenSees', or extrapolated, U + dt V) only changes
+# where Newton starts: on this linear model both give the recurrence's steps.
+foreach predictor {kept extrapolated} {
+  foreach mode {dashpot alphaM betaK} {
+    model1 $mode $predictor
+    set ref [recurrence $m $c $k]
+    for {set i 0} {$i < $nSteps} {incr i} {
+      analyze 1 $dt
+      assertClose "$mode ($predictor) step [expr {$i+1}]" [nodeDisp 2 1] [lindex $ref $i] 1e-9 1e-12
+    }
   }
 }
+expectError "bad predictor" {integrator Newmark 0.5 0.25 -predictor linear} \
+    "*-predictor: expected kept (U of the last step, as OpenSees) or extrapolated, got 'linear'*"
 # Exact undamped ramp response u = P/k (t - sin(w t)/w); Newmark's period error (w dt)^2/12.
 model1 undamped
 set w [expr {sqrt($k/$m)}]
