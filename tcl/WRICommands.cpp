@@ -1,6 +1,8 @@
 // `element WRI tag wheelNode -rail n1 ... nN -v V -side left|right [options]`: the
 // wheel-rail interaction element (docs/commands.md §WRI, docs/wri-element.md).
 #include <cmath>
+#include <filesystem>
+#include <map>
 #include <cstdio>
 
 #include "CommandRegistry.h"
@@ -14,9 +16,38 @@ namespace {
 
 /// Profile from a file: 2 columns y z (default mm) or the 4-column OpenSees WRI example
 /// layout (index y z flag, metres, z from the wheel centre or from the rail node).
+std::shared_ptr<wri::Profile> readProfileFile(Args& a, const std::string& path, bool wheel, double r0,
+                                              double railTop, const std::string& units, bool flipY,
+                                              const std::string& datum);
+
+/// The same file read with the same options is one profile: a vehicle's eight wheels share it
+/// (read and reported once, not eight times). Keyed on the file's size and time as well, so an
+/// edited file is read again; weak pointers, so profiles go with their elements.
 std::shared_ptr<wri::Profile> profileFromFile(Args& a, const std::string& path, bool wheel,
                                               double r0, double railTop, const std::string& units,
                                               bool flipY, const std::string& datum) {
+  static std::map<std::string, std::weak_ptr<wri::Profile>> cache;
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  const auto time = ec ? std::filesystem::file_time_type{} : std::filesystem::last_write_time(path, ec);
+  char key[160];
+  std::snprintf(key, sizeof key, "|%d|%.17g|%.17g|%d|%llu|%lld|", wheel ? 1 : 0, r0, railTop, flipY ? 1 : 0,
+                static_cast<unsigned long long>(ec ? 0 : size),
+                static_cast<long long>(time.time_since_epoch().count()));
+  const std::string k = path + key + units + "|" + datum;
+  if (!ec) {
+    auto it = cache.find(k);
+    if (it != cache.end())
+      if (auto p = it->second.lock()) return p;
+  }
+  auto p = readProfileFile(a, path, wheel, r0, railTop, units, flipY, datum);
+  if (!ec) cache[k] = p;
+  return p;
+}
+
+std::shared_ptr<wri::Profile> readProfileFile(Args& a, const std::string& path, bool wheel, double r0,
+                                              double railTop, const std::string& units, bool flipY,
+                                              const std::string& datum) {
   int columns = 0;
   std::vector<std::pair<double, double>> pts;
   try {
