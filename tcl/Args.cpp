@@ -13,6 +13,16 @@ std::string Args::peek() const { return more() ? word(static_cast<int>(pos_)) : 
 
 void Args::fail(const std::string& msg) const { throw CommandError(context_ + ": " + msg); }
 
+std::vector<std::string> Args::list(const char* what, const std::string& failMsg) {
+  const std::string v = str(what);
+  int n = 0;
+  const char** words = nullptr;
+  if (Tcl_SplitList(interp_, v.c_str(), &n, &words) != TCL_OK) fail(failMsg + ", got '" + v + "'");
+  std::vector<std::string> out(words, words + n);
+  Tcl_Free(reinterpret_cast<char*>(words));
+  return out;
+}
+
 std::string Args::str(const char* what) {
   if (!more()) fail(std::string("missing ") + what);
   return word(static_cast<int>(pos_++));

@@ -8,13 +8,15 @@
 #include <string>
 #include <vector>
 
+#include "OptionWords.h"
+
 namespace wrisees {
 
 struct CommandError : std::runtime_error {
   explicit CommandError(const std::string& m) : std::runtime_error(m) {}
 };
 
-class Args {
+class Args final : public OptionWords {
  public:
   Args(Tcl_Interp* interp, int objc, Tcl_Obj* const objv[], std::string command);
 
@@ -24,26 +26,27 @@ class Args {
   const std::string& context() const { return context_; }
 
   int size() const { return objc_; }
-  std::size_t pos() const { return pos_; }
+  std::size_t pos() const override { return pos_; }
   void seek(std::size_t p) { pos_ = p; }
-  bool more() const { return static_cast<int>(pos_) < objc_; }
+  bool more() const override { return static_cast<int>(pos_) < objc_; }
   int remaining() const { return objc_ - static_cast<int>(pos_); }
-  std::string peek() const;
-  std::string word(int i) const;  ///< absolute index
+  std::string peek() const override;
+  std::string word(int i) const override;  ///< absolute index
   Tcl_Obj* obj(int i) const { return objv_[i]; }
 
-  std::string str(const char* what);
-  int integer(const char* what);
-  double number(const char* what);
+  std::string str(const char* what) override;
+  int integer(const char* what) override;
+  double number(const char* what) override;
   /// The next word if it is a number (does not consume otherwise).
   bool nextIsNumber() const;
   bool nextIsInteger() const;
   /// A braced list of numbers, or consecutive numbers up to the next non-number.
   std::vector<double> numberList(const char* what);
-  std::vector<int> integerList(const char* what);
+  std::vector<int> integerList(const char* what) override;
+  std::vector<std::string> list(const char* what, const std::string& failMsg) override;
   bool accept(const char* flag);  ///< consume the flag if it is next
 
-  [[noreturn]] void fail(const std::string& msg) const;
+  [[noreturn]] void fail(const std::string& msg) const override;
   Tcl_Interp* interp() const { return interp_; }
 
  private:
