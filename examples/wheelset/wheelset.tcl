@@ -14,7 +14,9 @@
 # systemOptions  options of the transient's `system SparseGeneral`, e.g. -fullFactor to
 #          refactorise the whole matrix every iteration instead of the low-rank update
 #          (docs/fe-core.md §5b; same iterates, for comparison); "-numberer Plain" in the
-#          list changes the equation numbering (round-off only: a sensitivity probe)
+#          list changes the equation numbering (round-off only: a sensitivity probe);
+#          "-predictor extrapolated" starts each Newmark step from U + dt V (docs/fe-core.md §4:
+#          the same steps in fewer iterations; default kept, as OpenSees and the paper)
 # misalignment  initial lateral offset of the wheelset [m] (default 1.0e-3, the paper's)
 #
 # Model reading (beyond the bridge, see examples/bridge/seven_span.tcl):
@@ -46,6 +48,11 @@ if {![string is double -strict $misalignment] || abs($misalignment) > 0.02} {
 set numberer RCM
 if {[set k [lsearch -exact $sysOpts -numberer]] >= 0} {
   set numberer [lindex $sysOpts [expr {$k + 1}]]
+  set sysOpts [lreplace $sysOpts $k [expr {$k + 1}]]
+}
+set predictor kept
+if {[set k [lsearch -exact $sysOpts -predictor]] >= 0} {
+  set predictor [lindex $sysOpts [expr {$k + 1}]]
   set sysOpts [lreplace $sysOpts $k [expr {$k + 1}]]
 }
 file mkdir $outDir
@@ -107,7 +114,7 @@ recorder Element -file $outDir/creepage_left.out -time -ele 90011 creepage
 constraints Transformation; numberer $numberer; system SparseGeneral {*}$sysOpts
 # The BP tangent is an approximation: Newton converges linearly near the end, so allow more.
 set maxIter [expr {$tangent in {BP auto} ? 60 : 20}]
-test NormUnbalance 0.1 $maxIter; algorithm Newton; integrator Newmark 0.5 0.25
+test NormUnbalance 0.1 $maxIter; algorithm Newton; integrator Newmark 0.5 0.25 -predictor $predictor
 analysis Transient
 # Newton as in the paper; a step where Newton cycles is retried with a line search, then in
 # 2, 4 and 8 sub-steps (examples/common/transient_driver.tcl; recorders then also write the
