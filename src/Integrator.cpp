@@ -65,13 +65,13 @@ void Newmark::newStep(AnalysisModel& m, double dt) {
   c2_ = gamma_ / (beta_ * dt);
   c3_ = 1.0 / (beta_ * dt * dt);
   // Predictor with the displacement kept (OpenSees Newmark::newStep), V and A from Newmark's
-  // relations for it; or U extrapolated, dU = dt V + dt^2/2 A, and V, A from the same relations
-  // (for gamma 1/2, beta 1/4: V + dt A and A) — docs/fe-core.md §4.
+  // relations for it; or U extrapolated by dU = dt V and V, A from the same relations (the
+  // corrector applied to dU) — docs/fe-core.md §4.
   m.U = m.Uc;
   m.V = (1.0 - gamma_ / beta_) * m.Vc + dt * (1.0 - 0.5 * gamma_ / beta_) * m.Ac;
   m.A = (1.0 - 0.5 / beta_) * m.Ac - m.Vc / (beta_ * dt);
   if (predictor_ == Predictor::Extrapolated) {
-    // in place, no temporary: U += dU, V += c2 dU, A += c3 dU with dU = dt Vc + dt^2/2 Ac
+    // in place, no temporary: U += dU, V += c2 dU, A += c3 dU with dU = dt Vc
     m.U.noalias() += dt * m.Vc;
     m.V.noalias() += c2_ * (dt * m.Vc);
     m.A.noalias() += c3_ * (dt * m.Vc);

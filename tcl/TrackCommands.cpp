@@ -1,7 +1,5 @@
 // `trackIrregularity`: synthesise left/right rail irregularity files from a track PSD
 // (docs/irregularity.md); the same parser and code as build/track_irregularity.
-#include <cmath>
-
 #include "CommandRegistry.h"
 #include "Session.h"
 #include "wri/TrackSpectra.h"
@@ -35,11 +33,8 @@ void cmdTrackIrregularity(Session&, Args& a) {
   put("files", files);
   put("points", Tcl_NewIntObj(static_cast<int>(s.x.size())));
   const char* names[4] = {"rmsVertical", "rmsAlignment", "rmsCrossLevel", "rmsGauge"};
-  for (int c = 0; c < 4; ++c) {
-    double q = 0;
-    for (double v : s.r[c]) q += v * v;
-    put(names[c], Tcl_NewDoubleObj(std::sqrt(q / static_cast<double>(s.r[c].size()))));
-  }
+  const std::array<double, 4> rms = s.rms();
+  for (int c = 0; c < 4; ++c) put(names[c], Tcl_NewDoubleObj(rms[c]));
   Tcl_SetObjResult(ip, res);
 }
 

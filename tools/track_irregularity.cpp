@@ -1,6 +1,5 @@
 // track_irregularity: left/right rail irregularity files from a track PSD, the same code and
 // options as the `trackIrregularity` Tcl command (docs/irregularity.md).
-#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -23,11 +22,8 @@ int main(int argc, char** argv) {
     const auto paths = wri::writeIrregularityFiles(req, s);
     const char* names[4] = {"vertical", "alignment", "cross-level", "gauge"};
     std::printf("track_irregularity: %zu points, %s and %s; RMS", s.x.size(), paths[0].c_str(), paths[1].c_str());
-    for (int c = 0; c < 4; ++c) {
-      double q = 0;
-      for (double v : s.r[c]) q += v * v;
-      std::printf(" %s %.3f mm%s", names[c], 1e3 * std::sqrt(q / static_cast<double>(s.r[c].size())), c < 3 ? "," : "\n");
-    }
+    const std::array<double, 4> rms = s.rms();
+    for (int c = 0; c < 4; ++c) std::printf(" %s %.3f mm%s", names[c], 1e3 * rms[c], c < 3 ? "," : "\n");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "track_irregularity: %s\n", e.what());
     return 1;

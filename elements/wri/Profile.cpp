@@ -1,6 +1,7 @@
 #include "Profile.h"
 
 #include "BoundedFile.h"
+#include "NumberRows.h"
 
 #include <algorithm>
 #include <cmath>
@@ -428,43 +429,15 @@ std::shared_ptr<PiecewiseProfile> makeCircleRail(double R, double halfWidth) {
 }
 
 std::vector<std::pair<double, double>> readProfilePoints(const std::string& path, int& columns) {
-  try {
-    checkInputFile(path, "profile file", kMaxTextInputBytes);
-  } catch (const std::runtime_error& e) {
-    throw std::invalid_argument(e.what());
-  }
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument("cannot open profile file '" + path + "'");
   std::vector<std::pair<double, double>> pts;
-  std::string line;
-  int lineNo = 0;
   columns = 0;
-  while (std::getline(in, line)) {
-    ++lineNo;
-    auto hash = line.find('#');
-    if (hash != std::string::npos) line.erase(hash);
-    for (char& ch : line)
-      if (ch == ',' || ch == ';' || ch == '\t') ch = ' ';
-    std::istringstream ss(line);
-    std::vector<double> v;
-    std::string tok;
-    while (ss >> tok) {
-      try {
-        std::size_t used;
-        v.push_back(std::stod(tok, &used));
-        if (used != tok.size()) throw std::invalid_argument(tok);
-      } catch (...) {
-        if (pts.empty() && v.empty()) { v.clear(); break; }  // a header line
-        throw std::invalid_argument("profile file '" + path + "' line " + std::to_string(lineNo) +
-                                    ": '" + tok + "' is not a number");
-      }
-    }
-    if (v.empty()) continue;
+  for (const NumberRow& row : readNumberRows(path, "profile file", true)) {
+    const std::vector<double>& v = row.values;
     if (v.size() != 2 && v.size() != 4)
-      throw std::invalid_argument("profile file '" + path + "' line " + std::to_string(lineNo) +
+      throw std::invalid_argument("profile file '" + path + "' line " + std::to_string(row.line) +
                                   ": expected two columns (y z) or four (index y z flag)");
     if (columns && static_cast<int>(v.size()) != columns)
-      throw std::invalid_argument("profile file '" + path + "' line " + std::to_string(lineNo) +
+      throw std::invalid_argument("profile file '" + path + "' line " + std::to_string(row.line) +
                                   ": the number of columns changes");
     columns = static_cast<int>(v.size());
     pts.push_back(columns == 2 ? std::make_pair(v[0], v[1]) : std::make_pair(v[1], v[2]));

@@ -2,12 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
-#include "BoundedFile.h"
+#include "NumberRows.h"
 
 namespace wri {
 
@@ -61,43 +58,20 @@ RailIrregularity::Value RailIrregularity::eval(double x) const {
 }
 
 std::shared_ptr<RailIrregularity> loadIrregularityFile(const std::string& path) {
-  try {
-    checkInputFile(path, "irregularity file", kMaxTextInputBytes);
-  } catch (const std::runtime_error& e) {
-    throw std::invalid_argument(e.what());
-  }
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument("cannot open irregularity file '" + path + "'");
   std::vector<double> x, z, y;
-  std::string line;
-  int lineNo = 0, columns = 0;
-  while (std::getline(in, line)) {
-    ++lineNo;
-    const auto hash = line.find('#');
-    if (hash != std::string::npos) line.erase(hash);
-    for (char& c : line)
-      if (c == ',' || c == ';' || c == '\t' || c == '\r') c = ' ';
-    std::istringstream ss(line);
-    std::vector<double> v;
-    std::string word;
-    while (ss >> word) {
-      char* end = nullptr;
-      const double d = std::strtod(word.c_str(), &end);
-      if (end == word.c_str() || *end != '\0')
-        throw std::invalid_argument("'" + path + "' line " + std::to_string(lineNo) + ": '" + word +
-                                    "' is not a number");
-      v.push_back(d);
-    }
-    if (v.empty()) continue;
+  std::size_t columns = 0;
+  for (const NumberRow& row : readNumberRows(path, "irregularity file", false)) {
+    const std::vector<double>& v = row.values;
+    const std::string where = "'" + path + "' line " + std::to_string(row.line);
     if (v.size() != 3 && v.size() != 4)
-      throw std::invalid_argument("'" + path + "' line " + std::to_string(lineNo) + ": expected 3 columns (x z y) or 4 (x z y 0), got " +
+      throw std::invalid_argument(where + ": expected 3 columns (x z y) or 4 (x z y 0), got " +
                                   std::to_string(v.size()));
-    if (columns == 0) columns = static_cast<int>(v.size());
-    if (static_cast<int>(v.size()) != columns)
-      throw std::invalid_argument("'" + path + "' line " + std::to_string(lineNo) + ": " + std::to_string(v.size()) +
-                                  " columns after " + std::to_string(columns) + "-column lines");
+    if (columns == 0) columns = v.size();
+    if (v.size() != columns)
+      throw std::invalid_argument(where + ": " + std::to_string(v.size()) + " columns after " +
+                                  std::to_string(columns) + "-column lines");
     if (columns == 4 && v[3] != 0.0)
-      throw std::invalid_argument("'" + path + "' line " + std::to_string(lineNo) +
+      throw std::invalid_argument(where +
                                   ": the fourth column must be 0 (its meaning in the published example's files is "
                                   "not documented, so a value there is refused rather than guessed)");
     x.push_back(v[0]);

@@ -4,12 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <random>
-#include <sstream>
 #include <stdexcept>
 
-#include "BoundedFile.h"
+#include "NumberRows.h"
 
 namespace wri {
 
@@ -82,43 +80,29 @@ TrackPSD namedPSD(const std::string& name) {
 }
 
 TrackPSD tablePSD(const std::string& path) {
-  try {
-    checkInputFile(path, "PSD file", kMaxTextInputBytes);
-  } catch (const std::runtime_error& e) {
-    throw std::invalid_argument(std::string("-psd file: ") + e.what());
-  }
-  std::ifstream in(path);
   TrackPSD p;
   p.kind = TrackPSD::Kind::Table;
   p.name = "file " + path;
-  std::string line;
-  int lineNo = 0;
-  while (std::getline(in, line)) {
-    ++lineNo;
-    const auto hash = line.find('#');
-    if (hash != std::string::npos) line.erase(hash);
-    std::istringstream ss(line);
+  std::vector<NumberRow> rows;
+  try {
+    rows = readNumberRows(path, "PSD file", false);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("-psd file: ") + e.what());
+  }
+  for (const NumberRow& r : rows) {
+    const std::string where = "-psd file '" + path + "' line " + std::to_string(r.line);
+    if (r.values.size() != 5)
+      throw std::invalid_argument(where + ": expected 5 numbers (Omega Sv Sa Sc Sg), got " +
+                                  std::to_string(r.values.size()));
     std::array<double, 5> row{};
-    int n = 0;
-    std::string word;
-    while (ss >> word) {
-      char* end = nullptr;
-      const double v = std::strtod(word.c_str(), &end);
-      if (end == word.c_str() || *end != '\0' || !std::isfinite(v) || n >= 5)
-        throw std::invalid_argument("-psd file '" + path + "' line " + std::to_string(lineNo) +
-                                    ": expected 5 numbers (Omega Sv Sa Sc Sg)");
-      row[n++] = v;
+    for (int c = 0; c < 5; ++c) {
+      row[c] = r.values[c];
+      if (!std::isfinite(row[c])) throw std::invalid_argument(where + ": a value is not finite");
     }
-    if (n == 0) continue;
-    if (n != 5)
-      throw std::invalid_argument("-psd file '" + path + "' line " + std::to_string(lineNo) +
-                                  ": expected 5 numbers (Omega Sv Sa Sc Sg), got " + std::to_string(n));
     if (!(row[0] > 0) || (!p.table.empty() && !(row[0] > p.table.back()[0])))
-      throw std::invalid_argument("-psd file '" + path + "' line " + std::to_string(lineNo) +
-                                  ": Omega must be positive and increase strictly");
+      throw std::invalid_argument(where + ": Omega must be positive and increase strictly");
     for (int c = 1; c < 5; ++c)
-      if (row[c] < 0)
-        throw std::invalid_argument("-psd file '" + path + "' line " + std::to_string(lineNo) + ": a PSD is negative");
+      if (row[c] < 0) throw std::invalid_argument(where + ": a PSD is negative");
     p.table.push_back(row);
   }
   if (p.table.size() < 2) throw std::invalid_argument("-psd file '" + path + "': needs at least 2 rows");
@@ -227,6 +211,16 @@ IrregularitySample synthesize(const IrregularityRequest& r) {
     s.yR[i] = s.r[1][i] - 0.5 * s.r[3][i];
   }
   return s;
+}
+
+std::array<double, 4> IrregularitySample::rms() const {
+  std::array<double, 4> out{};
+  for (int c = 0; c < 4; ++c) {
+    double q = 0;
+    for (double v : r[c]) q += v * v;
+    out[c] = r[c].empty() ? 0.0 : std::sqrt(q / static_cast<double>(r[c].size()));
+  }
+  return out;
 }
 
 std::array<std::string, 2> writeIrregularityFiles(const IrregularityRequest& r, const IrregularitySample& s) {

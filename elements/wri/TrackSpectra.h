@@ -48,6 +48,8 @@ struct IrregularitySample {
   std::vector<double> x;
   std::array<std::vector<double>, 4> r;  ///< v, a, c, g at x
   std::vector<double> zL, yL, zR, yR;    ///< left/right rail deviations (docs/irregularity.md §2)
+  /// RMS of v, a, c, g over the sample [m]
+  std::array<double, 4> rms() const;
 };
 
 /// Random-phase series r(x) = sum_k sqrt(2 S(Omega_k) dOmega) cos(Omega_k (x - x0) + phi_k),

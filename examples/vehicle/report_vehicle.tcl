@@ -13,14 +13,7 @@ set label(bp_own) "BPTS, vehicle-trained networks"
 set paper(30) {11508 8264}
 set paper(50) {16528 13004}
 
-proc readRows {file} {
-  set rows {}
-  if {![file exists $file]} { return $rows }
-  set f [open $file]
-  while {[gets $f line] >= 0} { if {[string trim $line] ne "" && [string index $line 0] ne "#"} { lappend rows $line } }
-  close $f
-  return $rows
-}
+source [file join [file dirname [info script]] .. common records.tcl]
 proc slurp {file} {
   if {![file exists $file]} { return "" }
   set f [open $file]; set t [read $f]; close $f; return $t

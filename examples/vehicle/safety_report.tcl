@@ -14,13 +14,10 @@ set f [open $dir/run_info.tcl]; set info [read $f]; close $f
 dict with info {}
 set pi [expr {acos(-1)}]
 
-proc readRows {file} {
+source [file join [file dirname [info script]] .. common records.tcl]
+proc needRows {file} {
   if {![file isfile $file]} { error "safety_report.tcl: missing $file" }
-  set rows {}
-  set f [open $file]
-  while {[gets $f line] >= 0} { if {[string trim $line] ne ""} { lappend rows $line } }
-  close $f
-  return $rows
+  return [readRows $file]
 }
 # Rows at the whole steps only (a sub-stepped retry also records its sub-step times), after the
 # run-in.
@@ -112,10 +109,10 @@ proc sperling {xs dt dir} {
 }
 proc pf {ok} { return [expr {$ok ? "pass" : "**FAIL**"}] }
 
-set qp [onSteps [readRows $dir/QP.out] $dt]
-set wf [onSteps [readRows $dir/wheel_force.out] $dt]
-set acc [onSteps [readRows $dir/car_accel.out] $dt]
-set deck [onSteps [readRows $dir/deck_accel.out] $dt]
+set qp [onSteps [needRows $dir/QP.out] $dt]
+set wf [onSteps [needRows $dir/wheel_force.out] $dt]
+set acc [onSteps [needRows $dir/car_accel.out] $dt]
+set deck [onSteps [needRows $dir/deck_accel.out] $dt]
 set n [llength $qp]
 if {$n < 10} { error "safety_report.tcl: only $n recorded steps in $dir" }
 set win [expr {max(1, int(round(2.0 / ($speed * $dt))))}]

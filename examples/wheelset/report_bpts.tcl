@@ -3,14 +3,7 @@
 # gnuplot when available.
 set out [lindex $argv 0]
 set variants [lrange $argv 1 end]
-proc readCols {file} {
-  set rows {}
-  if {![file exists $file]} { return $rows }
-  set f [open $file]
-  while {[gets $f line] >= 0} { if {[string trim $line] ne "" && [string index $line 0] ne "#"} { lappend rows $line } }
-  close $f
-  return $rows
-}
+source [file join [file dirname [info script]] .. common records.tcl]
 # Compare column col of b with a at a's times (b may hold extra sub-step rows).
 proc diffStats {a b col} {
   set at {}
@@ -75,10 +68,10 @@ foreach v [concat cts $variants] { if {[lindex $S($v) 5] ne ""} { puts $md "\n[e
 
 puts $md "\n## Left-wheel histories (paper Figs. 12-13), difference from the CTS\n"
 puts $md "| run | steps compared | max abs diff, lateral displacement \[m\] | RMS | peak (CTS) | first t with diff > 1 µm \[s\] | max abs diff, lateral acceleration \[m/s²\] | RMS | peak (CTS) |\n|---|---|---|---|---|---|---|---|---|"
-set dc [readCols $out/cts/left_wheel_disp.out]; set ac [readCols $out/cts/left_wheel_accel.out]
+set dc [readRows $out/cts/left_wheel_disp.out]; set ac [readRows $out/cts/left_wheel_accel.out]
 foreach v $variants {
-  lassign [diffStats $dc [readCols $out/bp_$v/left_wheel_disp.out] 1] n dmax drms dpeak dfirst
-  lassign [diffStats $ac [readCols $out/bp_$v/left_wheel_accel.out] 1] n2 amax arms apeak
+  lassign [diffStats $dc [readRows $out/bp_$v/left_wheel_disp.out] 1] n dmax drms dpeak dfirst
+  lassign [diffStats $ac [readRows $out/bp_$v/left_wheel_accel.out] 1] n2 amax arms apeak
   puts $md "| [label $v] | $n | [format %.3e $dmax] | [format %.3e $drms] | [format %.3e $dpeak] | $dfirst | [format %.3e $amax] | [format %.3e $arms] | [format %.3e $apeak] |"
 }
 
@@ -104,7 +97,7 @@ foreach t {0.500 1.500 2.500} {
   foreach v [concat cts $variants] {
     set dir [expr {$v eq "cts" ? "cts" : "bp_$v"}]
     set line ""
-    foreach row [readCols $out/$dir/unbalance_norms.out] { if {[lindex $row 0] eq $t} { set line [lrange $row 1 end] } }
+    foreach row [readRows $out/$dir/unbalance_norms.out] { if {[lindex $row 0] eq $t} { set line [lrange $row 1 end] } }
     puts $md "| $t | [expr {$v eq "cts" ? "CTS" : [label $v]}] | [join [lmap x $line {format %.3g $x}] {, }] |"
   }
 }

@@ -46,8 +46,8 @@ class LoadControl : public Integrator {
 class Newmark : public Integrator {
  public:
   /// Where Newton starts a step: U of the last step (OpenSees), or U extrapolated with the last
-  /// step's velocity and acceleration, U + dt V + dt^2/2 A (docs/fe-core.md §4). Same converged
-  /// steps; the second starts closer to them when the motion is smooth.
+  /// step's velocity, U + dt V (docs/fe-core.md §4). Same converged steps; the second starts
+  /// closer to them when the motion is smooth.
   enum class Predictor { Kept, Extrapolated };
   Newmark(double gamma, double beta, Predictor p = Predictor::Kept);
   bool isTransient() const override { return true; }

@@ -13,24 +13,13 @@ proc runExample {dir sysOpts} {
 }
 set outLow [runExample $::outDir/ws_lowrank ""]
 set outFull [runExample $::outDir/ws_full -fullFactor]
-proc readCols {file} {
-  set f [open $file]; set rows {}
-  while {[gets $f line] >= 0} { if {[string trim $line] ne ""} { lappend rows $line } }
-  close $f
-  return $rows
-}
 foreach file {left_wheel_disp.out left_wheel_accel.out contact_left.out contact_right.out creepage_left.out} {
-  set a [readCols $::outDir/ws_lowrank/$file]
-  set b [readCols $::outDir/ws_full/$file]
+  set a [readRows $::outDir/ws_lowrank/$file]
+  set b [readRows $::outDir/ws_full/$file]
   assertTrue "$file: same number of records" {[llength $a] == [llength $b] && [llength $a] >= $nSteps}
   set ncol [llength [lindex $a 0]]
   for {set c 1} {$c < $ncol} {incr c} {
-    set scale 0.0; set worst 0.0
-    foreach ra $a rb $b {
-      set x [lindex $ra $c]; set y [lindex $rb $c]
-      set scale [expr {max($scale, abs($y))}]
-      set worst [expr {max($worst, abs($x - $y))}]
-    }
+    lassign [columnDiff $a $b $c b] worst scale
     # Contact forces are recorded with 6 significant digits; displacements with 12.
     # Accelerations carry the displacements' round-off times 4/dt^2 = 4e6; the vertical one is
     # small (0.16 m/s^2 peak), so it is held to 1e-8 of its peak, the displacements to 1e-9.

@@ -46,24 +46,13 @@ lassign [iterCount $outC] sc ic
 lassign [iterCount $outP] sp ip
 assertTrue "both runs complete ($sc, $sp steps)" {$sc == $nSteps && $sp == $nSteps}
 assertTrue "same Newton iterations (CTS $ic, perturb $ip)" {$ic == $ip}
-proc readRows {file} {
-  set f [open $file]; set rows {}
-  while {[gets $f line] >= 0} { if {[string trim $line] ne ""} { lappend rows $line } }
-  close $f
-  return $rows
-}
 foreach file {wheelset1_left_disp.out car_disp.out bogies_disp.out wheelsets_lateral.out} {
   set a [readRows $::outDir/ml95_cts/$file]
   set b [readRows $::outDir/ml95_perturb/$file]
   assertTrue "$file: $nSteps records in both" {[llength $a] == $nSteps && [llength $b] == $nSteps}
   set ncol [llength [lindex $a 0]]
   for {set c 1} {$c < $ncol} {incr c} {
-    set scale 0.0; set worst 0.0
-    foreach ra $a rb $b {
-      set x [lindex $ra $c]; set y [lindex $rb $c]
-      set scale [expr {max($scale, abs($x))}]
-      set worst [expr {max($worst, abs($x - $y))}]
-    }
+    lassign [columnDiff $a $b $c] worst scale
     assertTrue "$file column $c: CTS and perturbation histories agree (diff $worst, scale $scale)" \
         {$worst <= 1e-6 * $scale}
   }
@@ -95,11 +84,7 @@ foreach file {wheelset1_left_disp.out car_disp.out} {
   set b [readRows $::outDir/ml95_extrapolated/$file]
   set ncol [llength [lindex $a 0]]
   for {set c 1} {$c < $ncol} {incr c} {
-    set scale 0.0; set worst 0.0
-    foreach ra $a rb $b {
-      set scale [expr {max($scale, abs([lindex $ra $c]))}]
-      set worst [expr {max($worst, abs([lindex $ra $c] - [lindex $rb $c]))}]
-    }
+    lassign [columnDiff $a $b $c] worst scale
     assertTrue "$file column $c: both predictors converge to the same steps (diff $worst, scale $scale)" \
         {$worst <= 1e-5 * $scale}
   }

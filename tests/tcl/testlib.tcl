@@ -23,6 +23,25 @@ proc expectError {what script pattern} {
 }
 proc done {} { puts stdout "ok: $::nChecks checks" }
 
+# The non-blank lines of a recorder file, each a list of numbers.
+proc readRows {file} {
+  set f [open $file]; set rows {}
+  while {[gets $f line] >= 0} { if {[string trim $line] ne ""} { lappend rows $line } }
+  close $f
+  return $rows
+}
+# Largest |a - b| over the rows of column c of two recorder histories, and the scale: the
+# largest |value| of the history named by scaleFrom (a or b). Returns {worst scale}.
+proc columnDiff {a b c {scaleFrom a}} {
+  set scale 0.0; set worst 0.0
+  foreach ra $a rb $b {
+    set x [lindex $ra $c]; set y [lindex $rb $c]
+    set scale [expr {max($scale, abs($scaleFrom eq "a" ? $x : $y))}]
+    set worst [expr {max($worst, abs($x - $y))}]
+  }
+  return [list $worst $scale]
+}
+
 # Independent Hertz for a cylinder r0 on a circular crown R (exact elliptic integrals by the
 # arithmetic-geometric mean, written here apart from the kernel): A = 1/(2 r0), B = 1/(2 R),
 # q = A/B, e^2 from q = (1-m)(K-E)/(E-(1-m)K). Returns a dict with A, B, Es = E/(2(1-nu^2)),
