@@ -13,38 +13,29 @@ namespace wrisees {
 
 namespace {
 
-
-/// Profile from a file: 2 columns y z (default mm) or the 4-column OpenSees WRI example
-/// layout (index y z flag, metres, z from the wheel centre or from the rail node).
-std::shared_ptr<wri::Profile> readProfileFile(OptionWords& a, const std::string& path, bool wheel, double r0,
-                                              double railTop, const std::string& units, bool flipY,
-                                              const std::string& datum);
-
-/// The same file read with the same options is one profile: a vehicle's eight wheels share it
-/// (read and reported once, not eight times). Keyed on the file's size and time as well, so an
-/// edited file is read again; weak pointers, so profiles go with their elements.
-std::shared_ptr<wri::Profile> profileFromFile(OptionWords& a, const std::string& path, bool wheel,
-                                              double r0, double railTop, const std::string& units,
-                                              bool flipY, const std::string& datum) {
-  static std::map<std::string, std::weak_ptr<wri::Profile>> cache;
+/// A file read with the same options is one object shared by the elements that name it (a
+/// vehicle's eight wheels: read, checked and reported once, not eight times). Keyed on the
+/// file's size and time as well, so an edited file is read again; weak pointers, so the objects
+/// go with their elements.
+template <class T, class Load>
+std::shared_ptr<T> sharedFromFile(const std::string& path, const std::string& options, Load load) {
+  static std::map<std::string, std::weak_ptr<T>> cache;
   std::error_code ec;
   const auto size = std::filesystem::file_size(path, ec);
   const auto time = ec ? std::filesystem::file_time_type{} : std::filesystem::last_write_time(path, ec);
-  char key[160];
-  std::snprintf(key, sizeof key, "|%d|%.17g|%.17g|%d|%llu|%lld|", wheel ? 1 : 0, r0, railTop, flipY ? 1 : 0,
-                static_cast<unsigned long long>(ec ? 0 : size),
-                static_cast<long long>(time.time_since_epoch().count()));
-  const std::string k = path + key + units + "|" + datum;
-  if (!ec) {
-    auto it = cache.find(k);
-    if (it != cache.end())
-      if (auto p = it->second.lock()) return p;
-  }
-  auto p = readProfileFile(a, path, wheel, r0, railTop, units, flipY, datum);
-  if (!ec) cache[k] = p;
+  if (ec) return load();  // the loader gives the error
+  const std::string key = path + "|" + std::to_string(size) + "|" +
+                          std::to_string(time.time_since_epoch().count()) + "|" + options;
+  auto it = cache.find(key);
+  if (it != cache.end())
+    if (auto p = it->second.lock()) return p;
+  std::shared_ptr<T> p = load();
+  cache[key] = p;
   return p;
 }
 
+/// Profile from a file: 2 columns y z (default mm) or the 4-column OpenSees WRI example
+/// layout (index y z flag, metres, z from the wheel centre or from the rail node).
 std::shared_ptr<wri::Profile> readProfileFile(OptionWords& a, const std::string& path, bool wheel, double r0,
                                               double railTop, const std::string& units, bool flipY,
                                               const std::string& datum) {
@@ -103,6 +94,16 @@ std::shared_ptr<wri::Profile> readProfileFile(OptionWords& a, const std::string&
     a.fail("profile file '" + path + "': the profile is " + std::to_string(width) +
            " m wide; expected 0.01-0.5 m (check -fileUnits mm|m; two-column files are read in mm)");
   return p;
+}
+
+std::shared_ptr<wri::Profile> profileFromFile(OptionWords& a, const std::string& path, bool wheel,
+                                              double r0, double railTop, const std::string& units,
+                                              bool flipY, const std::string& datum) {
+  char opts[96];
+  std::snprintf(opts, sizeof opts, "%d|%.17g|%.17g|%d|", wheel ? 1 : 0, r0, railTop, flipY ? 1 : 0);
+  return sharedFromFile<wri::Profile>(path, opts + units + "|" + datum, [&] {
+    return readProfileFile(a, path, wheel, r0, railTop, units, flipY, datum);
+  });
 }
 
 bool referenceMode(const std::string& v, wri::TangentMode& m) {
@@ -252,7 +253,9 @@ WRISpec parseWRI(OptionWords& a) {
     } else if (f == "-irregularity") {
       const std::string path = a.str("-irregularity file (rows x z y in m)");
       try {
-        st.irregularity = wri::loadIrregularityFile(path);
+        st.irregularity = sharedFromFile<const wri::RailIrregularity>(path, "", [&] {
+          return std::shared_ptr<const wri::RailIrregularity>(wri::loadIrregularityFile(path));
+        });
       } catch (const std::exception& e) {
         a.fail(std::string("-irregularity: ") + e.what());
       }
