@@ -19,6 +19,15 @@ foreach signal {KILL TERM} {
   set file $::outDir/durable_$signal.out
   set reported [runAndKill $signal $file]
   set f [open $file]; set data [read $f]; close $f
+  # One write per line is whole against everything but SIGKILL landing inside a write that
+  # crosses a 4 KiB page of the file: Linux checks for a fatal signal between pages and stops
+  # there (seen once in ~100 runs on a loaded machine). The cut is then exactly on a page
+  # boundary and belongs to a step not yet reported; every line before it is whole.
+  if {[string index $data end] ne "\n"} {
+    assertTrue "$signal: a line is cut only by SIGKILL, on a 4096-byte page boundary ([string length $data] bytes)" \
+        {$signal eq "KILL" && [string length $data] % 4096 == 0}
+    set data [string range $data 0 [string last "\n" $data]]
+  }
   assertTrue "$signal: the file ends with a newline (whole lines)" {[string index $data end] eq "\n"}
   set lines [split [string trimright $data \n] \n]
   assertTrue "$signal: at least the $reported committed steps are in the file ([llength $lines] lines)" {[llength $lines] >= $reported}

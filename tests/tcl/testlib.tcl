@@ -25,9 +25,11 @@ proc done {} { puts stdout "ok: $::nChecks checks" }
 
 # The non-blank lines of a recorder file, each a list of numbers.
 proc readRows {file} {
-  set f [open $file]; set rows {}
-  while {[gets $f line] >= 0} { if {[string trim $line] ne ""} { lappend rows $line } }
-  close $f
+  set f [open $file]; set data [read $f]; close $f
+  # an unterminated last line is a fragment cut by SIGKILL (docs/commands.md, Durability)
+  if {[string index $data end] ne "\n"} { set data [string range $data 0 [string last "\n" $data]] }
+  set rows {}
+  foreach line [split $data \n] { if {[string trim $line] ne ""} { lappend rows $line } }
   return $rows
 }
 # Largest |a - b| over the rows of column c of two recorder histories, and the scale: the
