@@ -33,12 +33,23 @@ find_package(Threads REQUIRED)  # BP training runs its network groups on worker 
 
 # The FE core and the elements: a library with no Tcl types, shared by the
 # interpreter, the tests and (later) the OpenSees plugin.
-file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp elements/*.cpp elements/wri/*.cpp)
+# The WRI element's framework-free part: contact kernel, BPTS, the one contact state with its
+# tangent policy (WRIContact) and the option parser. Position-independent, because the OpenSees
+# plugin (elements/opensees) links the same objects into WRI.so.
+file(GLOB KERNEL_SOURCES CONFIGURE_DEPENDS elements/wri/*.cpp)
+list(APPEND KERNEL_SOURCES elements/WRIContact.cpp elements/WRIOptionParser.cpp)
+add_library(wrikernel STATIC ${KERNEL_SOURCES})
+set_target_properties(wrikernel PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(wrikernel PUBLIC include elements)
+target_link_libraries(wrikernel PUBLIC Eigen3::Eigen Threads::Threads)
+target_compile_definitions(wrikernel PUBLIC EIGEN_MPL2_ONLY)
+
+file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp elements/*.cpp)
+list(REMOVE_ITEM CORE_SOURCES ${CMAKE_SOURCE_DIR}/elements/WRIContact.cpp ${CMAKE_SOURCE_DIR}/elements/WRIOptionParser.cpp)
 add_library(wricore STATIC ${CORE_SOURCES})
 target_include_directories(wricore PUBLIC include elements
   ${SUITESPARSE_INCLUDE_DIR} ${SPECTRA_INCLUDE_DIR})
-target_link_libraries(wricore PUBLIC Eigen3::Eigen ${UMFPACK_LIB} ${CHOLMOD_LIB} ${KLU_LIB} ${BTF_LIB} ${COLAMD_LIB} ${AMD_LIB} ${SSCONFIG_LIB} Threads::Threads)
-target_compile_definitions(wricore PUBLIC EIGEN_MPL2_ONLY)
+target_link_libraries(wricore PUBLIC wrikernel ${UMFPACK_LIB} ${CHOLMOD_LIB} ${KLU_LIB} ${BTF_LIB} ${COLAMD_LIB} ${AMD_LIB} ${SSCONFIG_LIB})
 
 # The Tcl command layer.
 file(GLOB TCL_SOURCES CONFIGURE_DEPENDS tcl/*.cpp)

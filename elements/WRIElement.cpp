@@ -1,13 +1,9 @@
 #include "WRIElement.h"
 
-#include <algorithm>
-#include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "wrisees/Domain.h"
 #include "wrisees/Error.h"
-#include "wri/BPTraining.h"
 
 namespace wrisees {
 
@@ -22,348 +18,37 @@ std::vector<int> joinNodes(int wheel, const std::vector<int>& rails) {
 }  // namespace
 
 WRIElement::WRIElement(int tag, int wheelNode, std::vector<int> railNodes, WRIOptions opt)
-    : Element(tag, joinNodes(wheelNode, railNodes)), opt_(std::move(opt)) {}
+    : Element(tag, joinNodes(wheelNode, railNodes)), contact_(tag, std::move(opt)) {}
 
 void WRIElement::setUp(Domain& d) {
-  const std::string who = "element WRI " + std::to_string(tag());
   domain_ = &d;
   for (Node* n : nodes_)
     if (n->ndf() != 6 || n->ndm() != 3)
-      throw InputError(who + ": node " + std::to_string(n->tag()) + " needs ndm 3 and 6 DOFs");
-  if (nodes_.size() < 3) throw InputError(who + ": -rail needs at least two rail nodes");
-  railX_.clear();
+      throw InputError("element WRI " + std::to_string(tag()) + ": node " + std::to_string(n->tag()) +
+                       " needs ndm 3 and 6 DOFs");
+  std::vector<Eigen::Vector3d> rails;
+  std::vector<int> tags;
   for (std::size_t k = 1; k < nodes_.size(); ++k) {
-    const double x = nodes_[k]->crd().x();
-    if (!railX_.empty() && !(x > railX_.back()))
-      throw InputError(who + ": rail nodes must be listed in increasing x (node " +
-                       std::to_string(nodes_[k]->tag()) + " at x = " + std::to_string(x) + ")");
-    railX_.push_back(x);
+    rails.push_back(nodes_[k]->crd());
+    tags.push_back(nodes_[k]->tag());
   }
-  wheelRef_ = nodes_[0]->crd();
-  // Nominal lateral position (docs/wri-element.md): the wheel node is the tread datum; the
-  // rail-profile origin sits where the gauge rule puts it relative to the datum.
-  wri::ContactSetup s = opt_.setup;
-  const double side = s.side;
-  double dNominal = 0.0;
-  if (opt_.railOffsetGiven) dNominal = opt_.railOffset;
-  else if (opt_.standardGauge) dNominal = wri::railOriginForGauge(*s.rail, s.cant) - 0.75;
-  const double relative = side * (nodes_[1]->crd().y() - wheelRef_.y());
-  s.railOffset = dNominal - relative;
-  kernel_ = std::make_unique<wri::ContactKernel>(s);
-  if (opt_.useBP) {
-    if (!opt_.bp) throw InputError(who + ": -tangent BP needs -bp networkFile");
-    bp_ = opt_.bp;
-    try {
-      wri::layoutOf(*opt_.bp);
-    } catch (const std::exception& e) {
-      throw InputError(who + ": -bp: " + e.what());
-    }
-  }
-  if (!opt_.recordFile.empty()) {
-    try {
-      recorder_ = std::make_unique<wri::SampleWriter>(opt_.recordFile, opt_.tangent, s.side);
-    } catch (const std::exception& e) {
-      throw InputError(who + ": -record: " + e.what());
-    }
-  }
-  R_.setZero(18, 1);
-  K_.setZero(18, 18);
-  C_.setZero(18, 18);
-  u_.setZero();
-  v_.setZero();
-  station_ = wheelRef_.x();
-  locate(station_, 0.0);
-  if (opt_.seatOnRail) {
-    // docs/wri-element.md, "Vertical datum": the reference state just touches, so that a wheel
-    // placed at its nominal height (a ~0.1 mm profile gap) is held from the first iteration.
-    geom_.xStation = station_;
-    seatShift_ = kernel_->touchingShift(geom_);
-    if (std::fabs(seatShift_) > kMaxSeatShift) {
-      char msg[320];
-      std::snprintf(msg, sizeof msg,
-                    ": the wheel node is %.2f mm %s the rail at its reference position (more than %.0f mm); place "
-                    "the wheel centre r0 above the rail top, or give -datum nodes to keep the coordinates as they are",
-                    1e3 * std::fabs(seatShift_), seatShift_ > 0 ? "above" : "into", 1e3 * kMaxSeatShift);
-      throw InputError(who + msg);
-    }
-    wheelRef_.z() -= seatShift_;
-    geom_.wheel = wheelRef_;
-  }
+  contact_.setUp(nodes_[0]->crd(), rails, tags);
   update();
 }
 
-void WRIElement::startAnalysis(bool transient, double time) {
-  moving_ = transient;
-  if (transient && !t0Set_) {
-    t0_ = time;
-    t0Set_ = true;
-  }
-}
-
-void WRIElement::locate(double x, double ux) {
-  const int nseg = numSegments();
-  auto range = [&] {
-    return " (rail nodes from x = " + std::to_string(railX_.front()) + " to " + std::to_string(railX_.back()) + ")";
-  };
-  // The station (time and speed alone) beyond the rail is the model's end: an error. The wheel's
-  // own ux may carry the contact up to kRailEndTolerance past an end node, where the end
-  // segment's shape functions extend smoothly (a wheel starting on the first node must survive
-  // a nanometre of backward motion); further, it is a diverging iterate: a failed step.
-  if (x < railX_.front() - 1e-12 || x > railX_.back() + 1e-12)
-    throw InputError("element WRI " + std::to_string(tag()) + ": the wheel's station x = " + std::to_string(x) +
-                     " m at t = " + std::to_string(domain_ ? domain_->time : 0.0) +
-                     " s has run past the end of its rail" + range() + "; extend the rail or stop the run earlier");
-  if (x + ux < railX_.front() - kRailEndTolerance || x + ux > railX_.back() + kRailEndTolerance)
-    throw StepFailure("element WRI " + std::to_string(tag()) + ": the trial wheel displacement ux = " +
-                      std::to_string(ux) + " m carries the contact more than " +
-                      std::to_string(kRailEndTolerance) + " m past the end of the rail (a diverging iteration)" +
-                      range());
-  // docs/wri-element.md, "Irregularity": the file must cover every station the wheel reaches.
-  if (const auto& irr = opt_.setup.irregularity) {
-    if (x < irr->xmin() - 1e-12 || x > irr->xmax() + 1e-12)
-      throw InputError("element WRI " + std::to_string(tag()) + ": the wheel's station x = " + std::to_string(x) +
-                       " m at t = " + std::to_string(domain_ ? domain_->time : 0.0) +
-                       " s is outside its -irregularity file (x from " + std::to_string(irr->xmin()) + " to " +
-                       std::to_string(irr->xmax()) + " m); extend the file or stop the run earlier");
-    if (x + ux < irr->xmin() - kRailEndTolerance || x + ux > irr->xmax() + kRailEndTolerance)
-      throw StepFailure("element WRI " + std::to_string(tag()) + ": the trial wheel displacement ux = " +
-                        std::to_string(ux) + " m carries the contact past the end of its -irregularity file "
-                        "(a diverging iteration)");
-  }
-  x += ux;
-  int k = seg_;
-  while (k > 0 && x < railX_[k]) --k;
-  while (k < nseg - 1 && x >= railX_[k + 1]) ++k;
-  seg_ = k;
-  active_ = {nodes_[0], nodes_[k + 1], nodes_[k + 2]};
-  geom_.wheel = wheelRef_;
-  geom_.railI = nodes_[k + 1]->crd();
-  geom_.railJ = nodes_[k + 2]->crd();
-}
-
 void WRIElement::update() {
-  // Station: x = x_wheel + V (t - t0) during transient analyses (the wheel's own ux is added
-  // by the kernel so that the shape-function dependence is in the tangent).
-  const double t = domain_ ? domain_->time : 0.0;
-  station_ = wheelRef_.x() + ((moving_ && t0Set_) ? opt_.setup.V * (t - t0_) : 0.0);
-  locate(station_, nodes_[0]->trialDisp[0]);
-  geom_.xStation = station_;
-  geom_.rolling = moving_;  // static stages: no rolling, so no creep (docs/wri-element.md)
+  const int k = contact_.locate(domain_ ? domain_->time : 0.0, nodes_[0]->trialDisp[0]);
+  active_ = {nodes_[0], nodes_[k + 1], nodes_[k + 2]};
   for (int a = 0; a < 3; ++a) {
     u_.segment<6>(6 * a) = active_[a]->trialDisp;
     v_.segment<6>(6 * a) = active_[a]->trialVel;
   }
-  result_ = kernel_->evaluate(geom_, u_, v_);
-  if (!result_.R.allFinite())
-    throw StepFailure("element WRI " + std::to_string(tag()) + ": non-finite contact force (diverging iteration)");
-  R_ = result_.R;
-  tangentValid_ = false;
-}
-
-void WRIElement::bpTangent() {
-  // BPTS (paper Eq. 4) in transient analyses (the network is trained on them; static stages
-  // such as the gravity preload use the reference tangent): the network gives dR_w/du and
-  // dR_r/du (and /dv); the rail-node rows follow from the shape functions, R_b = S^T R_r.
-  // R itself stays the kernel's, so converged answers are exact.
-  if (opt_.fallbackIter > 0 && bpFormsThisStep_ >= opt_.fallbackIter) {
-    ++abandonedForms_;
-    throw StepFailure("element WRI " + std::to_string(tag()) + ": the BP tangent did not converge in " +
-                              std::to_string(opt_.fallbackIter) + " iterations");
-  }
-  ++bpFormsThisStep_;
-  ++bpForms_;
-  const wri::Mat6x12 S = kernel_->shapeMatrix(geom_, u_);
-  wri::predictTangentBlocks(*bp_, u_, v_, result_.xi, S, bpWork_, tan_.dRw_du, tan_.dRr_du, tan_.dRw_dv,
-                            tan_.dRr_dv);
-  K_.topRows(6) = tan_.dRw_du;
-  K_.bottomRows(12).noalias() = S.transpose() * tan_.dRr_du;
-  C_.topRows(6) = tan_.dRw_dv;
-  C_.bottomRows(12).noalias() = S.transpose() * tan_.dRr_dv;
-  if (result_.nPatches == 0) {  // lift-off: exactly zero, whatever the network says
-    K_.setZero();
-    C_.setZero();
-  }
-}
-
-void WRIElement::ensureTangent() {
-  if (tangentValid_) return;
-  if (trainPending_ && moving_) trainNow();
-  if (usingBP()) {
-    bpTangent();
-    tangentValid_ = true;
-    return;
-  }
-  // Same state as the last update: its search is reused.
-  kernel_->evaluate(geom_, u_, v_, opt_.tangent, tan_, opt_.perturbStep, &result_.peaks);
-  K_ = tan_.K;
-  C_ = tan_.C;
-  tangentValid_ = true;
-  const bool collect = opt_.autoBP && !bp_ && moving_;
-  if ((recorder_ || collect) && result_.nPatches > 0) {
-    // One sample per Newton iteration (paper §2.2 step 1): X = [u; v], Y = the blocks of Eq. (4).
-    wri::Sample smp;
-    smp.time = domain_ ? domain_->time : 0.0;
-    smp.xi = result_.xi;
-    smp.segment = seg_;
-    smp.L = geom_.railJ.x() - geom_.railI.x();
-    smp.u = u_;
-    smp.v = v_;
-    smp.dRw_du = tan_.dRw_du;
-    smp.dRr_du = tan_.dRr_du;
-    smp.dRw_dv = tan_.dRw_dv;
-    smp.dRr_dv = tan_.dRr_dv;
-    if (recorder_) recorder_->write(smp);
-    if (collect) memory_.push_back(smp);
-  }
+  contact_.evaluate(u_, v_);
 }
 
 void WRIElement::commit() {
   Element::commit();
-  bpFormsThisStep_ = 0;
-  if (!moving_) return;
-  ++transientSteps_;
-  // Train at the next tangent formation (inside the analysis' error handling, not here).
-  if (opt_.autoBP && !bp_ && transientSteps_ >= opt_.trainAfter) trainPending_ = true;
-}
-
-void WRIElement::trainNow() {
-  // Paper §2.2, end: train once enough samples exist, then continue with the network.
-  const std::string who = "element WRI " + std::to_string(tag());
-  wri::TrainingSummary sum;
-  std::shared_ptr<wri::BPNetwork> net;
-  try {
-    net = std::make_shared<wri::BPNetwork>(wri::trainFromSamples(memory_, opt_.trainInputs, opt_.train, &sum));
-    if (!opt_.bpOut.empty()) net->save(opt_.bpOut);
-  } catch (const std::exception& e) {
-    throw NumericalError(who + ": -tangent auto: training after " + std::to_string(transientSteps_) +
-                         " steps failed: " + e.what());
-  }
-  trainSeconds_ = sum.seconds;
-  std::fprintf(stderr,
-               "%s: trained the BP tangent on %d samples after %ld steps in %.1f s (validation MSE K %.2e-%.2e, "
-               "C %.2e-%.2e); continuing with the BPTS\n",
-               who.c_str(), sum.samples, transientSteps_, sum.seconds, sum.mseK[0], sum.mseK[1], sum.mseC[0],
-               sum.mseC[1]);
-  bp_ = net;
-  trainPending_ = false;
-  memory_.clear();
-  memory_.shrink_to_fit();
-}
-
-bool WRIElement::useReferenceTangent(bool on) {
-  if (!on) {
-    reference_ = false;
-    return false;
-  }
-  if (opt_.fallbackIter < 0 || !usingBP()) return false;
-  reference_ = true;
-  bpFormsThisStep_ = 0;
-  ++fallbackSteps_;
-  return true;
-}
-
-MatRef WRIElement::tangent() {
-  ensureTangent();
-  return K_;
-}
-
-MatRef WRIElement::damping() {
-  ensureTangent();
-  return C_;
-}
-
-bool WRIElement::response(const std::vector<std::string>& args, std::vector<double>& out) {
-  if (args.empty()) return false;
-  const std::string& a = args[0];
-  const wri::ContactResult& r = result_;
-  const bool c = r.nPatches > 0;
-  const wri::PatchInfo& p = r.patch[0];
-  out.clear();
-  if (a == "contactForce") {
-    // N, Fx, Fy, Mz of each patch (the second patch is zero when there is none).
-    for (int k = 0; k < 2; ++k) {
-      const wri::PatchInfo& q = r.patch[k];
-      const bool on = k < r.nPatches;
-      out.insert(out.end(), {on ? q.N : 0.0, on ? q.Fx : 0.0, on ? q.Fy : 0.0, on ? q.Mz : 0.0});
-    }
-  } else if (a == "globalForce" || a == "force") {
-    // Force and moment exerted on the wheel node by the rail (= -R_w).
-    for (int i = 0; i < 6; ++i) out.push_back(-r.Rw[i]);
-  } else if (a == "penetration") {
-    out = {c ? p.penetration : 0.0, c ? p.normalApproach : 0.0};
-  } else if (a == "contactPoint") {
-    out = {c ? p.sWheel : 0.0, c ? p.uRail : 0.0, c ? p.contactAngle : 0.0,
-           c ? p.rollingRadius : 0.0};
-  } else if (a == "creepage") {
-    out = {c ? p.xi_x : 0.0, c ? p.xi_y : 0.0, c ? p.spin : 0.0};
-  } else if (a == "QP") {
-    // P: vertical wheel load; Q: lateral force of the wheel on the rail, + towards the
-    // field side (flange pushing the rail outwards). Q/P is the derailment quotient.
-    const double P = r.Rr[2];
-    const double Q = -opt_.setup.side * r.Rr[1];
-    out = {P > 0.0 ? Q / P : 0.0, P};
-  } else if (a == "state") {
-    // Everything the kernel saw at the last update, to replay it (tools/wri_continuity_scan
-    // replay): station, wheel and rail-node reference coordinates, u (18), v (18), rolling,
-    // and the rail-profile offset the element derived from the nodes.
-    out = {geom_.xStation};
-    for (const Eigen::Vector3d* x : {&geom_.wheel, &geom_.railI, &geom_.railJ})
-      out.insert(out.end(), {x->x(), x->y(), x->z()});
-    for (int i = 0; i < 18; ++i) out.push_back(u_[i]);
-    for (int i = 0; i < 18; ++i) out.push_back(v_[i]);
-    out.push_back(geom_.rolling ? 1.0 : 0.0);
-    out.push_back(kernel_->setup().railOffset);
-  } else if (a == "patchForce") {
-    // Force of the wheel on the rail of the two largest patches in global (= track) axes:
-    // -(N n + Fx t1 + Fy t2), t1 = x, t2 = n x t1 (docs/wri-element.md).
-    for (int k = 0; k < 2; ++k) {
-      const wri::PatchInfo& q = r.patch[k];
-      if (k >= r.nPatches) {
-        out.insert(out.end(), {0.0, 0.0, 0.0});
-        continue;
-      }
-      const Eigen::Vector3d t1(1.0, 0.0, 0.0), t2 = q.normal.cross(t1);
-      const Eigen::Vector3d F = -(q.N * q.normal + q.Fx * t1 + q.Fy * t2);
-      out.insert(out.end(), {F.x(), F.y(), F.z()});
-    }
-  } else if (a == "flangeAngle") {
-    // The wheel profile's steepest flange-face angle to the axle [rad] (Nadal's beta): sampled
-    // every 0.05 mm where the radius grows towards the flange (dF/ds < 0).
-    const wri::Profile& w = *opt_.setup.wheel;
-    double beta = 0.0;
-    for (double s = w.xmin; s <= w.xmax; s += 5e-5) beta = std::max(beta, std::atan(-w.eval(s).f1));
-    out = {beta};
-  } else if (a == "datum") {
-    out = {seatShift_};  // how far -datum contact lowered the wheel to touch [m]
-  } else if (a == "segment") {
-    out = {static_cast<double>(seg_), r.xi};
-  } else if (a == "samples") {
-    out = {static_cast<double>(recordedSamples())};
-  } else if (a == "fallbacks" || a == "bpStats") {
-    // steps redone with the reference tangent, BP tangent formations (all, abandoned),
-    // whether the network is in use, training time [s]
-    out = {static_cast<double>(fallbackSteps_), static_cast<double>(bpForms_),
-           static_cast<double>(abandonedForms_), bp_ ? 1.0 : 0.0, trainSeconds_};
-  } else if (a == "patches") {
-    out = {static_cast<double>(r.nPatches)};
-  } else if (a == "tangent" || a == "damping") {
-    ensureTangent();  // the matrices the element assembles (CTS, perturbation or BP)
-    const Eigen::MatrixXd& M = a == "tangent" ? K_ : C_;
-    for (int i = 0; i < 18; ++i)
-      for (int j = 0; j < 18; ++j) out.push_back(M(i, j));
-  } else {
-    return false;
-  }
-  return true;
-}
-
-std::string WRIElement::singularHint() const {
-  if (result_.nPatches > 0) return "";
-  const double c = kernel_ ? kernel_->lastClearance() : 0.0;
-  char gap[64] = "";
-  if (std::isfinite(c) && c > 0.0) std::snprintf(gap, sizeof gap, " (gap %.3g mm)", 1e3 * c);
-  return "element WRI " + std::to_string(tag()) + ": the wheel is not in contact with its rail" + gap +
-         ", so nothing holds it against the rail";
+  contact_.commit();
 }
 
 }  // namespace wrisees
