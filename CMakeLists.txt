@@ -11,6 +11,8 @@ endif()
 option(WRISEES_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(WRISEES_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(WRISEES_BUILD_BENCH "Build the Google Benchmark programs" ON)
+set(WRISEES_OPENSEES_SRC "" CACHE PATH "OpenSees source tree (its SRC/ headers) to build the WRI.so plugin against; empty: no plugin")
+set(WRISEES_OPENSEES_EXE "" CACHE FILEPATH "OpenSees executable (linked with -rdynamic) for the plugin's tests; empty: they are skipped")
 
 add_compile_options(-Wall -Wextra)
 if(WRISEES_SANITIZE)
@@ -37,15 +39,17 @@ find_package(Threads REQUIRED)  # BP training runs its network groups on worker 
 # tangent policy (WRIContact) and the option parser. Position-independent, because the OpenSees
 # plugin (elements/opensees) links the same objects into WRI.so.
 file(GLOB KERNEL_SOURCES CONFIGURE_DEPENDS elements/wri/*.cpp)
-list(APPEND KERNEL_SOURCES elements/WRIContact.cpp elements/WRIOptionParser.cpp)
+list(APPEND KERNEL_SOURCES elements/WRIContact.cpp elements/WRIOptionParser.cpp elements/StringWords.cpp)
 add_library(wrikernel STATIC ${KERNEL_SOURCES})
-set_target_properties(wrikernel PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(wrikernel PROPERTIES POSITION_INDEPENDENT_CODE ON
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(wrikernel PUBLIC include elements)
 target_link_libraries(wrikernel PUBLIC Eigen3::Eigen Threads::Threads)
 target_compile_definitions(wrikernel PUBLIC EIGEN_MPL2_ONLY)
 
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp elements/*.cpp)
-list(REMOVE_ITEM CORE_SOURCES ${CMAKE_SOURCE_DIR}/elements/WRIContact.cpp ${CMAKE_SOURCE_DIR}/elements/WRIOptionParser.cpp)
+list(REMOVE_ITEM CORE_SOURCES ${CMAKE_SOURCE_DIR}/elements/WRIContact.cpp ${CMAKE_SOURCE_DIR}/elements/WRIOptionParser.cpp
+  ${CMAKE_SOURCE_DIR}/elements/StringWords.cpp)
 add_library(wricore STATIC ${CORE_SOURCES})
 target_include_directories(wricore PUBLIC include elements
   ${SUITESPARSE_INCLUDE_DIR} ${SPECTRA_INCLUDE_DIR})
@@ -57,6 +61,10 @@ list(FILTER TCL_SOURCES EXCLUDE REGEX ".*/Main\\.cpp$")
 add_library(writcl STATIC ${TCL_SOURCES})
 target_include_directories(writcl PUBLIC tcl ${TCL_INCLUDE_PATH})
 target_link_libraries(writcl PUBLIC wricore ${TCL_LIBRARY})
+
+if(WRISEES_OPENSEES_SRC)
+  add_subdirectory(elements/opensees)
+endif()
 
 add_executable(wrisees tcl/Main.cpp)
 target_link_libraries(wrisees PRIVATE writcl)

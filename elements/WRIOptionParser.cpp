@@ -261,6 +261,10 @@ WRISpec parseWRI(OptionWords& a) {
       }
     } else if (f == "-fileFlipY") {
       flipY = true;
+    } else if (f == "-connect") {
+      const std::string v = a.str("-connect (segments or all)");
+      if (v == "all") o.connectAll = true;
+      else if (v != "segments") a.fail("-connect: expected segments or all, got '" + v + "'");
     } else {
       a.fail("unknown option '" + f + "'");
     }

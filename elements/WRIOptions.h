@@ -33,6 +33,10 @@ struct WRIOptions {
   /// Fallback to the reference tangent: -1 off; 0 redo a step that fails; n > 0 also
   /// abandon (and redo) a step after n BP tangent formations.
   int fallbackIter = -1;
+  /// OpenSees plugin only: -connect all makes one element over every rail node (the naive
+  /// layout, kept to measure it); the default `segments` couples only each segment's nodes.
+  /// wrisees assembles only the active segment and rejects `all` (docs/opensees-plugin.md).
+  bool connectAll = false;
 };
 
 }  // namespace wrisees

@@ -13,6 +13,9 @@ namespace {
 std::unique_ptr<Element> makeWRI(Session& s, Args& a, int tag) {
   if (s.ndm != 3 || s.ndf != 6) a.fail("needs model BasicBuilder -ndm 3 -ndf 6");
   WRISpec w = parseWRI(a);
+  if (w.options.connectAll)
+    a.fail("-connect all is the OpenSees plugin's naive layout (one element over every rail node, kept to "
+           "measure it); wrisees always assembles only the active segment: give -connect segments or leave it out");
   return std::make_unique<WRIElement>(tag, w.wheel, std::move(w.rails), std::move(w.options));
 }
 

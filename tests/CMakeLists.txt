@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS src/*.cpp elements/*.cpp elements/wri/*.cpp)
 add_executable(unit_tests ${UNIT_SOURCES})
-target_link_libraries(unit_tests PRIVATE wricore GTest::gtest_main)
+target_link_libraries(unit_tests PRIVATE writcl GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE WRISEES_DATA_DIR="${CMAKE_SOURCE_DIR}/data")
 target_include_directories(unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/elements/wri)
 include(GoogleTest)
@@ -23,3 +23,10 @@ foreach(script ${TCL_TESTS})
 endforeach()
 # The fuzz script is also run on the sanitizer build by .ci/run (ctest -L fuzz).
 set_tests_properties(tcl.test_fuzz PROPERTIES LABELS fuzz)
+
+# WRI.so in OpenSees vs wrisees (tests/opensees): skipped (code 77) unless the plugin is built
+# and an OpenSees executable is configured; CI configures neither.
+add_test(NAME opensees.test_plugin
+         COMMAND wrisees ${CMAKE_CURRENT_SOURCE_DIR}/opensees/test_plugin.tcl
+                 ${CMAKE_CURRENT_BINARY_DIR}/opensees_out "${WRISEES_OPENSEES_EXE}" ${CMAKE_BINARY_DIR})
+set_tests_properties(opensees.test_plugin PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)

@@ -6,11 +6,15 @@
 #   normsFile gets one line per step: time and the unbalance norm of every iteration (the last
 #   try's for a retried step); recorders write sub-step times too. At a failure the WRI
 #   elements' patches, forces and contact points are printed.
+# The last step's norms: OpenSees' testNorms pads them with zeros to the test's maximum
+# iteration count, wrisees' stops at the last iteration; testIter counts them in both.
+proc stepNorms {} { lrange [testNorms] 0 [expr {[testIter] - 1}] }
+
 proc runTransientReach {target h} {
   upvar 1 iters iters
   while {[getTime] < $target - 1e-9} {
     if {[analyze 1 [expr {min($h, $target - [getTime])}]] != 0} { return -1 }
-    incr iters [llength [testNorms]]
+    incr iters [testIter]
   }
   return 0
 }
@@ -19,11 +23,13 @@ proc runTransient {nSteps dt normsFile label wriTags} {
   set fn [open $normsFile w]
   set iters 0; set failed 0; set retries 0; set substepped 0
   set t0 [clock milliseconds]
-  progress -total $nSteps -label $label
+  # progress is wrisees' (docs/commands.md); the same driver runs in OpenSees without it.
+  set showProgress [expr {[info commands progress] ne ""}]
+  if {$showProgress} { progress -total $nSteps -label $label }
   for {set i 1} {$i <= $nSteps} {incr i} {
     set target [expr {$i * $dt}]
     if {[analyze 1 $dt] == 0} {
-      set n [testNorms]
+      set n [stepNorms]
       incr iters [llength $n]
       puts $fn "[format %.3f [getTime]] $n"
       continue
@@ -33,7 +39,7 @@ proc runTransient {nSteps dt normsFile label wriTags} {
     set rc [analyze 1 $dt]
     algorithm Newton
     if {$rc == 0} {
-      set n [testNorms]
+      set n [stepNorms]
       incr iters [llength $n]
       puts $fn "[format %.3f [getTime]] $n"
       continue
@@ -49,10 +55,10 @@ proc runTransient {nSteps dt normsFile label wriTags} {
       }
       break
     }
-    puts $fn "[format %.3f [getTime]] [testNorms]"
+    puts $fn "[format %.3f [getTime]] [stepNorms]"
   }
   close $fn
-  progress off
+  if {$showProgress} { progress off }
   set wall [expr {([clock milliseconds] - $t0) / 1000.0}]
   set done [expr {$failed ? $failed - 1 : $nSteps}]
   return [dict create done $done iters $iters retries $retries substepped $substepped \

@@ -2,6 +2,8 @@
 # 3.2-3.3, Table 3): Newmark-Newton with the WRI element's own tangent.
 #
 #   wrisees examples/wheelset/wheelset.tcl ?tangent? ?nSteps? ?outDir? ?railElementLength? ?extra? ?options? ?systemOptions? ?misalignment?
+#   OpenSees examples/wheelset/wheelset.tcl ...   (the same script, with WRI.so on LD_LIBRARY_PATH:
+#            docs/opensees-plugin.md; wrisees-only commands and options are skipped there)
 #
 # tangent  CTS (default) | perturb | perturbForward | BP | auto
 # nSteps   transient steps of 1 ms (default 3000, the paper's)
@@ -50,6 +52,9 @@ if {[set k [lsearch -exact $sysOpts -numberer]] >= 0} {
   set numberer [lindex $sysOpts [expr {$k + 1}]]
   set sysOpts [lreplace $sysOpts $k [expr {$k + 1}]]
 }
+# In OpenSees (the WRI.so plugin) the wrisees-only statistics and options are left out, and
+# the transient uses OpenSees' UmfPack (its SparseGeneral is SuperLU).
+set inOpenSees [expr {[info commands analysisStats] eq ""}]
 set predictor kept
 if {[set k [lsearch -exact $sysOpts -predictor]] >= 0} {
   set predictor [lindex $sysOpts [expr {$k + 1}]]
@@ -111,10 +116,12 @@ recorder Element -file $outDir/contact_left.out -time -ele 90011 contactForce
 recorder Element -file $outDir/contact_right.out -time -ele 90012 contactForce
 recorder Element -file $outDir/creepage_left.out -time -ele 90011 creepage
 # KLU; the linear part is factorised once and the WRI blocks enter by a low-rank update.
-constraints Transformation; numberer $numberer; system SparseGeneral {*}$sysOpts
+constraints Transformation; numberer $numberer
+if {$inOpenSees} { system UmfPack {*}$sysOpts } else { system SparseGeneral {*}$sysOpts }
 # The BP tangent is an approximation: Newton converges linearly near the end, so allow more.
 set maxIter [expr {$tangent in {BP auto} ? 60 : 20}]
-test NormUnbalance 0.1 $maxIter; algorithm Newton; integrator Newmark 0.5 0.25 -predictor $predictor
+test NormUnbalance 0.1 $maxIter; algorithm Newton
+if {$predictor eq "kept"} { integrator Newmark 0.5 0.25 } else { integrator Newmark 0.5 0.25 -predictor $predictor }
 analysis Transient
 # Newton as in the paper; a step where Newton cycles is retried with a line search, then in
 # 2, 4 and 8 sub-steps (examples/common/transient_driver.tcl; recorders then also write the
@@ -123,10 +130,17 @@ analysis Transient
 set result [runTransient $nSteps 0.001 $outDir/unbalance_norms.out "wheelset ($tangent)" {90011 90012}]
 dict with result {}
 puts "wheelset ($tangent): $done steps, $iters iterations, [format %.2f [expr {double($iters)/max(1,$done)}]] per step, $retries steps retried with a line search, wall time [format %.1f $wall] s[expr {$failed ? " -- step $failed did not converge" : ""}]"
-set st [analysisStats]
 set bp [eleResponse 90011 bpStats]
-puts "wheelset: steps redone with the CTS [dict get $st fallbackSteps] (their abandoned iterations [dict get $st abandonedIterations]), BP tangent formations [expr {int([lindex $bp 1])}] (left wheel), training [format %.1f [expr {[lindex $bp 4] + [lindex [eleResponse 90012 bpStats] 4]}]] s"
+set training [format %.1f [expr {[lindex $bp 4] + [lindex [eleResponse 90012 bpStats] 4]}]]
+if {$inOpenSees} {
+  # OpenSees cannot redo a step itself: the plugin's fallback switches tangent inside a step.
+  puts "wheelset: steps finished with the CTS after BP [expr {int([lindex $bp 0])}] (left wheel), BP tangent formations [expr {int([lindex $bp 1])}] (left wheel), training $training s"
+} else {
+  set st [analysisStats]
+  puts "wheelset: steps redone with the CTS [dict get $st fallbackSteps] (their abandoned iterations [dict get $st abandonedIterations]), BP tangent formations [expr {int([lindex $bp 1])}] (left wheel), training $training s"
+}
 puts "wheelset: steps sub-stepped $substepped"
-puts "wheelset: left wheel lateral displacement at t = [getTime %.3f] s: [format %.4e [nodeDisp 101 2]] m"
+puts "wheelset: left wheel lateral displacement at t = [format %.3f [getTime]] s: [format %.4e [nodeDisp 101 2]] m"
+if {$inOpenSees} { return }
 set st [analysisStats]
 puts "wheelset: time in element state [format %.2f [dict get $st elementSeconds]] s, residual [format %.2f [dict get $st residualSeconds]] s, tangent + factorisation [format %.2f [dict get $st tangentSeconds]] s, solves [format %.2f [dict get $st solveSeconds]] s, commit + recorders [format %.2f [dict get $st commitSeconds]] s; full factorisations [dict get $st factorizations], low-rank formations [dict get $st lowRankFormations] on [dict get $st lowRankEquations] equations, linear-part factorisations [dict get $st linearFactorizations], columns solved [dict get $st columnSolves]"

@@ -1,0 +1,103 @@
+// The WRI element inside OpenSees (WRI.so): OpenSees Element objects over one shared WRIContact,
+// one per rail segment by default, so the assembled system keeps the track's sparsity.
+#pragma once
+#include <Element.h>
+#include <ID.h>
+#include <Matrix.h>
+#include <Vector.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "WRIContact.h"
+
+class Node;
+class Domain;
+
+namespace wrisees {
+
+/// What every element of one `element WRI` command shares: the contact state, the nodes and
+/// the 18-DOF blocks of the active segment in OpenSees types.
+struct WRIOpenSeesShared {
+  WRIOpenSeesShared(int tag, WRIOptions opt, int wheelTag, std::vector<int> railTags)
+      : contact(tag, std::move(opt)), wheelTag(wheelTag), railTags(std::move(railTags)) {}
+  /// Resolves the nodes in `d`, checks them and seats the wheel; InputError on bad input.
+  void setUp(Domain* d);
+  /// Locates and evaluates the contact for the nodes' trial state: 0, or -1 with the reason
+  /// printed (a failed step for OpenSees).
+  int refresh();
+  /// Copies the tangent (damping = false) or damping of the mode in use; false with the reason
+  /// printed if the tangent could not be formed (the next update then fails the step).
+  bool block(bool damping, Matrix& out);
+  /// Transient analyses call getResistingForceIncInertia: the first such call starts the
+  /// moving contact at the step's start time (docs/opensees-plugin.md, "Moving contact").
+  void ensureTransient();
+
+  WRIContact contact;
+  int wheelTag;
+  std::vector<int> railTags;
+  Domain* domain = nullptr;
+  Node* wheel = nullptr;
+  std::vector<Node*> rails;
+  Vector R{18};
+  bool failed = false;  ///< a tangent formation failed since the last update
+  bool redoWithReference = false;  ///< the step in progress is a retry with the CTS
+};
+
+class WRIOpenSees : public Element {
+ public:
+  static constexpr int kClassTag = 29170;
+  /// seg >= 0: the element of rail segment seg (wheel + its two rail nodes); seg = -1: one
+  /// element over the wheel and every rail node (-connect all).
+  WRIOpenSees(int tag, std::shared_ptr<WRIOpenSeesShared> shared, int seg);
+  WRIOpenSees();  ///< blank object for OpenSees' object broker
+  ~WRIOpenSees() override = default;
+
+  const char* getClassType() const override { return "WRI"; }
+  int getNumExternalNodes() const override { return connected_.Size(); }
+  const ID& getExternalNodes() override { return connected_; }
+  Node** getNodePtrs() override { return nodes_.data(); }
+  int getNumDOF() override { return 6 * connected_.Size(); }
+  void setDomain(Domain* d) override;
+
+  int commitState() override;
+  int revertToLastCommit() override;
+  int revertToStart() override { return 0; }
+  int update() override;
+
+  const Matrix& getTangentStiff() override;
+  const Matrix& getInitialStiff() override { return getTangentStiff(); }
+  const Matrix& getDamp() override;
+  const Matrix& getMass() override;
+  void zeroLoad() override {}
+  int addLoad(ElementalLoad*, double) override { return -1; }
+  int addInertiaLoadToUnbalance(const Vector&) override { return 0; }
+  const Vector& getResistingForce() override;
+  const Vector& getResistingForceIncInertia() override;
+
+  Response* setResponse(const char** argv, int argc, OPS_Stream& s) override;
+  int getResponse(int responseID, Information& info) override;
+
+  int sendSelf(int, Channel&) override { return -1; }
+  int recvSelf(int, Channel&, FEM_ObjectBroker&) override { return -1; }
+  void Print(OPS_Stream& s, int flag = 0) override;
+
+ private:
+  bool active() const { return seg_ < 0 || shared_->contact.segment() == seg_; }
+  /// First row/column of the active segment's nodes in this element's matrices.
+  int offset(int node) const;
+  const Matrix& place(bool damping);
+
+  std::shared_ptr<WRIOpenSeesShared> shared_;
+  int seg_ = 0;
+  bool primary_ = false;  ///< forwards commit and revert to the shared state (one per command)
+  ID connected_;
+  std::vector<Node*> nodes_;
+  Matrix K_, C_, zero_;
+  Vector R_;
+  int placedSeg_ = -1;  ///< -connect all: where the last active block was written
+  std::vector<std::vector<std::string>> responses_;
+};
+
+}  // namespace wrisees

@@ -1,0 +1,154 @@
+// One WRI parser, two front ends: the words read through Tcl objects (wrisees, tcl/Args) and as
+// plain strings (the OpenSees plugin, StringWords) give the same options and the same errors.
+#include <gtest/gtest.h>
+#include <tcl.h>
+
+#include <string>
+#include <vector>
+
+#include "Args.h"
+#include "StringWords.h"
+#include "WRIOptionParser.h"
+#include "wrisees/Error.h"
+
+using namespace wrisees;
+
+namespace {
+
+struct Outcome {
+  bool ok = false;
+  std::string error;
+  WRISpec spec;
+};
+
+Outcome viaTcl(Tcl_Interp* interp, const std::string& script) {
+  // The words as the element command sees them after the tag (Tcl's own word splitting).
+  int n = 0;
+  const char** w = nullptr;
+  EXPECT_EQ(Tcl_SplitList(interp, script.c_str(), &n, &w), TCL_OK);
+  std::vector<Tcl_Obj*> objs;
+  objs.push_back(Tcl_NewStringObj("cmd", -1));
+  for (int i = 0; i < n; ++i) objs.push_back(Tcl_NewStringObj(w[i], -1));
+  for (Tcl_Obj* o : objs) Tcl_IncrRefCount(o);
+  Tcl_Free(reinterpret_cast<char*>(w));
+  Args a(interp, static_cast<int>(objs.size()), objs.data(), "element WRI 7");
+  Outcome r;
+  try {
+    r.spec = parseWRI(a);
+    r.ok = true;
+  } catch (const std::exception& e) {
+    r.error = e.what();
+  }
+  for (Tcl_Obj* o : objs) Tcl_DecrRefCount(o);
+  return r;
+}
+
+Outcome viaStrings(Tcl_Interp* interp, const std::string& script) {
+  int n = 0;
+  const char** w = nullptr;
+  EXPECT_EQ(Tcl_SplitList(interp, script.c_str(), &n, &w), TCL_OK);
+  std::vector<std::string> words(w, w + n);
+  Tcl_Free(reinterpret_cast<char*>(w));
+  StringWords a(words, "element WRI 7");
+  Outcome r;
+  try {
+    r.spec = parseWRI(a);
+    r.ok = true;
+  } catch (const InputError& e) {
+    r.error = e.what();
+  }
+  return r;
+}
+
+class WRIOptionParser : public ::testing::Test {
+ protected:
+  void SetUp() override { interp_ = Tcl_CreateInterp(); }
+  void TearDown() override { Tcl_DeleteInterp(interp_); }
+  Tcl_Interp* interp_ = nullptr;
+};
+
+const char* kBase = "101 -rail 1 2 3 4 -v 20 -side left -r0 0.43 -E 2.06e11 -nu 0.296 -mu 0.3 -creep polach";
+
+}  // namespace
+
+TEST_F(WRIOptionParser, SameOptionsFromTclObjectsAndPlainStrings) {
+  const std::vector<std::string> cases = {
+      kBase,
+      std::string(kBase) + " -tangent perturb -perturbStep 1e-7",
+      "101 -rail {1 2 3 4} -v 0 -side right -cant 20 -datum nodes",
+      "0x65 -rail 1 2 -v 20 -side left -tangent auto -trainAfter 10 -train {-inputs 37 -maxEpochs 5}",
+      std::string(kBase) + " -connect segments",
+      std::string(kBase) + " -connect all",
+  };
+  for (const std::string& c : cases) {
+    SCOPED_TRACE(c);
+    const Outcome t = viaTcl(interp_, c), s = viaStrings(interp_, c);
+    ASSERT_TRUE(t.ok) << t.error;
+    ASSERT_TRUE(s.ok) << s.error;
+    EXPECT_EQ(t.spec.wheel, s.spec.wheel);
+    EXPECT_EQ(t.spec.rails, s.spec.rails);
+    const WRIOptions &a = t.spec.options, &b = s.spec.options;
+    EXPECT_EQ(a.setup.V, b.setup.V);
+    EXPECT_EQ(a.setup.side, b.setup.side);
+    EXPECT_EQ(a.setup.cant, b.setup.cant);
+    EXPECT_EQ(a.setup.r0, b.setup.r0);
+    EXPECT_EQ(a.setup.mu, b.setup.mu);
+    EXPECT_EQ(a.setup.creep, b.setup.creep);
+    EXPECT_EQ(a.tangent, b.tangent);
+    EXPECT_EQ(a.perturbStep, b.perturbStep);
+    EXPECT_EQ(a.seatOnRail, b.seatOnRail);
+    EXPECT_EQ(a.autoBP, b.autoBP);
+    EXPECT_EQ(a.trainAfter, b.trainAfter);
+    EXPECT_EQ(a.trainInputs, b.trainInputs);
+    EXPECT_EQ(a.train.maxEpochs, b.train.maxEpochs);
+    EXPECT_EQ(a.fallbackIter, b.fallbackIter);
+    EXPECT_EQ(a.connectAll, b.connectAll);
+  }
+  EXPECT_EQ(viaStrings(interp_, "0x65 -rail 1 2 -v 1 -side left").spec.wheel, 101);
+  EXPECT_TRUE(viaStrings(interp_, std::string(kBase) + " -connect all").spec.options.connectAll);
+}
+
+TEST_F(WRIOptionParser, SameErrorTextFromBothFrontEnds) {
+  const std::vector<std::string> cases = {
+      "101 -rail 1 2 3 -v fast -side left",
+      "101 -rail 1 2 3 -v 20 -side up",
+      "101 -rail 1 2 3 -v 20",
+      "101 -rail 1 -v 20 -side left",
+      "1.5 -rail 1 2 -v 20 -side left",
+      "101 -rail 1 2 -v 20 -side left -mu Inf",
+      "101 -rail 1 2 -v 20 -side left -bogus 3",
+      "101 -rail 1 2 -v 20 -side left -fallback 3",
+      "101 -rail 1 2 -v 20 -side left -connect some",
+      "101 -rail 1 2 101 -v 20 -side left",
+      "101 -rail 1 2 -v 20 -side left -tangent BP",
+  };
+  for (const std::string& c : cases) {
+    SCOPED_TRACE(c);
+    const Outcome t = viaTcl(interp_, c), s = viaStrings(interp_, c);
+    ASSERT_FALSE(t.ok);
+    ASSERT_FALSE(s.ok);
+    EXPECT_EQ(t.error, s.error);
+    EXPECT_EQ(t.error.rfind("element WRI 7: ", 0), 0u) << t.error;
+  }
+}
+
+TEST(StringWords, NumbersAsTclReadsThem) {
+  int i = 0;
+  double d = 0;
+  EXPECT_TRUE(StringWords::parseInt("42", i));
+  EXPECT_EQ(i, 42);
+  EXPECT_TRUE(StringWords::parseInt(" -7 ", i));
+  EXPECT_EQ(i, -7);
+  EXPECT_TRUE(StringWords::parseInt("0x10", i));
+  EXPECT_EQ(i, 16);
+  EXPECT_FALSE(StringWords::parseInt("1.0", i));
+  EXPECT_FALSE(StringWords::parseInt("12abc", i));
+  EXPECT_FALSE(StringWords::parseInt("99999999999", i));
+  EXPECT_TRUE(StringWords::parseDouble("2.06e11", d));
+  EXPECT_EQ(d, 2.06e11);
+  EXPECT_TRUE(StringWords::parseDouble("3", d));
+  EXPECT_FALSE(StringWords::parseDouble("1,5", d));
+  EXPECT_FALSE(StringWords::parseDouble("", d));
+  EXPECT_EQ(StringWords::splitWhite("  -inputs 37\t-epochs  5 "),
+            (std::vector<std::string>{"-inputs", "37", "-epochs", "5"}));
+}

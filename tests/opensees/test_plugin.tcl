@@ -1,0 +1,83 @@
+# WRI.so in OpenSees against wrisees (docs/opensees-plugin.md): the wheelset example run by both
+# interpreters gives the same histories, in CTS, perturbation and BP mode; the plugin's errors
+# are wrisees' texts. Run by wrisees:
+#   wrisees test_plugin.tcl outDir openseesExe pluginDir
+# Without an OpenSees executable it exits 77, which CTest reports as skipped.
+set outDir [lindex $argv 0]
+set exe [lindex $argv 1]
+set pluginDir [lindex $argv 2]
+if {$exe eq "" || ![file executable $exe]} {
+  puts "skipped: no OpenSees executable configured (cmake -DWRISEES_OPENSEES_SRC=<tree> -DWRISEES_OPENSEES_EXE=<OpenSees>)"
+  exit 77
+}
+if {![file exists [file join $pluginDir WRI.so]]} {
+  puts "skipped: no WRI.so in $pluginDir (configure with -DWRISEES_OPENSEES_SRC)"
+  exit 77
+}
+source [file join [file dirname [info script]] .. tcl testlib.tcl]
+set root [file normalize [file join [file dirname [info script]] .. ..]]
+set wheelset [file join $root examples wheelset wheelset.tcl]
+set wrisees [info nameofexecutable]
+set env(LD_LIBRARY_PATH) [file normalize $pluginDir][expr {[info exists env(LD_LIBRARY_PATH)] ? ":$env(LD_LIBRARY_PATH)" : ""}]
+set env(OPENBLAS_NUM_THREADS) 1
+
+proc runBoth {name args} {
+  global exe wrisees wheelset outDir
+  foreach {who cmd} [list opensees $exe wrisees $wrisees] {
+    set dir [file join $outDir $name.$who]
+    file delete -force $dir
+    if {[catch {exec $cmd $wheelset {*}[lreplace $args 2 2 $dir] 2>@1} log]} {
+      error "FAIL $name: $who did not finish: [string range $log end-2000 end]"
+    }
+    set f [open $dir.log w]; puts $f $log; close $f
+  }
+  return [list [file join $outDir $name.opensees] [file join $outDir $name.wrisees]]
+}
+
+# Equal histories: every column of every recorder file within rtol of the column's range.
+proc compareRuns {name dirs rtol} {
+  lassign $dirs a b
+  foreach file {left_wheel_disp.out contact_left.out contact_right.out creepage_left.out} {
+    set ra [readRows [file join $a $file]]; set rb [readRows [file join $b $file]]
+    assertTrue "$name $file: same number of rows ([llength $ra] vs [llength $rb])" {[llength $ra] == [llength $rb] && [llength $ra] > 0}
+    for {set c 0} {$c < [llength [lindex $ra 0]]} {incr c} {
+      lassign [columnDiff $ra $rb $c] worst scale
+      set lo Inf; set hi -Inf
+      foreach r $ra { set x [lindex $r $c]; set lo [expr {min($lo, $x)}]; set hi [expr {max($hi, $x)}] }
+      set range [expr {$hi - $lo > 0 ? $hi - $lo : max($scale, 1e-300)}]
+      assertTrue "$name $file column $c: |OpenSees - wrisees| $worst <= $rtol x range $range" {$worst <= $rtol * $range}
+    }
+  }
+  puts "$name: histories equal within $rtol of their range"
+}
+
+# CTS, 60 steps (flange contact starts later; the 3000-step comparison is in the docs page).
+compareRuns cts [runBoth cts CTS 60 DIR 0.6 [file join $outDir samples]] 1e-6
+# Perturbation tangent.
+compareRuns perturb [runBoth perturb perturb 30 DIR] 1e-6
+# BP: a small network trained here on the CTS samples (the tangent differs, the converged
+# answers must not).
+set train [file join $outDir train.tcl]
+set f [open $train w]
+foreach side {left right} {
+  puts $f [list wriTrain -samples [file join $outDir samples].$side -out [file join $outDir net].$side \
+      -hidden 8 -groups 12 -maxEpochs 40 -seed 1]
+}
+close $f
+exec $wrisees $train 2>@1
+compareRuns bp [runBoth bp BP 30 DIR 0.6 [file join $outDir net] "-fallback 10"] 1e-6
+
+# The same error text from the plugin as from wrisees (one parser).
+set script [file join $outDir bad_option.tcl]
+set f [open $script w]
+puts $f {model BasicBuilder -ndm 3 -ndf 6
+node 1 0 0.75 0.43; node 10 0 0.75 0; node 11 1 0.75 0
+catch {element WRI 5 1 -rail 10 11 -v 20 -side up} msg
+puts "wrisees: $msg"}
+close $f
+set osLog [exec $exe $script 2>@1]
+set wrLog [exec $wrisees $script 2>@1]
+regexp {wrisees: (.*)} $wrLog -> wrMsg
+assertTrue "wrisees rejects -side up" {[string match "*-side: expected left or right*" $wrMsg]}
+assertTrue "OpenSees prints wrisees' message '$wrMsg' (log: $osLog)" {[string first $wrMsg $osLog] >= 0}
+done
