@@ -41,7 +41,7 @@ void WRIContact::setUp(const Eigen::Vector3d& wheel, const std::vector<Eigen::Ve
   const double relative = side * (rails[0].y() - wheelRef_.y());
   s.railOffset = dNominal - relative;
   kernel_ = std::make_unique<wri::ContactKernel>(s);
-  if (opt_.useBP) {
+  if (opt_.tangent == WRITangent::BP) {
     if (!opt_.bp) throw InputError(who() + ": -tangent BP needs -bp networkFile");
     bp_ = opt_.bp;
     try {
@@ -52,7 +52,7 @@ void WRIContact::setUp(const Eigen::Vector3d& wheel, const std::vector<Eigen::Ve
   }
   if (!opt_.recordFile.empty()) {
     try {
-      recorder_ = std::make_unique<wri::SampleWriter>(opt_.recordFile, opt_.tangent, s.side);
+      recorder_ = std::make_unique<wri::SampleWriter>(opt_.recordFile, opt_.kernelMode(), s.side);
     } catch (const std::exception& e) {
       throw InputError(who() + ": -record: " + e.what());
     }
@@ -179,11 +179,11 @@ void WRIContact::ensureTangent() {
     }
   }
   // Same state as the last update: its search is reused.
-  kernel_->evaluate(geom_, u_, v_, opt_.tangent, tan_, opt_.perturbStep, &result_.peaks);
+  kernel_->evaluate(geom_, u_, v_, opt_.kernelMode(), tan_, opt_.perturbStep, &result_.peaks);
   K_ = tan_.K;
   C_ = tan_.C;
   tangentValid_ = true;
-  const bool collect = opt_.autoBP && !bp_ && moving_;
+  const bool collect = opt_.tangent == WRITangent::Auto && !bp_ && moving_;
   if ((recorder_ || collect) && result_.nPatches > 0) {
     // One sample per Newton iteration (paper §2.2 step 1): X = [u; v], Y = the blocks of Eq. (4).
     wri::Sample smp;
@@ -208,7 +208,7 @@ void WRIContact::commit() {
   if (!moving_) return;
   ++transientSteps_;
   // Train at the next tangent formation (inside the analysis' error handling, not here).
-  if (opt_.autoBP && !bp_ && transientSteps_ >= opt_.trainAfter) trainPending_ = true;
+  if (opt_.tangent == WRITangent::Auto && !bp_ && transientSteps_ >= opt_.trainAfter) trainPending_ = true;
 }
 
 void WRIContact::trainNow() {

@@ -201,14 +201,16 @@ WRISpec parseWRI(OptionWords& a) {
       else a.fail("-creep: expected kalker, polach, polach2005 or none, got '" + v + "'");
     } else if (f == "-tangent") {
       const std::string v = a.str("-tangent (CTS, perturb, perturbForward, BP or auto)");
-      if (v == "BP" || v == "bp") o.useBP = true;
-      else if (v == "auto") o.autoBP = true;
-      else if (!referenceMode(v, o.tangent))
-        a.fail("-tangent: expected CTS, perturb, perturbForward, BP or auto, got '" + v + "'");
+      if (v == "CTS" || v == "cts") o.tangent = WRITangent::CTS;
+      else if (v == "perturb") o.tangent = WRITangent::Perturb;
+      else if (v == "perturbForward") o.tangent = WRITangent::PerturbForward;
+      else if (v == "BP" || v == "bp") o.tangent = WRITangent::BP;
+      else if (v == "auto") o.tangent = WRITangent::Auto;
+      else a.fail("-tangent: expected CTS, perturb, perturbForward, BP or auto, got '" + v + "'");
     } else if (f == "-reference") {
       haveReference = true;
       const std::string v = a.str("-reference (CTS, perturb or perturbForward)");
-      if (!referenceMode(v, o.tangent))
+      if (!referenceMode(v, o.reference))
         a.fail("-reference: expected CTS, perturb or perturbForward, got '" + v + "'");
     } else if (f == "-trainAfter") {
       o.trainAfter = a.integer("-trainAfter (transient steps before training)");
@@ -272,16 +274,16 @@ WRISpec parseWRI(OptionWords& a) {
   if (rails.size() < 2) a.fail("-rail needs at least two rail node tags, in increasing x");
   // -reference names the tangent a BP step falls back to; with CTS or perturb it would silently
   // replace the tangent asked for.
-  if (haveReference && !o.useBP && !o.autoBP)
+  if (haveReference && !o.usesNetwork())
     a.fail("-reference is used with -tangent BP or -tangent auto (the tangent their fallback uses)");
-  if (o.useBP) {
+  if (o.tangent == WRITangent::BP) {
     if (bpPath.empty()) a.fail("-tangent BP needs -bp networkFile");
     try {
       o.bp = std::make_shared<wri::BPNetwork>(wri::BPNetwork::load(bpPath));
     } catch (const std::exception& e) {
       a.fail(std::string("-bp: ") + e.what());
     }
-  } else if (o.autoBP) {
+  } else if (o.tangent == WRITangent::Auto) {
     if (!haveTrainAfter) a.fail("-tangent auto needs -trainAfter nSteps");
     o.bpOut = bpPath;  // where the trained network is written (optional)
     if (!haveFallback) o.fallbackIter = 0;  // redo failed BP steps with the reference tangent

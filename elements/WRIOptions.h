@@ -10,9 +10,27 @@
 
 namespace wrisees {
 
+/// The tangent the element assembles (-tangent; docs/wri-element.md §BPTS): the kernel's
+/// consistent tangent, a central or forward perturbation tangent, the BP network's (BP), or
+/// the kernel's until a network is trained in the run (Auto). The policy is WRIContact's.
+enum class WRITangent { CTS, Perturb, PerturbForward, BP, Auto };
+
 struct WRIOptions {
   wri::ContactSetup setup;
-  wri::TangentMode tangent = wri::TangentMode::CTS;
+  WRITangent tangent = WRITangent::CTS;
+  /// BP and Auto: the kernel tangent they fall back to, record with and use in static stages
+  /// (-reference, default CTS).
+  wri::TangentMode reference = wri::TangentMode::CTS;
+  bool usesNetwork() const { return tangent == WRITangent::BP || tangent == WRITangent::Auto; }
+  /// The kernel's tangent mode whenever the kernel forms the tangent.
+  wri::TangentMode kernelMode() const {
+    switch (tangent) {
+      case WRITangent::CTS: return wri::TangentMode::CTS;
+      case WRITangent::Perturb: return wri::TangentMode::PerturbCentral;
+      case WRITangent::PerturbForward: return wri::TangentMode::PerturbForward;
+      default: return reference;
+    }
+  }
   double perturbStep = 0.0;  ///< 0: the kernel's step rule
   bool railOffsetGiven = false;
   double railOffset = 0.0;   ///< rail-profile origin offset from the nominal position [m]
@@ -21,11 +39,9 @@ struct WRIOptions {
   /// rail (-datum contact, default), or the node coordinates are taken as they are (-datum nodes).
   bool seatOnRail = true;
   std::string recordFile;      ///< BPTS samples at every tangent evaluation (empty: off)
-  bool useBP = false;          ///< BPTS: the network's tangent instead of the CTS
-  std::shared_ptr<const wri::BPNetwork> bp;
+  std::shared_ptr<const wri::BPNetwork> bp;  ///< -tangent BP: the network (-bp file)
   /// Train-then-switch (-tangent auto): record in memory with the reference tangent for
   /// `trainAfter` transient steps, train, then continue with the BPTS.
-  bool autoBP = false;
   int trainAfter = 0;
   std::string bpOut;  ///< auto: where the trained network is written (empty: not written)
   int trainInputs = 36;

@@ -97,7 +97,7 @@ TEST_F(WRIOptionParser, SameOptionsFromTclObjectsAndPlainStrings) {
     EXPECT_EQ(a.tangent, b.tangent);
     EXPECT_EQ(a.perturbStep, b.perturbStep);
     EXPECT_EQ(a.seatOnRail, b.seatOnRail);
-    EXPECT_EQ(a.autoBP, b.autoBP);
+    EXPECT_EQ(a.reference, b.reference);
     EXPECT_EQ(a.trainAfter, b.trainAfter);
     EXPECT_EQ(a.trainInputs, b.trainInputs);
     EXPECT_EQ(a.train.maxEpochs, b.train.maxEpochs);
@@ -151,4 +151,36 @@ TEST(StringWords, NumbersAsTclReadsThem) {
   EXPECT_FALSE(StringWords::parseDouble("", d));
   EXPECT_EQ(StringWords::splitWhite("  -inputs 37\t-epochs  5 "),
             (std::vector<std::string>{"-inputs", "37", "-epochs", "5"}));
+}
+
+TEST_F(WRIOptionParser, OneTangentChoice) {
+  struct Case {
+    const char* words;
+    WRITangent tangent;
+    wri::TangentMode kernel;
+  };
+  const std::string base = "101 -rail 1 2 -v 20 -side left ";
+  const Case cases[] = {
+      {"", WRITangent::CTS, wri::TangentMode::CTS},
+      {"-tangent perturb", WRITangent::Perturb, wri::TangentMode::PerturbCentral},
+      {"-tangent perturbForward", WRITangent::PerturbForward, wri::TangentMode::PerturbForward},
+      {"-tangent auto -trainAfter 5", WRITangent::Auto, wri::TangentMode::CTS},
+      {"-tangent auto -trainAfter 5 -reference perturb", WRITangent::Auto, wri::TangentMode::PerturbCentral},
+      {"-tangent perturb -tangent CTS", WRITangent::CTS, wri::TangentMode::CTS},  // the last word counts
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.words);
+    const Outcome r = viaStrings(interp_, base + c.words);
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_EQ(r.spec.options.tangent, c.tangent);
+    EXPECT_EQ(r.spec.options.kernelMode(), c.kernel);
+    EXPECT_EQ(r.spec.options.usesNetwork(), c.tangent == WRITangent::Auto);
+  }
+  // -reference only names the fallback of a network tangent: with CTS or perturb it would
+  // silently replace the tangent asked for.
+  for (const char* w : {"-tangent CTS -reference perturb", "-reference perturb", "-tangent perturb -reference CTS"}) {
+    const Outcome r = viaStrings(interp_, base + w);
+    EXPECT_FALSE(r.ok) << w;
+    EXPECT_NE(r.error.find("-reference is used with -tangent BP or -tangent auto"), std::string::npos) << r.error;
+  }
 }
