@@ -2,7 +2,9 @@
 # converge, a retry with a line search, then 2, 4 and 8 sub-steps. A step that none of these
 # converges ends the run: no tolerance is relaxed to get past it (docs/wri-element.md).
 #
-# runTransient nSteps dt normsFile label wriTags -> dict done iters retries substepped failed wall
+# runTransient nSteps dt normsFile label wriTags ?retry? -> dict done iters retries substepped failed wall
+#   retry substep skips the line search (OpenSees' line searches differ from wrisees' after
+#   their first trial, docs/opensees-plugin.md §7: pure Newton gives the same iterates in both)
 #   normsFile gets one line per step: time and the unbalance norm of every iteration (the last
 #   try's for a retried step); recorders write sub-step times too. At a failure the WRI
 #   elements' patches, forces and contact points are printed.
@@ -19,7 +21,8 @@ proc runTransientReach {target h} {
   return 0
 }
 
-proc runTransient {nSteps dt normsFile label wriTags} {
+proc runTransient {nSteps dt normsFile label wriTags {retry linesearch}} {
+  if {$retry ni {linesearch substep}} { error "runTransient: retry must be linesearch or substep, got '$retry'" }
   set fn [open $normsFile w]
   set iters 0; set failed 0; set retries 0; set substepped 0
   set t0 [clock milliseconds]
@@ -34,10 +37,13 @@ proc runTransient {nSteps dt normsFile label wriTags} {
       puts $fn "[format %.3f [getTime]] $n"
       continue
     }
-    incr retries
-    algorithm NewtonLineSearch
-    set rc [analyze 1 $dt]
-    algorithm Newton
+    set rc -1
+    if {$retry eq "linesearch"} {
+      incr retries
+      algorithm NewtonLineSearch
+      set rc [analyze 1 $dt]
+      algorithm Newton
+    }
     if {$rc == 0} {
       set n [stepNorms]
       incr iters [llength $n]

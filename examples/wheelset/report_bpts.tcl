@@ -21,28 +21,30 @@ proc diffStats {a b col} {
   return [list $n $mx [expr {$n ? sqrt($s / $n) : 0}] $peak $first]
 }
 set departure 1e-6  ;# [m]: when a history is said to depart from the CTS one
-# steps iterations perStep retried wall failure fallbacks abandoned training substepped
-proc summary {log} {
-  set r {0 0 0 0 0 "no summary line" 0 0 0 0 0}
-  if {![file exists $log]} { return $r }
-  set f [open $log]; set txt [read $f]; close $f
-  if {[regexp {wheelset \((\w+)\): (\d+) steps, (\d+) iterations, ([\d.]+) per step, (\d+) steps retried with a line search, wall time ([\d.]+) s( -- step \d+ did not converge)?} $txt -> mode steps its per retr wall tail]} {
-    set r [list $steps $its $per $retr $wall [string trim $tail " -"] 0 0 0 0 0]
+# steps iterations perStep retried wall failure fallbacks abandoned training substepped, from
+# the run's run_summary.tcl (written by wheelset.tcl) and its exit status.
+proc summary {dir} {
+  set status [expr {[file exists $dir/exit_status] ? [string trim [readFile $dir/exit_status]] : "?"}]
+  if {![file exists $dir/run_summary.tcl]} {
+    return [list 0 0 0 0 0 "no run summary (exit status $status)" 0 0 0 0]
   }
-  if {[regexp {steps redone with the CTS (\d+) \(their abandoned iterations (\d+)\), BP tangent formations \d+ \(left wheel\), training ([\d.]+) s} $txt -> fb ab tr]} {
-    lset r 6 $fb; lset r 7 $ab; lset r 8 $tr
-  }
-  if {[regexp {steps sub-stepped (\d+)} $txt -> sub]} { lset r 9 $sub }
-  return $r
+  set d [readFile $dir/run_summary.tcl]
+  set steps [dict get $d steps]
+  set failure [expr {[dict get $d failedStep] ? "step [dict get $d failedStep] did not converge" : ""}]
+  if {$status ne "0" && $status ne "?"} { append failure " (exit status $status)" }
+  return [list $steps [dict get $d iterations] [format %.2f [expr {double([dict get $d iterations]) / max(1, $steps)}]] \
+      [dict get $d retries] [dict get $d wall] [string trim $failure] [dict get $d fallbackSteps] \
+      [dict get $d abandonedIterations] [dict get $d training] [dict get $d substepped]]
 }
+proc readFile {path} { set f [open $path]; set t [read $f]; close $f; return $t }
 proc label {v} {
   return [dict get {nodal "BPTS nodal (paper, 36 inputs)" nodal37 "BPTS nodal, 37 inputs" virtual "BPTS virtual layout" auto "auto (train in the run)"} $v]
 }
 set md [open $out/report.md w]
 puts $md "# CTS vs BPTS: single wheelset over the seven-span bridge\n"
 puts $md "Produced by `examples/wheelset/compare_cts_bpts` ([clock format [clock seconds] -format %Y-%m-%d]). Every BPTS run redoes a step with the CTS when 25 BP iterations do not converge it (`-fallback 25`), and counts it. A step that fails anyway (Newton cycling at the S1002/UIC60 contact-point jumps, with either tangent) is retried with a line search, then in 2, 4 or 8 sub-steps (counted); a step none of them converges ends the run (no tolerance is relaxed); iteration counts are those of the converged attempts (sub-steps included)."
-set S(cts) [summary $out/cts.log]
-foreach v $variants { set S($v) [summary $out/bp_$v.log] }
+set S(cts) [summary $out/cts]
+foreach v $variants { set S($v) [summary $out/bp_$v] }
 set head "| | CTS"; set sep "|---|---"
 foreach v $variants { append head " | [label $v]"; append sep "|---" }
 puts $md "\n$head |\n$sep|"

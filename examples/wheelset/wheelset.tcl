@@ -18,7 +18,9 @@
 #          (docs/fe-core.md §5b; same iterates, for comparison); "-numberer Plain" in the
 #          list changes the equation numbering (round-off only: a sensitivity probe);
 #          "-predictor extrapolated" starts each Newmark step from U + dt V (docs/fe-core.md §4:
-#          the same steps in fewer iterations; default kept, as OpenSees and the paper)
+#          the same steps in fewer iterations; default kept, as OpenSees and the paper);
+#          "-retry substep" retries a failed step in sub-steps without the line search first
+#          (for comparisons with OpenSees, whose line search differs: docs/opensees-plugin.md)
 # misalignment  initial lateral offset of the wheelset [m] (default 1.0e-3, the paper's)
 #
 # Model reading (beyond the bridge, see examples/bridge/seven_span.tcl):
@@ -56,6 +58,11 @@ if {[set k [lsearch -exact $sysOpts -numberer]] >= 0} {
 # the transient uses OpenSees' UmfPack (its SparseGeneral is SuperLU).
 set inOpenSees [expr {[info commands analysisStats] eq ""}]
 set predictor kept
+set retry linesearch
+if {[set k [lsearch -exact $sysOpts -retry]] >= 0} {
+  set retry [lindex $sysOpts [expr {$k + 1}]]
+  set sysOpts [lreplace $sysOpts $k [expr {$k + 1}]]
+}
 if {[set k [lsearch -exact $sysOpts -predictor]] >= 0} {
   set predictor [lindex $sysOpts [expr {$k + 1}]]
   set sysOpts [lreplace $sysOpts $k [expr {$k + 1}]]
@@ -127,18 +134,27 @@ analysis Transient
 # 2, 4 and 8 sub-steps (examples/common/transient_driver.tcl; recorders then also write the
 # sub-step times, the report compares at the 1 ms times). A step that none of them converges
 # ends the run: no tolerance is relaxed to get past it.
-set result [runTransient $nSteps 0.001 $outDir/unbalance_norms.out "wheelset ($tangent)" {90011 90012}]
+set result [runTransient $nSteps 0.001 $outDir/unbalance_norms.out "wheelset ($tangent)" {90011 90012} $retry]
 dict with result {}
 puts "wheelset ($tangent): $done steps, $iters iterations, [format %.2f [expr {double($iters)/max(1,$done)}]] per step, $retries steps retried with a line search, wall time [format %.1f $wall] s[expr {$failed ? " -- step $failed did not converge" : ""}]"
 set bp [eleResponse 90011 bpStats]
 set training [format %.1f [expr {[lindex $bp 4] + [lindex [eleResponse 90012 bpStats] 4]}]]
 if {$inOpenSees} {
   # OpenSees cannot redo a step itself: the plugin's fallback switches tangent inside a step.
-  puts "wheelset: steps finished with the CTS after BP [expr {int([lindex $bp 0])}] (left wheel), BP tangent formations [expr {int([lindex $bp 1])}] (left wheel), training $training s"
+  set fallbacks [expr {int([lindex $bp 0])}]; set abandoned 0
+  puts "wheelset: steps finished with the CTS after BP $fallbacks (left wheel), BP tangent formations [expr {int([lindex $bp 1])}] (left wheel), training $training s"
 } else {
   set st [analysisStats]
-  puts "wheelset: steps redone with the CTS [dict get $st fallbackSteps] (their abandoned iterations [dict get $st abandonedIterations]), BP tangent formations [expr {int([lindex $bp 1])}] (left wheel), training $training s"
+  set fallbacks [dict get $st fallbackSteps]; set abandoned [dict get $st abandonedIterations]
+  puts "wheelset: steps redone with the CTS $fallbacks (their abandoned iterations $abandoned), BP tangent formations [expr {int([lindex $bp 1])}] (left wheel), training $training s"
 }
+# The run in machine-readable form, for the regression reports (a Tcl dict).
+set fs [open $outDir/run_summary.tcl w]
+puts $fs [dict create interpreter [expr {$inOpenSees ? "OpenSees" : "wrisees"}] tangent $tangent \
+    steps $done requested $nSteps iterations $iters retries $retries substepped $substepped \
+    failedStep $failed wall $wall fallbackSteps $fallbacks abandonedIterations $abandoned \
+    bpForms [expr {int([lindex $bp 1])}] training $training]
+close $fs
 puts "wheelset: steps sub-stepped $substepped"
 puts "wheelset: left wheel lateral displacement at t = [format %.3f [getTime]] s: [format %.4e [nodeDisp 101 2]] m"
 if {$inOpenSees} { return }
