@@ -203,6 +203,23 @@ BPNetwork BPNetwork::train(const Eigen::MatrixXd& X, const Eigen::MatrixXd& Y, c
   net.xmax_ = X.colwise().maxCoeff().transpose();
   net.ymin_ = Y.colwise().minCoeff().transpose();
   net.ymax_ = Y.colwise().maxCoeff().transpose();
+  if (!(o.outputQuantile >= 0.0 && o.outputQuantile < 0.25))
+    throw std::runtime_error("output quantile must be in [0, 0.25), got " + std::to_string(o.outputQuantile));
+  if (o.outputQuantile > 0.0) {
+    std::vector<double> col(n);
+    const int iLo = static_cast<int>(o.outputQuantile * (n - 1)), iHi = n - 1 - iLo;
+    for (int j = 0; j < nout; ++j) {
+      for (int i = 0; i < n; ++i) col[i] = Y(i, j);
+      std::nth_element(col.begin(), col.begin() + iLo, col.end());
+      const double lo = col[iLo];
+      std::nth_element(col.begin(), col.begin() + iHi, col.end());
+      const double hi = col[iHi];
+      if (hi > lo) {  // else keep min-max (a near-constant output)
+        net.ymin_[j] = lo;
+        net.ymax_[j] = hi;
+      }
+    }
+  }
   Eigen::MatrixXd Xn(n, nin), Yn(n, nout);
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < nin; ++j) Xn(i, j) = scale(X(i, j), net.xmin_[j], net.xmax_[j]);

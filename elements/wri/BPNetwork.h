@@ -40,6 +40,11 @@ class BPNetwork {
     /// Loss: false, the MSE of Eq. (9); true, each sample weighted by the inverse square of
     /// its tangent block's norm (relative accuracy for light tread and heavy flange contact).
     bool relativeLoss = false;
+    /// Output scaling: 0, min-max to [-1, 1] (the paper's); q in (0, 0.25), the q and 1 − q
+    /// quantiles of each output map to -1 and 1, so a few heavy-tailed samples (flange impacts)
+    /// do not squeeze the bulk into a sliver of the range (the tails map beyond ±1; the output
+    /// layer is linear). docs/wri-element.md §BPTS, measured there.
+    double outputQuantile = 0.0;
   };
   struct GroupReport {
     double trainMSE, validationMSE;
@@ -50,6 +55,10 @@ class BPNetwork {
   static BPNetwork train(const Eigen::MatrixXd& X, const Eigen::MatrixXd& Y,
                          const TrainOptions& o, std::vector<GroupReport>* report = nullptr,
                          const std::vector<Eigen::VectorXd>* weights = nullptr);
+
+  /// The physical values each output's -1 and 1 stand for.
+  const Eigen::VectorXd& outputLow() const { return ymin_; }
+  const Eigen::VectorXd& outputHigh() const { return ymax_; }
 
  private:
   Eigen::VectorXd xmin_, xmax_, ymin_, ymax_;

@@ -214,6 +214,11 @@ TrainRequest parseTrainRequest(const std::vector<std::string>& words, bool needF
     else if (f == "-hidden") o.hidden = toInteger(f, value(f));
     else if (f == "-groups") o.groups = toInteger(f, value(f));
     else if (f == "-targetMSE") o.targetMSE = toNumber(f, value(f));
+    else if (f == "-outputQuantile") {
+      o.outputQuantile = toNumber(f, value(f));
+      if (!(o.outputQuantile >= 0.0 && o.outputQuantile < 0.25))
+        throw std::invalid_argument("-outputQuantile: expected a number in [0, 0.25) (0: min-max scaling)");
+    }
     else if (f == "-maxEpochs") o.maxEpochs = toInteger(f, value(f));
     else if (f == "-validation") o.validation = toNumber(f, value(f));
     else if (f == "-seed") o.seed = static_cast<unsigned>(toInteger(f, value(f)));

@@ -38,7 +38,7 @@ proc summary {dir} {
 }
 proc readFile {path} { set f [open $path]; set t [read $f]; close $f; return $t }
 proc label {v} {
-  return [dict get {nodal "BPTS nodal (paper, 36 inputs)" nodal37 "BPTS nodal, 37 inputs" virtual "BPTS virtual layout" auto "auto (train in the run)"} $v]
+  return [dict get {nodal "BPTS nodal (paper, 36 inputs)" nodal37 "BPTS nodal, 37 inputs" robust "BPTS nodal, 2 % quantile output scaling" virtual "BPTS virtual layout" auto "auto (train in the run)"} $v]
 }
 set md [open $out/report.md w]
 puts $md "# CTS vs BPTS: single wheelset over the seven-span bridge\n"

@@ -1,15 +1,17 @@
 # Train one BP network per wheel from the samples of compare_cts_bpts.
 #   wrisees train_bpts.tcl outDir maxEpochs variant
-# variant: nodal (the paper's 36 inputs), nodal37 (with the local coordinate xi), or virtual
-# (the virtual-rail-node layout, docs/wri-element.md §BPTS).
+# variant: nodal (the paper's 36 inputs), nodal37 (with the local coordinate xi), virtual
+# (the virtual-rail-node layout, docs/wri-element.md §BPTS), or robust (nodal with the outputs
+# scaled by their 2 % quantiles instead of min-max).
 set out [lindex $argv 0]
 set epochs [expr {$argc > 1 ? [lindex $argv 1] : 300}]
 set variant [expr {$argc > 2 ? [lindex $argv 2] : "nodal"}]
 switch -- $variant {
   nodal { set opts {-inputs 36} }
+  robust { set opts {-inputs 36 -outputQuantile 0.02} }
   nodal37 { set opts {-inputs 37} }
   virtual { set opts {-layout virtual} }
-  default { error "train_bpts.tcl: variant must be nodal, nodal37 or virtual, got '$variant'" }
+  default { error "train_bpts.tcl: variant must be nodal, nodal37, virtual or robust, got '$variant'" }
 }
 set fh [open $out/training.$variant.txt w]
 foreach side {left right} {

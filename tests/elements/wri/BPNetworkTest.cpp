@@ -122,3 +122,32 @@ TEST(BPNetwork, GroupsOnThreadsGiveTheSameNetworkAsOneThread) {
     EXPECT_TRUE(y1 == y3);
   }
 }
+
+TEST(BPNetwork, QuantileOutputScalingIgnoresHeavyTails) {
+  // 1000 samples of y = x, 10 of them 1000 times larger (the flange impacts of a real sample
+  // set). Min-max puts -1 and 1 at the outliers; the 2 % quantiles put them at the bulk's ends.
+  const int n = 1000;
+  Eigen::MatrixXd X(n, 1), Y(n, 2);
+  for (int i = 0; i < n; ++i) {
+    const double x = -1.0 + 2.0 * i / (n - 1);
+    X(i, 0) = x;
+    Y(i, 0) = (i % 100 == 0) ? 1000.0 * (i % 200 == 0 ? 1 : -1) : x;
+    Y(i, 1) = 3.0;  // constant: keeps its (degenerate) min-max range
+  }
+  BPNetwork::TrainOptions o;
+  o.hidden = 2;
+  o.groups = 1;
+  o.maxEpochs = 1;
+  BPNetwork minmax = BPNetwork::train(X, Y, o);
+  EXPECT_DOUBLE_EQ(minmax.outputLow()[0], -1000.0);
+  EXPECT_DOUBLE_EQ(minmax.outputHigh()[0], 1000.0);
+  o.outputQuantile = 0.02;
+  BPNetwork robust = BPNetwork::train(X, Y, o);
+  // The 2 % quantile of the bulk values (990 evenly spaced in [-1, 1], 5 outliers each side).
+  EXPECT_NEAR(robust.outputLow()[0], -0.97, 0.01);
+  EXPECT_NEAR(robust.outputHigh()[0], 0.97, 0.01);
+  EXPECT_DOUBLE_EQ(robust.outputLow()[1], 3.0);
+  EXPECT_DOUBLE_EQ(robust.outputHigh()[1], 3.0);
+  o.outputQuantile = 0.3;
+  EXPECT_THROW(BPNetwork::train(X, Y, o), std::runtime_error);
+}
