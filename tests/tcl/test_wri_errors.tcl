@@ -11,6 +11,8 @@ expectError "bad side" {element WRI 1 10 -rail 1 2 3 -v 10 -side up} "*-side: ex
 expectError "one rail node" {element WRI 1 10 -rail 1 -v 10 -side left} "*-rail needs at least two rail node tags*"
 expectError "rail order" {element WRI 1 10 -rail 2 1 3 -v 10 -side left} "*rail nodes must be listed in increasing x*"
 expectError "unknown rail node" {element WRI 1 10 -rail 1 2 99 -v 10 -side left} "*node 99 does not exist*"
+expectError "connect all" {element WRI 1 10 -rail 1 2 3 -v 10 -side left -connect all} "element WRI 1: -connect all is the OpenSees plugin's naive layout*wrisees always assembles only the active segment*"
+expectError "connect what" {element WRI 1 10 -rail 1 2 3 -v 10 -side left -connect some} "element WRI 1: -connect: expected segments or all, got 'some'"
 expectError "bad wheel" {element WRI 1 10 -rail 1 2 3 -v 10 -side left -wheel S1003} "*-wheel: expected S1002, conical tanGamma or file path*"
 expectError "bad creep" {element WRI 1 10 -rail 1 2 3 -v 10 -side left -creep fastsim} "*-creep: expected kalker, polach, polach2005 or none*"
 expectError "bad tangent" {element WRI 1 10 -rail 1 2 3 -v 10 -side left -tangent Bayes} "*-tangent: expected CTS, perturb, perturbForward, BP or auto*"
