@@ -147,8 +147,18 @@ void Domain::clear() {
   touch();
 }
 
+void Domain::refreshLists() {
+  if (listVersion_ == version_) return;
+  nodeList_.clear();
+  elementList_.clear();
+  for (auto& [t, n] : nodes_) nodeList_.push_back(n.get());
+  for (auto& [t, e] : elements_) elementList_.push_back(e.get());
+  listVersion_ = version_;
+}
+
 void Domain::applyLoads(double t) {
-  for (auto& [tag, n] : nodes_) n->load.setZero();
+  refreshLists();
+  for (Node* n : nodeList_) n->load.setZero();
   for (auto& [tag, p] : patterns_) {
     double lambda = p->factor(t);
     for (const NodalLoad& l : p->loads) {
@@ -170,8 +180,9 @@ void Domain::setLoadConst() {
 }
 
 void Domain::commit() {
-  for (auto& [t, n] : nodes_) n->commit();
-  for (auto& [t, e] : elements_) e->commit();
+  refreshLists();
+  for (Node* n : nodeList_) n->commit();
+  for (Element* e : elementList_) e->commit();
   committedTime = time;
 }
 
@@ -179,8 +190,9 @@ void Domain::revertToLastCommit() {
   // Time first: an element whose state depends on it (the WRI contact station) must be updated
   // at the committed time, not at the failed step's.
   time = committedTime;
-  for (auto& [t, n] : nodes_) n->revertToLastCommit();
-  for (auto& [t, e] : elements_) {
+  refreshLists();
+  for (Node* n : nodeList_) n->revertToLastCommit();
+  for (Element* e : elementList_) {
     e->revertToLastCommit();
     e->update();
   }

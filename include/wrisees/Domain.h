@@ -60,6 +60,12 @@ class Domain {
   void touch() { ++version_; }
 
  private:
+  /// Flat copies of the node and element maps for the per-step loops (commit, revert, loads):
+  /// map iteration chases a pointer per entry; rebuilt when version() moved.
+  void refreshLists();
+  std::vector<Node*> nodeList_;
+  std::vector<Element*> elementList_;
+  int listVersion_ = -1;
   std::map<int, std::unique_ptr<Node>> nodes_;
   std::map<int, std::unique_ptr<Element>> elements_;
   std::map<int, SPConstraint> sps_;
