@@ -33,12 +33,8 @@ foreach file {left_wheel_disp.out left_wheel_accel.out contact_left.out} {
   set a [readRows $outDir/OpenSees/$file]; set b [readRows $outDir/wrisees/$file]
   set worst 0.0
   for {set c 1} {$c < [llength [lindex $a 0]]} {incr c} {
-    set lo Inf; set hi -Inf; set d 0.0
-    foreach ra $a rb $b {
-      set x [lindex $ra $c]; set y [lindex $rb $c]
-      set lo [expr {min($lo, $x)}]; set hi [expr {max($hi, $x)}]; set d [expr {max($d, abs($x - $y))}]
-    }
-    if {$hi > $lo} { set worst [expr {max($worst, $d / ($hi - $lo))}] }
+    lassign [rangeDiff $a $b $c] d range
+    if {$range > 0} { set worst [expr {max($worst, $d / $range)}] }
   }
   puts [format "%s: %d rows each, largest |OpenSees - wrisees| / range over the columns %.2e" $file [llength $a] $worst]
 }

@@ -21,14 +21,11 @@ WRIContact::WRIContact(int tag, WRIOptions opt) : tag_(tag), opt_(std::move(opt)
 void WRIContact::setUp(const Eigen::Vector3d& wheel, const std::vector<Eigen::Vector3d>& rails,
                        const std::vector<int>& railTags) {
   if (rails.size() < 2) throw InputError(who() + ": -rail needs at least two rail nodes");
-  railX_.clear();
-  for (std::size_t k = 0; k < rails.size(); ++k) {
-    const double x = rails[k].x();
-    if (!railX_.empty() && !(x > railX_.back()))
+  for (std::size_t k = 1; k < rails.size(); ++k)
+    if (!(rails[k].x() > rails[k - 1].x()))
       throw InputError(who() + ": rail nodes must be listed in increasing x (node " +
-                       std::to_string(k < railTags.size() ? railTags[k] : 0) + " at x = " + std::to_string(x) + ")");
-    railX_.push_back(x);
-  }
+                       std::to_string(k < railTags.size() ? railTags[k] : 0) + " at x = " +
+                       std::to_string(rails[k].x()) + ")");
   railCrd_ = rails;
   wheelRef_ = wheel;
   // Nominal lateral position (docs/wri-element.md): the wheel node is the tread datum; the
@@ -57,12 +54,10 @@ void WRIContact::setUp(const Eigen::Vector3d& wheel, const std::vector<Eigen::Ve
       throw InputError(who() + ": -record: " + e.what());
     }
   }
-  station_ = wheelRef_.x();
   locate(time_, 0.0);
   if (opt_.seatOnRail) {
     // docs/wri-element.md, "Vertical datum": the reference state just touches, so that a wheel
     // placed at its nominal height (a ~0.1 mm profile gap) is held from the first iteration.
-    geom_.xStation = station_;
     seatShift_ = kernel_->touchingShift(geom_);
     if (std::fabs(seatShift_) > kMaxSeatShift) {
       char msg[320];
@@ -73,12 +68,9 @@ void WRIContact::setUp(const Eigen::Vector3d& wheel, const std::vector<Eigen::Ve
       throw InputError(who() + msg);
     }
     wheelRef_.z() -= seatShift_;
-    geom_.wheel = wheelRef_;
   }
-  u_.setZero();
-  v_.setZero();
-  locate(time_, 0.0);
-  evaluate(u_, v_);
+  locate(time_, 0.0);  // the seated wheel's geometry
+  evaluate(wri::Vec18::Zero(), wri::Vec18::Zero());
 }
 
 void WRIContact::startAnalysis(bool transient, double time) {
@@ -96,17 +88,18 @@ int WRIContact::locate(double time, double ux) {
   station_ = wheelRef_.x() + ((moving_ && t0Set_) ? opt_.setup.V * (time - t0_) : 0.0);
   double x = station_;
   const int nseg = numSegments();
+  const double xFirst = railCrd_.front().x(), xLast = railCrd_.back().x();
   auto range = [&] {
-    return " (rail nodes from x = " + std::to_string(railX_.front()) + " to " + std::to_string(railX_.back()) + ")";
+    return " (rail nodes from x = " + std::to_string(xFirst) + " to " + std::to_string(xLast) + ")";
   };
   // The station (time and speed alone) beyond the rail is the model's end: an error. The wheel's
   // own ux may carry the contact up to kRailEndTolerance past an end node, where the end
   // segment's shape functions extend smoothly (a wheel starting on the first node must survive
   // a nanometre of backward motion); further, it is a diverging iterate: a failed step.
-  if (x < railX_.front() - 1e-12 || x > railX_.back() + 1e-12)
+  if (x < xFirst - 1e-12 || x > xLast + 1e-12)
     throw InputError(who() + ": the wheel's station x = " + std::to_string(x) + " m at t = " + std::to_string(time) +
                      " s has run past the end of its rail" + range() + "; extend the rail or stop the run earlier");
-  if (x + ux < railX_.front() - kRailEndTolerance || x + ux > railX_.back() + kRailEndTolerance)
+  if (x + ux < xFirst - kRailEndTolerance || x + ux > xLast + kRailEndTolerance)
     throw StepFailure(who() + ": the trial wheel displacement ux = " + std::to_string(ux) + " m carries the contact more than " +
                       std::to_string(kRailEndTolerance) + " m past the end of the rail (a diverging iteration)" + range());
   // docs/wri-element.md, "Irregularity": the file must cover every station the wheel reaches.
@@ -121,8 +114,8 @@ int WRIContact::locate(double time, double ux) {
   }
   x += ux;
   int k = seg_;
-  while (k > 0 && x < railX_[k]) --k;
-  while (k < nseg - 1 && x >= railX_[k + 1]) ++k;
+  while (k > 0 && x < railCrd_[k].x()) --k;
+  while (k < nseg - 1 && x >= railCrd_[k + 1].x()) ++k;
   seg_ = k;
   geom_.wheel = wheelRef_;
   geom_.railI = railCrd_[k];

@@ -58,7 +58,7 @@ class WRIContact {
   bool response(const std::vector<std::string>& args, std::vector<double>& out);
   std::string singularHint() const;
 
-  int numSegments() const { return static_cast<int>(railX_.size()) - 1; }
+  int numSegments() const { return static_cast<int>(railCrd_.size()) - 1; }
   int segment() const { return seg_; }
   bool hasDamping() const { return opt_.setup.V > 0.0 && opt_.setup.creep != wri::CreepLaw::None; }
   long fallbackSteps() const { return fallbackSteps_; }
@@ -90,7 +90,6 @@ class WRIContact {
   long fallbackSteps_ = 0, abandonedForms_ = 0, bpForms_ = 0;
   double trainSeconds_ = 0.0;
   double time_ = 0.0;  ///< domain time of the last locate
-  std::vector<double> railX_;
   Eigen::Vector3d wheelRef_;
   std::vector<Eigen::Vector3d> railCrd_;
   double seatShift_ = 0.0;  ///< -datum contact: how far the wheel was lowered to touch [m]

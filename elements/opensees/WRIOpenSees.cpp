@@ -72,19 +72,15 @@ int WRIOpenSeesShared::refresh() {
   }
 }
 
-bool WRIOpenSeesShared::block(bool damping, Matrix& out) {
+const Eigen::MatrixXd* WRIOpenSeesShared::block(bool damping) {
   try {
-    const Eigen::MatrixXd& m = damping ? contact.damping() : contact.tangent();
-    for (int i = 0; i < 18; ++i)
-      for (int j = 0; j < 18; ++j) out(i, j) = m(i, j);
-    return true;
+    return damping ? &contact.damping() : &contact.tangent();
   } catch (const std::exception& e) {
     // e.g. -tangent auto training failed: the assembled block is zero and the next update
     // fails the step, so no iterate is accepted on it.
     printError(e);
     failed = true;
-    out.Zero();
-    return false;
+    return nullptr;
   }
 }
 
@@ -131,17 +127,17 @@ int WRIOpenSees::offset(int node) const {
 
 const Matrix& WRIOpenSees::place(bool damping) {
   Matrix& M = damping ? C_ : K_;
-  Matrix b(18, 18);
-  shared_->block(damping, b);
-  if (seg_ < 0 && placedSeg_ >= 0 && placedSeg_ != shared_->contact.segment()) {
+  const int seg = shared_->contact.segment();
+  if (seg_ < 0 && placedSeg_ >= 0 && placedSeg_ != seg) {
     K_.Zero();  // the active block moved: clear the old rows and columns
     C_.Zero();
   }
-  placedSeg_ = shared_->contact.segment();
+  placedSeg_ = seg;
+  const Eigen::MatrixXd* b = shared_->block(damping);
   for (int a = 0; a < 3; ++a)
     for (int c = 0; c < 3; ++c)
       for (int i = 0; i < 6; ++i)
-        for (int j = 0; j < 6; ++j) M(offset(a) + i, offset(c) + j) = b(6 * a + i, 6 * c + j);
+        for (int j = 0; j < 6; ++j) M(offset(a) + i, offset(c) + j) = b ? (*b)(6 * a + i, 6 * c + j) : 0.0;
   return M;
 }
 

@@ -27,9 +27,9 @@ struct WRIOpenSeesShared {
   /// Locates and evaluates the contact for the nodes' trial state: 0, or -1 with the reason
   /// printed (a failed step for OpenSees).
   int refresh();
-  /// Copies the tangent (damping = false) or damping of the mode in use; false with the reason
-  /// printed if the tangent could not be formed (the next update then fails the step).
-  bool block(bool damping, Matrix& out);
+  /// The contact's tangent (damping = false) or damping of the mode in use; null with the
+  /// reason printed if it could not be formed (the next update then fails the step).
+  const Eigen::MatrixXd* block(bool damping);
   /// Transient analyses call getResistingForceIncInertia: the first such call starts the
   /// moving contact at the step's start time (docs/opensees-plugin.md, "Moving contact").
   void ensureTransient();

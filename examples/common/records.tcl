@@ -11,3 +11,14 @@ proc readRows {file} {
   }
   return $rows
 }
+# Largest |a - b| of column c over rows paired in order, and the range (max - min) of a's
+# column: {worst range}.
+proc rangeDiff {a b c} {
+  set lo Inf; set hi -Inf; set worst 0.0
+  foreach ra $a rb $b {
+    set x [lindex $ra $c]; set y [lindex $rb $c]
+    set lo [expr {min($lo, $x)}]; set hi [expr {max($hi, $x)}]
+    set worst [expr {max($worst, abs($x - $y))}]
+  }
+  return [list $worst [expr {$hi - $lo}]]
+}

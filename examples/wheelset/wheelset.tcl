@@ -49,24 +49,20 @@ set misalignment [expr {$argc > 7 ? [lindex $argv 7] : 1.0e-3}]
 if {![string is double -strict $misalignment] || abs($misalignment) > 0.02} {
   error "wheelset: misalignment must be a number of metres within +-0.02, got '$misalignment'"
 }
-set numberer RCM
-if {[set k [lsearch -exact $sysOpts -numberer]] >= 0} {
-  set numberer [lindex $sysOpts [expr {$k + 1}]]
-  set sysOpts [lreplace $sysOpts $k [expr {$k + 1}]]
+# The example's own words in systemOptions are taken out; the rest go to `system`.
+proc takeOption {listVar name default} {
+  upvar 1 $listVar opts
+  if {[set k [lsearch -exact $opts $name]] < 0} { return $default }
+  set value [lindex $opts [expr {$k + 1}]]
+  set opts [lreplace $opts $k [expr {$k + 1}]]
+  return $value
 }
+set numberer [takeOption sysOpts -numberer RCM]
+set predictor [takeOption sysOpts -predictor kept]
+set retry [takeOption sysOpts -retry linesearch]
 # In OpenSees (the WRI.so plugin) the wrisees-only statistics and options are left out, and
 # the transient uses OpenSees' UmfPack (its SparseGeneral is SuperLU).
 set inOpenSees [expr {[info commands analysisStats] eq ""}]
-set predictor kept
-set retry linesearch
-if {[set k [lsearch -exact $sysOpts -retry]] >= 0} {
-  set retry [lindex $sysOpts [expr {$k + 1}]]
-  set sysOpts [lreplace $sysOpts $k [expr {$k + 1}]]
-}
-if {[set k [lsearch -exact $sysOpts -predictor]] >= 0} {
-  set predictor [lindex $sysOpts [expr {$k + 1}]]
-  set sysOpts [lreplace $sysOpts $k [expr {$k + 1}]]
-}
 file mkdir $outDir
 
 source [file join [file dirname [info script]] .. bridge seven_span_model.tcl]

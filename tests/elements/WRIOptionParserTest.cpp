@@ -21,16 +21,21 @@ struct Outcome {
   WRISpec spec;
 };
 
-Outcome viaTcl(Tcl_Interp* interp, const std::string& script) {
-  // The words as the element command sees them after the tag (Tcl's own word splitting).
+/// The words as the element command sees them after the tag (Tcl's own word splitting).
+std::vector<std::string> splitWords(Tcl_Interp* interp, const std::string& script) {
   int n = 0;
   const char** w = nullptr;
   EXPECT_EQ(Tcl_SplitList(interp, script.c_str(), &n, &w), TCL_OK);
+  std::vector<std::string> words(w, w + n);
+  Tcl_Free(reinterpret_cast<char*>(w));
+  return words;
+}
+
+Outcome viaTcl(Tcl_Interp* interp, const std::string& script) {
   std::vector<Tcl_Obj*> objs;
   objs.push_back(Tcl_NewStringObj("cmd", -1));
-  for (int i = 0; i < n; ++i) objs.push_back(Tcl_NewStringObj(w[i], -1));
+  for (const std::string& w : splitWords(interp, script)) objs.push_back(Tcl_NewStringObj(w.c_str(), -1));
   for (Tcl_Obj* o : objs) Tcl_IncrRefCount(o);
-  Tcl_Free(reinterpret_cast<char*>(w));
   Args a(interp, static_cast<int>(objs.size()), objs.data(), "element WRI 7");
   Outcome r;
   try {
@@ -44,11 +49,7 @@ Outcome viaTcl(Tcl_Interp* interp, const std::string& script) {
 }
 
 Outcome viaStrings(Tcl_Interp* interp, const std::string& script) {
-  int n = 0;
-  const char** w = nullptr;
-  EXPECT_EQ(Tcl_SplitList(interp, script.c_str(), &n, &w), TCL_OK);
-  std::vector<std::string> words(w, w + n);
-  Tcl_Free(reinterpret_cast<char*>(w));
+  const std::vector<std::string> words = splitWords(interp, script);
   StringWords a(words, "element WRI 7");
   Outcome r;
   try {

@@ -16,6 +16,7 @@ if {![file exists [file join $pluginDir WRI.so]]} {
 }
 source [file join [file dirname [info script]] .. tcl testlib.tcl]
 set root [file normalize [file join [file dirname [info script]] .. ..]]
+source [file join $root examples common records.tcl]
 set wheelset [file join $root examples wheelset wheelset.tcl]
 set wrisees [info nameofexecutable]
 set env(LD_LIBRARY_PATH) [file normalize $pluginDir][expr {[info exists env(LD_LIBRARY_PATH)] ? ":$env(LD_LIBRARY_PATH)" : ""}]
@@ -41,10 +42,8 @@ proc compareRuns {name dirs rtol} {
     set ra [readRows [file join $a $file]]; set rb [readRows [file join $b $file]]
     assertTrue "$name $file: same number of rows ([llength $ra] vs [llength $rb])" {[llength $ra] == [llength $rb] && [llength $ra] > 0}
     for {set c 0} {$c < [llength [lindex $ra 0]]} {incr c} {
-      lassign [columnDiff $ra $rb $c] worst scale
-      set lo Inf; set hi -Inf
-      foreach r $ra { set x [lindex $r $c]; set lo [expr {min($lo, $x)}]; set hi [expr {max($hi, $x)}] }
-      set range [expr {$hi - $lo > 0 ? $hi - $lo : max($scale, 1e-300)}]
+      lassign [rangeDiff $ra $rb $c] worst range
+      if {$range == 0} { set range [expr {max([lindex [columnDiff $ra $rb $c] 1], 1e-300)}] }
       assertTrue "$name $file column $c: |OpenSees - wrisees| $worst <= $rtol x range $range" {$worst <= $rtol * $range}
     }
   }
