@@ -3,18 +3,21 @@
 # wheelsets on the seven-span bridge, with the low-rank solve (docs/fe-core.md §5b); the
 # seven-span single wheelset also with a full refactorisation per iteration for comparison.
 #
-#   wrisees bench/low_rank_scaling.tcl ?nSteps? ?fullSteps? ?cases?
+#   wrisees bench/low_rank_scaling.tcl ?nSteps? ?fullSteps? ?cases? ?wholeToo?
 #
 # nSteps     transient steps of 1 ms per case (default 300)
 # fullSteps  steps of the -fullFactor reference run (default 100; 0 skips it)
 # cases      list of {spans wheelsets} (default {7 1} {14 1} {28 1} {7 2} {7 4} {7 8})
-# Prints one markdown table row per case: equations, active equations m, the first transient
+# wholeToo   1 (default): each case also with `system … -wholeBlocks` (every WRI block taken
+#            whole, k = 18 per wheel) just before the default run (k = 12 per wheel); 0: not
+# Prints one markdown table row per case: equations, active equations m, capacitance order k, the first transient
 # step (set-up included), then over the other steps: ms per step and per iteration, and the
 # per-iteration ms of element state, residual, tangent (incl. the low-rank formation), solve
 # and commit (no recorders here).
 set nSteps    [expr {$argc > 0 ? [lindex $argv 0] : 300}]
 set fullSteps [expr {$argc > 1 ? [lindex $argv 1] : 100}]
 set cases     [expr {$argc > 2 ? [lindex $argv 2] : {{7 1} {14 1} {28 1} {7 2} {7 4} {7 8}}}]
+set wholeToo  [expr {$argc > 3 ? [lindex $argv 3] : 1}]
 source [file join [file dirname [info script]] .. examples bridge seven_span_model.tcl]
 
 # One wheelset k at x0: axle-centre node 100+10k, wheel nodes +1 / +2, WRI elements 90011+100k.
@@ -79,7 +82,7 @@ proc runCase {spans nWheelsets steps sysOpts} {
   set wall [expr {([clock microseconds] - $t0) * 1e-6}]
   set st [analysisStats]
   dict for {k v} $st {
-    if {$k ni {equations lowRankEquations}} { dict set st $k [expr {$v - [dict get $st0 $k]}] }
+    if {$k ni {equations lowRankEquations capacitanceSize}} { dict set st $k [expr {$v - [dict get $st0 $k]}] }
   }
   set neq [dict get $st equations]
   return [list $wall $st $neq $setup]
@@ -95,17 +98,18 @@ proc row {label spans nW steps sysOpts} {
   foreach k {elementSeconds residualSeconds tangentSeconds solveSeconds commitSeconds} {
     lappend cells [format %.3f [expr {[dict get $st $k] * $per}]]
   }
-  puts stdout [format "| %s | %d | %d | %d | %d | %.2f | %.2f | %.2f | %.3f | %s |" $label $spans $nW $neq \
-      [dict get $st lowRankEquations] $setup [expr {double($its) / $steps}] $ms [expr {1e3 * $wall / $its}] [join $cells " | "]]
+  puts stdout [format "| %s | %d | %d | %d | %d | %d | %.2f | %.2f | %.2f | %.3f | %s |" $label $spans $nW $neq \
+      [dict get $st lowRankEquations] [dict get $st capacitanceSize] $setup [expr {double($its) / $steps}] $ms [expr {1e3 * $wall / $its}] [join $cells " | "]]
   flush stdout
   return $ms
 }
 
-puts stdout "| solve | spans | wheelsets | equations | m | first step (s) | iterations/step | ms/step | ms/iteration | element | residual | tangent | solve | commit |"
-puts stdout "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+puts stdout "| solve | spans | wheelsets | equations | m | k | first step (s) | iterations/step | ms/step | ms/iteration | element | residual | tangent | solve | commit |"
+puts stdout "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
 if {$fullSteps > 0} { set full [row "full refactorisation" 7 1 $fullSteps -fullFactor] }
 foreach c $cases {
   lassign $c spans nW
+  if {$wholeToo} { row "low-rank, whole blocks" $spans $nW $nSteps -wholeBlocks }
   set ms [row "low-rank" $spans $nW $nSteps ""]
   if {$spans == 7 && $nW == 1} { set low $ms }
 }

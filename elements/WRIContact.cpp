@@ -154,6 +154,14 @@ void WRIContact::bpTangent() {
   }
 }
 
+void WRIContact::tangentSubspace(Eigen::Matrix<double, 18, 12>& Q) const {
+  const wri::Mat6x12 S = kernel_->shapeMatrix(geom_, u_);
+  const Eigen::HouseholderQR<Eigen::Matrix<double, 12, 6>> qr(S.transpose());
+  Q.setZero();
+  Q.topLeftCorner<6, 6>().setIdentity();
+  Q.bottomRightCorner<12, 6>() = qr.householderQ() * Eigen::Matrix<double, 12, 6>::Identity();
+}
+
 void WRIContact::ensureTangent() {
   if (tangentValid_) return;
   if (trainPending_ && moving_) trainNow();

@@ -40,6 +40,11 @@ class WRIContact {
   const Eigen::MatrixXd& force() const { return R_; }  ///< 18 x 1, on the active nodes
   const Eigen::MatrixXd& tangent();                    ///< dR/du of the mode in use
   const Eigen::MatrixXd& damping();                    ///< dR/dv of the mode in use
+  /// Orthonormal basis of span{wheel DOFs, S^T}, S the shape matrix at the trial station: the
+  /// rail nodes enter the contact only through the virtual rail node (so the CTS's rows lie in
+  /// it) and the BP tangent's rail rows are S^T times its blocks (its columns lie in it). Lets
+  /// the low-rank solve take 12 columns per wheel instead of 18 (docs/fe-core.md §5b).
+  void tangentSubspace(Eigen::Matrix<double, 18, 12>& Q) const;
 
   /// Converged step: counts transient steps, schedules auto training.
   void commit();

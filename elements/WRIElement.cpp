@@ -46,6 +46,14 @@ void WRIElement::update() {
   contact_.evaluate(u_, v_);
 }
 
+bool WRIElement::tangentSubspace(Eigen::Ref<Eigen::MatrixXd> Q, int& k) const {
+  Eigen::Matrix<double, 18, 12> basis;
+  contact_.tangentSubspace(basis);
+  Q.topLeftCorner<18, 12>() = basis;
+  k = 12;
+  return true;
+}
+
 void WRIElement::commit() {
   Element::commit();
   contact_.commit();

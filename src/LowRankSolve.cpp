@@ -25,7 +25,7 @@ void LowRankSolve::build(Domain& d, const DofMap& map, const Assembler& all, con
       linearElements_.push_back(e.get());
       continue;
     }
-    NonlinearElement ne{e.get(), {}, all.segmentSize(k, 0)};
+    NonlinearElement ne{e.get(), {}, all.segmentSize(k, 0), {}};
     int segMax = 0;
     std::vector<int> common;  // equations of every segment so far
     for (int seg = 0; seg < e->numSegments(); ++seg) {
@@ -35,6 +35,10 @@ void LowRankSolve::build(Domain& d, const DofMap& map, const Assembler& all, con
       for (const Term& t : terms) eqs.push_back(t.eq);
       std::sort(eqs.begin(), eqs.end());
       eqs.erase(std::unique(eqs.begin(), eqs.end()), eqs.end());
+      std::vector<std::vector<int>> groups(eqs.size());
+      for (std::size_t i = 0; i < terms.size(); ++i)
+        groups[std::lower_bound(eqs.begin(), eqs.end(), terms[i].eq) - eqs.begin()].push_back(static_cast<int>(i));
+      ne.groups.push_back(std::move(groups));
       segMax = std::max(segMax, static_cast<int>(eqs.size()));
       if (seg == 0) common = eqs;
       else {
@@ -62,22 +66,42 @@ void LowRankSolve::build(Domain& d, const DofMap& map, const Assembler& all, con
   linear_.build(d, map, AssemblyPart::LinearOnly);
   general_ = makeLinearSolver(solverName);
   if (!general_->requiresSymmetric()) spd_ = makeLinearSolver("SparseSPD");
-  int maxSize = 0;
-  for (const NonlinearElement& ne : nonlinear_) maxSize = std::max(maxSize, ne.size);
+  int maxSize = 0, maxTerms = 0, maxGroup = 1, sumCols = 0;
+  for (const NonlinearElement& ne : nonlinear_) {
+    maxSize = std::max(maxSize, ne.size);
+    int cols = ne.size;
+    for (std::size_t seg = 0; seg < ne.segments.size(); ++seg) {
+      maxTerms = std::max(maxTerms, static_cast<int>(ne.segments[seg]->size()));
+      cols = std::max(cols, static_cast<int>(ne.groups[seg].size()));
+      for (const auto& g : ne.groups[seg]) maxGroup = std::max(maxGroup, static_cast<int>(g.size()));
+    }
+    sumCols += cols;
+  }
+  // k: at most every block whole (a column per equation, or its size on a subspace) plus one
+  // column per shifted equation.
+  maxK_ = sumCols + static_cast<int>(alwaysActive_.size());
   elem_.resize(maxSize * maxSize, 1);
+  basis_.resize(maxSize, maxSize);
+  left_.resize(maxSize, maxSize);
+  right_.resize(maxSize, maxSize);
   J_.assign(maxM_, -1);
   pos_.assign(neq_, -1);
   m_ = 0;
+  k_ = 0;
   B_.resize(maxM_, maxM_);
   G_.resize(maxM_, maxM_);
-  cap_.resize(maxM_, maxM_);
+  T_.resize(maxM_, maxK_);
+  cap_.resize(maxK_, maxK_);
   yJ_.resize(maxM_);
-  t_.resize(maxM_);
-  s_.resize(maxM_);
+  xJ_.resize(maxM_);
+  w_.resize(maxM_);
   bx_.resize(maxM_);
-  nzStart_.assign(maxM_ + 1, 0);
-  nzRow_.assign(static_cast<std::size_t>(maxM_) * maxM_, 0);
-  nzVal_.assign(static_cast<std::size_t>(maxM_) * maxM_, 0.0);
+  t_.resize(maxK_);
+  s_.resize(maxK_);
+  const std::size_t entries = static_cast<std::size_t>(maxK_) * std::max(maxTerms, 1) * maxGroup;
+  for (auto* v : {&uStart_, &vStart_}) v->assign(maxK_ + 1, 0);
+  for (auto* v : {&uRow_, &vRow_}) v->assign(entries, 0);
+  for (auto* v : {&uVal_, &vVal_}) v->assign(entries, 0.0);
   shiftPos_.reserve(alwaysActive_.size());
   work_.resize(neq_, maxM_);
   // Room for the active set and the previous one (the next rail nodes are a few columns each).
@@ -208,94 +232,211 @@ bool LowRankSolve::formAndFactor(double c1, double c2, double c3, TangentKind ki
       }
     }
   }
-  auto B = B_.topLeftCorner(m_, m_);
-  B.setZero();
+  stats_.activeEquations = m_;
+  if (general_->requiresSymmetric()) {
+    // A symmetric solver must not meet a nonsymmetric A: check the assembled block sum.
+    auto B = B_.topLeftCorner(m_, m_);
+    B.setZero();
+    for (const NonlinearElement& ne : nonlinear_) {
+      Eigen::Map<Eigen::MatrixXd> W(elem_.data(), ne.size, ne.size);
+      formElementMatrix(*ne.element, c1, c2, c3, kind, W);
+      const std::vector<Term>& terms = ne.active();
+      for (const Term& a : terms)
+        for (const Term& b : terms) B(pos_[a.eq], pos_[b.eq]) += a.c * b.c * W(a.local, b.local);
+    }
+    const double scale = B.cwiseAbs().maxCoeff();
+    if ((B - B.transpose()).cwiseAbs().maxCoeff() > 1e-10 * scale) return false;
+  }
+
+  // B = Ũ Ṽᵀ, block by block. An element whose tangent has its rows (or columns) in a
+  // subspace of dimension kc gives kc columns: W = (W Q) Qᵀ (or Q (Qᵀ W)); otherwise the block
+  // is taken whole, W = W Iᵀ.
+  k_ = 0;
+  uStart_[0] = vStart_[0] = 0;
   for (const NonlinearElement& ne : nonlinear_) {
-    Eigen::Map<Eigen::MatrixXd> W(elem_.data(), ne.size, ne.size);
+    const int n = ne.size;
+    Eigen::Map<Eigen::MatrixXd> W(elem_.data(), n, n);
     formElementMatrix(*ne.element, c1, c2, c3, kind, W);
-    const std::vector<Term>& terms = ne.active();
-    for (const Term& a : terms)
-      for (const Term& b : terms) B(pos_[a.eq], pos_[b.eq]) += a.c * b.c * W(a.local, b.local);
+    const double wmax = W.cwiseAbs().maxCoeff();
+    if (wmax == 0.0) continue;  // lift-off: the element adds nothing to A
+    int kc = 0;
+    bool taken = false;
+    // A subspace pays only with fewer columns than the block has equations (rigid rails: 6).
+    const int neqs = static_cast<int>(ne.activeGroups().size());
+    if (useSubspaces_ && ne.element->tangentSubspace(basis_.topLeftCorner(n, n), kc) && kc > 0 && kc < neqs) {
+      const auto Q = basis_.topLeftCorner(n, kc);
+      auto L = left_.topLeftCorner(n, kc);
+      auto E = right_.topLeftCorner(n, n);
+      L.noalias() = W * Q;
+      E = W;
+      E.noalias() -= L * Q.transpose();
+      if (E.cwiseAbs().maxCoeff() <= kSubspaceTolerance * wmax) {
+        appendFactors(ne, L, Q);
+        taken = true;
+      } else {
+        auto Rt = left_.topLeftCorner(n, kc);  // (Qᵀ W)ᵀ = Wᵀ Q
+        Rt.noalias() = W.transpose() * Q;
+        E = W;
+        E.noalias() -= Q * Rt.transpose();
+        if (E.cwiseAbs().maxCoeff() <= kSubspaceTolerance * wmax) {
+          appendFactors(ne, Q, Rt);
+          taken = true;
+        }
+      }
+    }
+    if (taken) {
+      ++stats_.reducedBlocks;
+    } else {
+      appendWhole(ne, W);
+      ++stats_.fullBlocks;
+    }
   }
   shiftPos_.clear();
   if (shift_ != 0.0)
     for (int eq : alwaysActive_) {
-      B(pos_[eq], pos_[eq]) -= shift_;
-      shiftPos_.push_back(pos_[eq]);
+      // −δ e eᵀ: Ũ column −δ e, Ṽ column e.
+      const int p = pos_[eq];
+      shiftPos_.push_back(p);
+      const int cu = uStart_[k_], cv = vStart_[k_];
+      uRow_[cu] = p;
+      uVal_[cu] = -shift_;
+      vRow_[cv] = p;
+      vVal_[cv] = 1.0;
+      ++k_;
+      uStart_[k_] = cu + 1;
+      vStart_[k_] = cv + 1;
     }
-  stats_.activeEquations = m_;
-  if (general_->requiresSymmetric()) {
-    const double scale = B.cwiseAbs().maxCoeff();
-    if ((B - B.transpose()).cwiseAbs().maxCoeff() > 1e-10 * scale) return false;
-  }
+  stats_.capacitanceSize = k_;
   ensureColumns();
   auto G = G_.topLeftCorner(m_, m_);
   for (int b = 0; b < m_; ++b) {
     const int slot = eqSlot_[J_[b]];
     for (int a = 0; a < m_; ++a) G(a, b) = Z_(J_[a], slot);
   }
-  auto cap = cap_.topLeftCorner(m_, m_);
-  // B is a sum of 18×18 element blocks: multiply by its nonzeros only, O(nnz(B)·m) instead of
-  // O(m³), so the formation grows with the number of wheels, not with its cube.
-  nzStart_[0] = 0;
-  int nnz = 0;
-  for (int b = 0; b < m_; ++b) {
-    for (int a = 0; a < m_; ++a)
-      if (const double v = B(a, b); v != 0.0) {
-        nzRow_[nnz] = a;
-        nzVal_[nnz++] = v;
-      }
-    nzStart_[b + 1] = nnz;
-  }
-  cap.setIdentity();
-  for (int c = 0; c < m_; ++c) {
-    double* capc = &cap(0, c);
-    for (int b = 0; b < m_; ++b) {
-      const double g = G(b, c);
-      if (g == 0.0) continue;
-      for (int k = nzStart_[b]; k < nzStart_[b + 1]; ++k) capc[nzRow_[k]] += nzVal_[k] * g;
+  if (k_ > 0) {
+    // T = G Ũ, then cap = I + Ṽᵀ T: O(m·nnz(Ũ) + k·nnz(Ṽ)), not the O(m³) of a dense product.
+    auto T = T_.topLeftCorner(m_, k_);
+    for (int c = 0; c < k_; ++c) {
+      auto Tc = T.col(c);
+      Tc.setZero();
+      for (int e = uStart_[c]; e < uStart_[c + 1]; ++e) Tc.noalias() += uVal_[e] * G.col(uRow_[e]);
     }
+    auto cap = cap_.topLeftCorner(k_, k_);
+    for (int c = 0; c < k_; ++c) {
+      const double* Tc = &T(0, c);
+      for (int r = 0; r < k_; ++r) {
+        double sum = r == c ? 1.0 : 0.0;
+        for (int e = vStart_[r]; e < vStart_[r + 1]; ++e) sum += vVal_[e] * Tc[vRow_[e]];
+        cap(r, c) = sum;
+      }
+    }
+    lu_.compute(cap);
+    if (!(lu_.rcond() > 10 * std::numeric_limits<double>::epsilon())) return false;
   }
-  lu_.compute(cap);
-  if (!(lu_.rcond() > 10 * std::numeric_limits<double>::epsilon())) return false;
   ++stats_.formations;
   return true;
+}
+
+void LowRankSolve::appendFactors(const NonlinearElement& ne, const Eigen::Ref<const Eigen::MatrixXd>& L,
+                                 const Eigen::Ref<const Eigen::MatrixXd>& R) {
+  const std::vector<Term>& terms = ne.active();
+  for (int c = 0; c < L.cols(); ++c) {
+    int cu = uStart_[k_], cv = vStart_[k_];
+    for (const Term& t : terms) {
+      if (const double v = t.c * L(t.local, c); v != 0.0) {
+        uRow_[cu] = pos_[t.eq];
+        uVal_[cu++] = v;
+      }
+      if (const double v = t.c * R(t.local, c); v != 0.0) {
+        vRow_[cv] = pos_[t.eq];
+        vVal_[cv++] = v;
+      }
+    }
+    ++k_;
+    uStart_[k_] = cu;
+    vStart_[k_] = cv;
+  }
+}
+
+void LowRankSolve::appendWhole(const NonlinearElement& ne, const Eigen::Ref<const Eigen::MatrixXd>& W) {
+  // Column p of the block in J: Σ over the terms b of equation p and all terms a of
+  // a.c b.c W(a.local, b.local) at pos(a.eq).
+  const std::vector<Term>& terms = ne.active();
+  for (const std::vector<int>& group : ne.activeGroups()) {
+    int cu = uStart_[k_], cv = vStart_[k_];
+    for (int ib : group) {
+      const Term& b = terms[ib];
+      for (const Term& a : terms)
+        if (const double v = a.c * b.c * W(a.local, b.local); v != 0.0) {
+          uRow_[cu] = pos_[a.eq];
+          uVal_[cu++] = v;
+        }
+    }
+    vRow_[cv] = pos_[terms[group.front()].eq];
+    vVal_[cv++] = 1.0;
+    ++k_;
+    uStart_[k_] = cu;
+    vStart_[k_] = cv;
+  }
+}
+
+void LowRankSolve::capacitanceSolve(const Eigen::Ref<const Eigen::VectorXd>& yJ, Eigen::Ref<Eigen::VectorXd> w) {
+  w.setZero();
+  if (k_ == 0) return;
+  auto t = t_.head(k_);
+  for (int r = 0; r < k_; ++r) {
+    double sum = 0.0;
+    for (int e = vStart_[r]; e < vStart_[r + 1]; ++e) sum += vVal_[e] * yJ[vRow_[e]];
+    t[r] = sum;
+  }
+  auto s = s_.head(k_);
+  s = lu_.solve(t);
+  for (int c = 0; c < k_; ++c)
+    for (int e = uStart_[c]; e < uStart_[c + 1]; ++e) w[uRow_[e]] += uVal_[e] * s[c];
+}
+
+void LowRankSolve::blockProduct(const Eigen::Ref<const Eigen::VectorXd>& xJ) {
+  auto bx = bx_.head(m_);
+  bx.setZero();
+  for (int c = 0; c < k_; ++c) {
+    double sum = 0.0;
+    for (int e = vStart_[c]; e < vStart_[c + 1]; ++e) sum += vVal_[e] * xJ[vRow_[e]];
+    if (sum != 0.0)
+      for (int e = uStart_[c]; e < uStart_[c + 1]; ++e) bx[uRow_[e]] += uVal_[e] * sum;
+  }
+  // B_true = B + δ on the shifted equations.
+  for (int a : shiftPos_) bx[a] += shift_ * xJ[a];
 }
 
 void LowRankSolve::solve(const Eigen::VectorXd& r, Eigen::VectorXd& x) {
   linSolver_->solve(r, x);
   auto yJ = yJ_.head(m_);
   for (int a = 0; a < m_; ++a) yJ[a] = x[J_[a]];
-  auto t = t_.head(m_);
-  t.noalias() = B_.topLeftCorner(m_, m_) * yJ;
-  auto s = s_.head(m_);
-  s = lu_.solve(t);
-  for (int a = 0; a < m_; ++a) x.noalias() -= s[a] * Z_.col(eqSlot_[J_[a]]);
-  // x_J = y_J − G s, kept for addBlockProduct.
-  auto bx = bx_.head(m_);
-  yJ.noalias() -= G_.topLeftCorner(m_, m_) * s;
-  bx.noalias() = B_.topLeftCorner(m_, m_) * yJ;
-  for (int a : shiftPos_) bx[a] += shift_ * yJ[a];
+  auto w = w_.head(m_);
+  capacitanceSolve(yJ, w);
+  for (int a = 0; a < m_; ++a)
+    if (w[a] != 0.0) x.noalias() -= w[a] * Z_.col(eqSlot_[J_[a]]);
+  // x_J = y_J − G w, kept for addBlockProduct.
+  auto xJ = xJ_.head(m_);
+  xJ = yJ;
+  xJ.noalias() -= G_.topLeftCorner(m_, m_) * w;
+  blockProduct(xJ);
 }
 
 void LowRankSolve::solveOnActiveSet(const Eigen::VectorXd& r, Eigen::VectorXd& x) {
-  // y = Z r_J, y_J = G r_J; x = Z (r_J − s) with (I + B G) s = B y_J.
-  auto rJ = yJ_.head(m_);  // reused: r_J, then r_J − s, then x_J
+  // y = Z r_J, y_J = G r_J; x = Z (r_J − w) with w = Ũ (I + Ṽᵀ G Ũ)⁻¹ Ṽᵀ y_J.
+  auto rJ = yJ_.head(m_);
   for (int a = 0; a < m_; ++a) rJ[a] = r[J_[a]];
   auto G = G_.topLeftCorner(m_, m_);
-  auto B = B_.topLeftCorner(m_, m_);
-  auto t = t_.head(m_);
-  auto s = s_.head(m_);
-  s.noalias() = G * rJ;
-  t.noalias() = B * s;
-  s = lu_.solve(t);
-  rJ -= s;
+  auto xJ = xJ_.head(m_);
+  xJ.noalias() = G * rJ;  // y_J
+  auto w = w_.head(m_);
+  capacitanceSolve(xJ, w);
+  rJ -= w;
   x.setZero();
   for (int a = 0; a < m_; ++a) x.noalias() += rJ[a] * Z_.col(eqSlot_[J_[a]]);
-  auto bx = bx_.head(m_);
-  s.noalias() = G * rJ;  // x_J
-  bx.noalias() = B * s;
-  for (int a : shiftPos_) bx[a] += shift_ * s[a];
+  xJ.noalias() = G * rJ;  // x_J
+  blockProduct(xJ);
 }
 
 void LowRankSolve::addBlockProduct(Eigen::VectorXd& R, std::vector<int>& support) const {

@@ -53,22 +53,28 @@ void cmdNumberer(Session& s, Args& a) {
 void cmdSystem(Session& s, Args& a) {
   std::string name = a.str("system type");
   auto solver = makeLinearSolver(name);  // validates the name
-  bool fullFactor = false;
+  bool fullFactor = false, wholeBlocks = false;
   while (a.more()) {
     std::string opt = a.str("option");
     if (opt == "-fullFactor") {
       fullFactor = true;
       continue;
     }
+    if (opt == "-wholeBlocks") {
+      wholeBlocks = true;
+      continue;
+    }
     if (opt != "p" && opt != "piv" && opt != "-piv" && opt != "-lvalueFact" && opt != "-factLVALUE")
-      a.fail("unknown option '" + opt + "'; expected -fullFactor, -lvalueFact f or -piv");
+      a.fail("unknown option '" + opt + "'; expected -fullFactor, -wholeBlocks, -lvalueFact f or -piv");
     if (opt == "-lvalueFact" || opt == "-factLVALUE") a.number("fill factor");
   }
   s.systemName = name;
   s.systemFullFactor = fullFactor;
+  s.systemWholeBlocks = wholeBlocks;
   if (s.analysis) {
     s.analysis->setSolver(std::move(solver));
     s.analysis->model().setLowRankEnabled(!fullFactor);
+    s.analysis->model().setLowRankSubspaces(!wholeBlocks);
   }
 }
 
@@ -229,6 +235,7 @@ std::unique_ptr<Analysis> makeAnalysis(Session& s, bool transient, bool quiet) {
   auto an = std::make_unique<Analysis>(s.domain, transient, h, s.numberer);
   an->setSolver(makeLinearSolver(s.systemName.empty() ? "ProfileSPD" : s.systemName));
   an->model().setLowRankEnabled(!s.systemFullFactor);
+  an->model().setLowRankSubspaces(!s.systemWholeBlocks);
   if (s.test) an->setTest(std::move(s.test));
   if (s.algorithm) an->setAlgorithm(std::move(s.algorithm));
   if (s.integrator) {
@@ -338,6 +345,9 @@ void cmdAnalysisStats(Session& s, Args& a) {
   put("linearFactorizations", lr.linearFactorizations);
   put("columnSolves", lr.columnSolves);
   put("lowRankEquations", lr.activeEquations);
+  put("capacitanceSize", lr.capacitanceSize);
+  put("subspaceBlocks", lr.reducedBlocks);
+  put("wholeBlocks", lr.fullBlocks);
   put("shiftedFactorizations", lr.shiftedFactorizations);
   const TimeBreakdown& tb = s.analysis->model().times;
   auto putD = [&](const char* k, double v) {

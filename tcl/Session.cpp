@@ -20,6 +20,7 @@ void Session::wipeAnalysis() {
   integrator.reset();
   systemName.clear();
   systemFullFactor = false;
+  systemWholeBlocks = false;
   handler = HandlerOptions{};
   handlerGiven = false;
   numberer = NumbererType::RCM;

@@ -28,6 +28,7 @@ struct Session {
   NumbererType numberer = NumbererType::RCM;
   std::string systemName;
   bool systemFullFactor = false;  ///< `system … -fullFactor`: no low-rank update
+  bool systemWholeBlocks = false; ///< `system … -wholeBlocks`: low-rank blocks not reduced
   std::unique_ptr<ConvergenceTest> test;
   std::unique_ptr<Algorithm> algorithm;
   std::unique_ptr<Integrator> integrator;

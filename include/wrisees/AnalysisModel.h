@@ -78,6 +78,12 @@ class AnalysisModel {
   /// Allow the low-rank update (default on; `system … -fullFactor` turns it off).
   void setLowRankEnabled(bool on);
   bool lowRankEnabled() const { return lowRankEnabled_; }
+  /// Take the nonlinear element blocks on their tangent subspaces (default on; `system …
+  /// -wholeBlocks` turns it off, for comparison).
+  void setLowRankSubspaces(bool on) {
+    lowRank_.setUseSubspaces(on);
+    factorValid_ = false;
+  }
   const LowRankStats& lowRankStats() const { return lowRank_.stats(); }
 
   Domain& domain;

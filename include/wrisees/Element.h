@@ -61,6 +61,12 @@ class Element {
   virtual std::vector<int> segmentNodes(int seg) const;
   /// Node pointers of the active segment (default: all nodes).
   virtual const std::vector<Node*>& activeNodes() const { return nodes_; }
+  /// An orthonormal basis (the first k columns of Q, which has numDOF of the active segment
+  /// rows and as many columns) that contains the row space or the column space of the
+  /// element's c1 K + c2 C + c3 M in its current state; false when the element knows none.
+  /// The low-rank solve checks which (if either) holds and then works on k columns instead
+  /// of the segment's size (docs/fe-core.md §5b).
+  virtual bool tangentSubspace(Eigen::Ref<Eigen::MatrixXd> /*Q*/, int& /*k*/) const { return false; }
   /// Called at the start of every analyze command with the kind of analysis and the time.
   virtual void startAnalysis(bool /*transient*/, double /*time*/) {}
 

@@ -20,15 +20,20 @@ struct LowRankStats {
   long linearFactorizations = 0;  ///< numeric factorisations of the linear part
   long columnSolves = 0;          ///< columns A_lin⁻¹ e_j computed (cached while in use)
   int activeEquations = 0;        ///< |J| at the last formation
+  int capacitanceSize = 0;        ///< k, the capacitance matrix's order, at the last formation
+  long reducedBlocks = 0;         ///< element blocks taken on their tangent subspace
+  long fullBlocks = 0;            ///< element blocks taken whole (no exact subspace)
   long shiftedFactorizations = 0; ///< of which with the diagonal shift (singular linear part)
   double linearCondition = 0.0;   ///< 1-norm condition estimate of the last linear part
 };
 
 /// docs/fe-core.md §5b. With J the equations the nonlinear elements' active segments touch
-/// (m = |J|, 18 per WRI element), B the m×m sum of their c1 K + c2 C + c3 M, Z = A_lin⁻¹ U:
-///   x = y − Z s,  y = A_lin⁻¹ r,  (I + B G) s = B y_J,  G = Uᵀ Z = Z[J, :],
-/// which is A⁻¹ r exactly (push-through form of Woodbury; B may be singular).
-/// det A = det A_lin · det(I + B G), so a singular capacitance matrix means a singular A.
+/// (m = |J|, 18 per WRI element), B the m×m sum of their c1 K + c2 C + c3 M written as
+/// B = Ũ Ṽᵀ (m×k factors, from each element's tangent subspace: k = 12 per WRI element),
+/// Z = A_lin⁻¹ E_J (the unit columns of J) and G = Z[J, :]:
+///   x = y − Z Ũ s,  y = A_lin⁻¹ r,  (I_k + Ṽᵀ G Ũ) s = Ṽᵀ y_J,
+/// which is A⁻¹ r exactly (Woodbury with non-square factors; B may be singular).
+/// det A = det A_lin · det(I + Ṽᵀ G Ũ), so a singular capacitance matrix means a singular A.
 /// When A_lin itself is singular (a static wheel held only by its contact), δ·I is moved from B to
 /// A_lin on the equations every segment of a nonlinear element touches (the wheel node): the
 /// split changes, A does not.
@@ -64,6 +69,13 @@ class LowRankSolve {
   /// Drop the linear factorisation (the matrices may have changed).
   void invalidate();
   const LowRankStats& stats() const { return stats_; }
+  /// Take each element block on its tangent subspace when the element gives one that holds
+  /// (default); off: every block whole, k = Σ segment sizes (for comparison).
+  void setUseSubspaces(bool on) { useSubspaces_ = on; }
+
+  /// An element's subspace is used when it reproduces the block to this relative accuracy
+  /// (max-norm; the CTS does to round-off, ~1e-16).
+  static constexpr double kSubspaceTolerance = 1e-12;
 
   /// Largest m this method takes on (beyond it the dense m×m work outgrows a refactorisation).
   static constexpr int kMaxEquations = 600;
@@ -80,7 +92,10 @@ class LowRankSolve {
     Element* element;
     std::vector<const std::vector<Term>*> segments;  ///< each segment's terms (the assembler's)
     int size;  ///< DOFs of a segment
+    /// Per segment: indices into its terms grouped by equation (one group per distinct equation).
+    std::vector<std::vector<std::vector<int>>> groups;
     const std::vector<Term>& active() const { return *segments[element->activeSegment()]; }
+    const std::vector<std::vector<int>>& activeGroups() const { return groups[element->activeSegment()]; }
   };
   bool factorLinear(double c1, double c2, double c3);
   void ensureColumns();
@@ -110,13 +125,25 @@ class LowRankSolve {
   // Active set J and its blocks; all buffers sized at build for the largest m.
   std::vector<int> J_, pos_;  ///< pos_[eq]: index of eq in J, -1 if absent
   int m_ = 0;
-  Eigen::MatrixXd B_, G_, cap_, work_, elem_;
+  Eigen::MatrixXd B_, G_, T_, cap_, work_, elem_, basis_, left_, right_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
-  Eigen::VectorXd yJ_, t_, s_, bx_;  ///< bx_: B_true x_J of the last solve
+  Eigen::VectorXd yJ_, xJ_, w_, t_, s_, bx_;  ///< bx_: B_true x_J of the last solve
   std::vector<int> shiftPos_;         ///< positions in J of the shifted equations
-  std::vector<int> nzStart_, nzRow_;  ///< B's nonzeros by column (for I + B G)
-  std::vector<double> nzVal_;
+  // Ũ and Ṽ by column (k columns, each entry a position in J and a value).
+  std::vector<int> uStart_, uRow_, vStart_, vRow_;
+  std::vector<double> uVal_, vVal_;
+  int k_ = 0, maxK_ = 0;
+  bool useSubspaces_ = true;
   std::vector<Element*> linearElements_;
+  /// Append the columns of an element block W = L Rᵀ (L, R: size × kc, local DOFs) to Ũ, Ṽ.
+  void appendFactors(const NonlinearElement& ne, const Eigen::Ref<const Eigen::MatrixXd>& L,
+                     const Eigen::Ref<const Eigen::MatrixXd>& R);
+  /// Append an element block whole: one Ṽ column e_p per equation p it touches.
+  void appendWhole(const NonlinearElement& ne, const Eigen::Ref<const Eigen::MatrixXd>& W);
+  /// w = Ũ (I + Ṽᵀ G Ũ)⁻¹ Ṽᵀ y_J (m-vector).
+  void capacitanceSolve(const Eigen::Ref<const Eigen::VectorXd>& yJ, Eigen::Ref<Eigen::VectorXd> w);
+  /// bx_ = B_true x_J.
+  void blockProduct(const Eigen::Ref<const Eigen::VectorXd>& xJ);
 
   // Column cache of Z: slot k holds A_lin⁻¹ e_{slotEq_[k]}, least recently used evicted.
   Eigen::MatrixXd Z_;
