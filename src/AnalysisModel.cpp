@@ -42,7 +42,10 @@ void AnalysisModel::setUp(const HandlerOptions& h, NumbererType n) {
   syncValid_ = false;
   assembler.build(domain, map);
   const int neq = map.numEquations();
-  for (Eigen::VectorXd* v : {&U, &V, &A, &Uc, &Vc, &Ac, &R, &dU, &lastX_, &rnl_}) v->setZero(neq);
+  for (Eigen::VectorXd* v : {&U, &V, &A, &Uc, &Vc, &Ac, &R, &dU, &lastX_, &rnl_, &Ur_, &Vr_, &Ar_, &Pr_, &P_, &dRate_})
+    v->setZero(neq);
+  residualAtState_ = residualKept_ = predictorIncremental_ = rateMatricesBuilt_ = false;
+  stepsSinceFull_ = 0;
   rnlSupport_.clear();
   rSupport_.clear();
   linearStale_ = xValid_ = correctionExact_ = residualSparse_ = rnlValid_ = false;
@@ -56,6 +59,9 @@ void AnalysisModel::setUp(const HandlerOptions& h, NumbererType n) {
 
 void AnalysisModel::setSolver(std::unique_ptr<LinearSolver> s) {
   solver_ = std::move(s);
+  spd_.reset();
+  spdAnalyzed_ = false;
+  factored_ = nullptr;
   patternAnalyzed_ = false;
   factorValid_ = false;
   lowRankBuilt_ = false;
@@ -72,12 +78,29 @@ void AnalysisModel::pushTrial(bool withRates) {
   map.setNodeTrial(U, withRates ? &V : nullptr, withRates ? &A : nullptr);
   for (Element* e : elements) e->update();
   linearStale_ = xValid_ = correctionExact_ = false;
+  residualAtState_ = predictorIncremental_ = false;
   Usync_ = U;
   syncValid_ = true;
 }
 
 void AnalysisModel::pushPredictor(bool withRates) {
   const bool gChanged = map.refreshPrescribed(domain);
+  residualAtState_ = false;
+  predictorIncremental_ = false;
+  // The first residual from the committed one: U and the prescribed values as at that residual,
+  // the linear elements left for the commit (docs/fe-core.md §5b, "First residual of a step").
+  if (residualKept_ && !gChanged && stepsSinceFull_ < kFullResidualEvery && sameBits(U, Ur_) &&
+      incrementalEligible()) {
+    ScopeTimer timer(times.element);
+    map.setNodeTrial(U, withRates ? &V : nullptr, withRates ? &A : nullptr);
+    if (!assembler.allLinear()) lowRank_.updateNonlinearElements();
+    linearStale_ = true;
+    fullExact_ = assembler.allLinear();
+    syncValid_ = false;
+    xValid_ = correctionExact_ = false;
+    predictorIncremental_ = true;
+    return;
+  }
   if (!(syncValid_ && !linearStale_ && !gChanged && sameBits(U, Usync_))) {
     pushTrial(withRates);
     return;
@@ -88,12 +111,71 @@ void AnalysisModel::pushPredictor(bool withRates) {
   xValid_ = correctionExact_ = false;
 }
 
+bool AnalysisModel::incrementalEligible() const {
+  return lowRankEnabled_ && (assembler.allLinear() || (lowRankBuilt_ && lowRank_.applicable() && rnlValid_));
+}
+
+void AnalysisModel::buildRateMatrices() {
+  // The linear elements' and nodal masses' C and M, nonzeros only (a fastener damps three
+  // directions of its twelve DOFs; lumped masses are diagonal).
+  linearParts_.build(domain, map, AssemblyPart::LinearOnly);
+  linearParts_.assembleMatrix(0.0, 1.0, 0.0, TangentKind::Current);
+  Clin_ = linearParts_.matrix();
+  Clin_.prune(0.0);
+  linearParts_.assembleMatrix(0.0, 0.0, 1.0, TangentKind::Current);
+  Mlin_ = linearParts_.matrix();
+  Mlin_.prune(0.0);
+  linearParts_ = Assembler();  // its pattern is not needed any more
+  rateMatricesBuilt_ = true;
+}
+
+void AnalysisModel::keepCommittedResidual() {
+  residualKept_ = false;
+  ++stepsSinceFull_;
+  if (!(residualAtState_ && !residualSparse_ && incrementalEligible())) return;
+  Ur_ = U;
+  Vr_ = V;
+  Ar_ = A;
+  assembler.assembleLoads(Pr_);
+  residualKept_ = true;
+}
+
+void AnalysisModel::formIncrementalResidual(bool dynamic) {
+  ScopeTimer timer(times.residual);
+  predictorIncremental_ = false;
+  if (dynamic && !rateMatricesBuilt_) buildRateMatrices();
+  // Linear elements' forces are affine in (U, V, A) with the Jacobians K, C, M they report
+  // (the premise of §5b); U and the prescribed values are those of R_c.
+  assembler.assembleLoads(P_);
+  R += P_;
+  R -= Pr_;
+  if (dynamic) {
+    dRate_ = V - Vr_;
+    R.noalias() -= Clin_ * dRate_;
+    dRate_ = A - Ar_;
+    R.noalias() -= Mlin_ * dRate_;
+  }
+  for (int eq : rnlSupport_) {
+    R[eq] -= rnl_[eq];
+    rnl_[eq] = 0.0;
+  }
+  rnlSupport_.clear();
+  if (!assembler.allLinear()) {
+    lowRank_.addNonlinearResidual(dynamic, rnl_, rnlSupport_);
+    for (int eq : rnlSupport_) R[eq] += rnl_[eq];
+  }
+  residualSparse_ = false;
+  residualAtState_ = true;
+  ++incrementalResiduals_;
+}
+
 void AnalysisModel::pushCorrection(bool withRates, double c1, double c2, double c3) {
   if (!(xValid_ && c1 == fc1_ && c2 == fc2_ && c3 == fc3_ && sameBits(dU, lastX_))) {
     pushTrial(withRates);
     return;
   }
   ScopeTimer timer(times.element);
+  residualAtState_ = false;
   map.setNodeTrial(U, withRates ? &V : nullptr, withRates ? &A : nullptr);
   fullExact_ = !lowRankActive_;
   if (!fullExact_) lowRank_.updateNonlinearElements();
@@ -134,18 +216,44 @@ void AnalysisModel::formAndFactor(double c1, double c2, double c3, TangentKind k
       return;
     }
   }
-  factorFull(c1, c2, c3, kind);
+  factorFull(c1, c2, c3, kind, constantMatrix);
 }
 
-void AnalysisModel::factorFull(double c1, double c2, double c3, TangentKind kind) {
+bool AnalysisModel::factorConstantSPD(const Eigen::SparseMatrix<double>& A) {
+  if (!spd_) spd_ = makeLinearSolver("SparseSPD");
+  if (!spdAnalyzed_) {
+    spd_->analyzePattern(A);
+    spdAnalyzed_ = true;
+  }
+  // Not positive definite (or nearly singular): the named solver factorises it and reports.
+  if (!spd_->factorize(A) || !(spd_->rcondEstimate() > kSingularRcond)) return false;
+  const double kappa = spd_->conditionEstimate(A);
+  if (!(kappa < kWarnCondition)) return false;  // the named solver's checks and warnings
+  lastCondition_ = kappa;
+  return true;
+}
+
+void AnalysisModel::factorFull(double c1, double c2, double c3, TangentKind kind, bool constantMatrix) {
   lowRankActive_ = false;
   fullMatrixCurrent_ = false;
+  factored_ = nullptr;
   assembler.assembleMatrix(c1, c2, c3, kind);
   auto& Amat = assembler.matrix();
   if (solver_->requiresSymmetric() && !assembler.isSymmetric())
     throw NumericalError("system " + solver_->name +
                          ": the tangent is not symmetric, which a symmetric solver would silently "
                          "get wrong; use system UmfPack (or BandGeneral, SparseGeneral, FullGeneral)");
+  // A matrix kept for the whole run (a linear model, Δt fixed) and symmetric is solved thousands
+  // of times: CHOLMOD's solves are faster than an LU's (docs/fe-core.md §6). Same solution up to
+  // round-off; anything it cannot take goes to the named solver as before.
+  if (constantMatrix && lowRankEnabled_ && !solver_->requiresSymmetric() && assembler.isSymmetric() &&
+      factorConstantSPD(Amat)) {
+    factored_ = spd_.get();
+    ++numFactor_;
+    fullMatrixCurrent_ = true;
+    markFactored(c1, c2, c3, kind);
+    return;
+  }
   if (!patternAnalyzed_) {
     solver_->analyzePattern(Amat);
     patternAnalyzed_ = true;
@@ -180,6 +288,7 @@ void AnalysisModel::factorFull(double c1, double c2, double c3, TangentKind kind
                          "; check fix, constraints and element connectivity" + hints);
   }
   checkCondition(*solver_, Amat, c1, c2, c3);
+  factored_ = solver_.get();
   ++numFactor_;
   fullMatrixCurrent_ = true;
   markFactored(c1, c2, c3, kind);
@@ -222,11 +331,16 @@ void AnalysisModel::checkCondition(LinearSolver& s, const Eigen::SparseMatrix<do
 }
 
 void AnalysisModel::formResidual(bool dynamic) {
+  if (predictorIncremental_) {
+    formIncrementalResidual(dynamic);
+    return;
+  }
   if (correctionExact_ && fullExact_) {
     ScopeTimer timer(times.residual);
     correctionExact_ = false;
     R.noalias() -= assembler.matrix() * lastX_;
     residualSparse_ = false;
+    residualAtState_ = true;
     return;
   }
   if (correctionExact_) {
@@ -254,12 +368,15 @@ void AnalysisModel::formResidual(bool dynamic) {
     rSupport_.insert(rSupport_.end(), rnlSupport_.begin(), rnlSupport_.end());
     residualSparse_ = true;
     rnlValid_ = true;
+    residualAtState_ = true;
     return;
   }
   syncElements();
   ScopeTimer timer(times.residual);
   assembler.assembleResidual(R, dynamic, U);
   residualSparse_ = false;
+  residualAtState_ = true;
+  stepsSinceFull_ = 0;
   for (int eq : rnlSupport_) rnl_[eq] = 0.0;
   rnlSupport_.clear();
   rnlValid_ = lowRankBuilt_ && lowRank_.applicable();
@@ -277,7 +394,7 @@ void AnalysisModel::solve() {
     lastX_ = dU;
     xValid_ = rnlValid_;
   } else {
-    solver_->solve(R, dU);
+    factored_->solve(R, dU);
     // With every element linear, the factorised matrix is the tangent itself.
     xValid_ = lowRankEnabled_ && fullMatrixCurrent_ && assembler.allLinear();
     if (xValid_) lastX_ = dU;

@@ -185,6 +185,16 @@ void Assembler::assembleResidual(Eigen::VectorXd& R, bool dynamic, const Eigen::
   }
 }
 
+void Assembler::assembleLoads(Eigen::VectorXd& P) {
+  P.setZero(map_->numEquations());
+  for (std::size_t k = firstNodeItem_; k < items_.size(); ++k) {
+    const Item& it = items_[k];
+    const Node* n = it.node;
+    if (n->load.isZero(0.0)) continue;
+    for (const VecScatter& s : it.vec) P[s.eq] += s.c * n->load[s.local];
+  }
+}
+
 bool Assembler::isSymmetric() const {
   const double* v = A_.valuePtr();
   double maxAbs = 0.0, maxDiff = 0.0;

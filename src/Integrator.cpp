@@ -17,6 +17,7 @@ void Integrator::start(AnalysisModel& m) {
 }
 
 void Integrator::commit(AnalysisModel& m) {
+  m.keepCommittedResidual();
   m.syncElements();
   const auto t0 = std::chrono::steady_clock::now();
   m.Uc = m.U;

@@ -346,6 +346,7 @@ void cmdAnalysisStats(Session& s, Args& a) {
   put("columnSolves", lr.columnSolves);
   put("lowRankEquations", lr.activeEquations);
   put("capacitanceSize", lr.capacitanceSize);
+  put("incrementalResiduals", s.analysis->model().incrementalResiduals());
   put("subspaceBlocks", lr.reducedBlocks);
   put("wholeBlocks", lr.fullBlocks);
   put("shiftedFactorizations", lr.shiftedFactorizations);

@@ -57,7 +57,18 @@ class AnalysisModel {
   /// are updated (Newmark and LoadControl keep U in the predictor).
   void pushPredictor(bool withRates);
   /// Element states no longer match the last update (after a revert to the committed state).
-  void invalidateElementSync() { syncValid_ = false; }
+  void invalidateElementSync() {
+    syncValid_ = false;
+    residualKept_ = false;
+  }
+  /// The step is being committed: keep R as the residual at the committed state when it is an
+  /// accurate one, so that the next step's first residual can be formed from it
+  /// (docs/fe-core.md §5b, "First residual of a step").
+  void keepCommittedResidual();
+  /// First residuals of a step formed from the committed one (for the measurements).
+  long incrementalResiduals() const { return incrementalResiduals_; }
+  /// Steps between full assemblies of the first residual (bounds the round-off carried over).
+  static constexpr int kFullResidualEvery = 100;
   /// Form c1*K + c2*C + c3*M and factorise it, reusing the last factorisation when the
   /// model is linear and the coefficients are unchanged. With few nonlinear DOFs the linear
   /// part is factorised once and the rest solved by a low-rank update (docs/fe-core.md §5b).
@@ -94,7 +105,16 @@ class AnalysisModel {
   int builtVersion = -1;
 
  private:
-  void factorFull(double c1, double c2, double c3, TangentKind kind);
+  void factorFull(double c1, double c2, double c3, TangentKind kind, bool constantMatrix);
+  /// A matrix factorised once for many solves, symmetric: CHOLMOD when it is positive definite
+  /// (faster solves than an LU), else false and the named solver takes it.
+  bool factorConstantSPD(const Eigen::SparseMatrix<double>& A);
+  /// The model qualifies for the incremental first residual: every element linear or in the
+  /// low-rank update's nonlinear set (whose part of R is tracked in rnl_).
+  bool incrementalEligible() const;
+  void buildRateMatrices();
+  /// R = R_c + (P − P_c) − C_lin (V − V_c) − M_lin (A − A_c) − rnl_c + rnl (all at the trial state).
+  void formIncrementalResidual(bool dynamic);
   /// The current factorisation is for (c1, c2, c3, kind).
   void markFactored(double c1, double c2, double c3, TangentKind kind);
   void checkCondition(LinearSolver& s, const Eigen::SparseMatrix<double>& A, double c1, double c2, double c3);
@@ -103,6 +123,9 @@ class AnalysisModel {
   long condCounter_ = 0;
 
   std::unique_ptr<LinearSolver> solver_;
+  std::unique_ptr<LinearSolver> spd_;   ///< CHOLMOD for constant symmetric matrices
+  bool spdAnalyzed_ = false;
+  LinearSolver* factored_ = nullptr;    ///< the solver holding the current full factorisation
   LowRankSolve lowRank_;
   bool lowRankEnabled_ = true;
   bool lowRankBuilt_ = false;
@@ -121,6 +144,16 @@ class AnalysisModel {
   bool fullMatrixCurrent_ = false;  ///< assembler.matrix() holds the factorised matrix
   bool fullExact_ = false;          ///< the pending exact correction is a full-path one
   Eigen::VectorXd lastX_, rnl_;
+  // Incremental first residual: R at the last commit and the state and loads it was formed at.
+  bool residualAtState_ = false;   ///< R was formed at the current U, V, A (no push since)
+  bool residualKept_ = false;      ///< Rc_ etc. hold an accurate committed residual
+  bool predictorIncremental_ = false;  ///< the next formResidual is the incremental one
+  bool rateMatricesBuilt_ = false;
+  int stepsSinceFull_ = 0;
+  long incrementalResiduals_ = 0;
+  Eigen::VectorXd Ur_, Vr_, Ar_, Pr_, P_, dRate_;
+  Eigen::SparseMatrix<double> Clin_, Mlin_;
+  Assembler linearParts_;
   Eigen::VectorXd Usync_;  ///< U of the last update of every element
   bool syncValid_ = false;
   std::vector<Element*> rateElements_;  ///< elements with dependsOnRates()

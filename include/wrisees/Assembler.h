@@ -33,6 +33,8 @@ class Assembler {
   void assembleMass();
   /// R = P - F_int (static) or P - F_int - C*V - M*A (dynamic).
   void assembleResidual(Eigen::VectorXd& R, bool dynamic, const Eigen::VectorXd& U);
+  /// P: the nodal loads alone, scattered to the equations.
+  void assembleLoads(Eigen::VectorXd& P);
 
   Eigen::SparseMatrix<double>& matrix() { return A_; }
   const Eigen::SparseMatrix<double>& matrix() const { return A_; }

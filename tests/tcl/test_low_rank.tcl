@@ -69,6 +69,47 @@ foreach system {SparseGeneral ProfileSPD FullGeneral BandGeneral} {
   assertTrue "$system: no full factorisation" {[dict get $st factorizations] == 0}
 }
 
+# The first residual of a step formed from the committed one (docs/fe-core.md §5b): with the
+# P-Delta column (low-rank path) and without it (all-linear), Rayleigh damping on masses and
+# stiffness, loads that change every step, a load pattern added between two analyze calls
+# (its load jumps in at once): the same history as -fullFactor (which assembles every
+# residual from the elements).
+proc incremental {withColumn sysOpts} {
+  beamWithColumn
+  if {!$withColumn} { remove element 200 }
+  timeSeries Path 1 -dt 0.01 -values {0 1 0.5 -1 0 0.3 0 1}
+  pattern Plain 1 1 { load 21 2.0e4 -6.0e5 0; load 11 0 -1e4 0 }
+  constraints Plain; numberer RCM; system UmfPack {*}$sysOpts
+  test NormUnbalance 1e-6 30; algorithm Newton
+  integrator Newmark 0.5 0.25; analysis Transient
+  set h {}
+  for {set i 0} {$i < 30} {incr i} {
+    if {[analyze 1 0.002] != 0} { error "incremental $withColumn $sysOpts: step $i failed" }
+    lappend h [nodeDisp 21 1] [nodeDisp 21 2] [nodeDisp 11 3] [nodeVel 31 2]
+  }
+  timeSeries Linear 2
+  pattern Plain 2 2 { load 31 0 3e4 0 }
+  for {set i 0} {$i < 30} {incr i} {
+    if {[analyze 1 0.002] != 0} { error "incremental $withColumn $sysOpts: step [expr {$i + 30}] failed" }
+    lappend h [nodeDisp 21 1] [nodeDisp 21 2] [nodeDisp 11 3] [nodeVel 31 2]
+  }
+  return [list $h [analysisStats]]
+}
+foreach withColumn {1 0} what {"P-Delta column (low-rank)" "all-linear"} {
+  lassign [incremental $withColumn -fullFactor] ref refStats
+  lassign [incremental $withColumn ""] h st
+  compareHistories "incremental first residual, $what" $h $ref
+  # With the column a wrong first residual would still converge (the accepted residual is
+  # assembled), in more iterations: they must be the same. (All-linear, -fullFactor assembles
+  # the residual after each exact solve, whose round-off sometimes costs a second iteration
+  # at this 1e-6 N tolerance; the default's R − A x does not: 91 vs 60 here.)
+  if {$withColumn} {
+    assertTrue "$what: same iterations ([dict get $st iterations] vs [dict get $refStats iterations])" {[dict get $st iterations] == [dict get $refStats iterations]}
+  }
+  assertTrue "$what: -fullFactor assembles every residual" {[dict get $refStats incrementalResiduals] == 0}
+  assertTrue "$what: most first residuals incremental ([dict get $st incrementalResiduals] of 60)" {[dict get $st incrementalResiduals] >= 50}
+}
+
 # Static: the tip node 42 is held only by the P-Delta element 300, so the linear part is
 # singular; the split moves a diagonal shift from the update into the linear part.
 proc static {sysOpts} {
