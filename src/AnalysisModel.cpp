@@ -31,8 +31,39 @@ bool sameBits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
 }
 }  // namespace
 
+AnalysisModel::~AnalysisModel() {
+  try {
+    syncForQuery();
+  } catch (...) {
+    // A linear element's update does not fail; nothing sensible to do in a destructor anyway.
+  }
+  domain.setElementSync(nullptr);
+}
+
+void AnalysisModel::syncForQuery() {
+  if (!linearStale_) return;
+  if (domain.version() == builtVersion) {
+    syncElements();
+    return;
+  }
+  for (auto& [tag, e] : domain.elements())
+    if (e->isLinear()) e->update();
+  linearStale_ = false;
+  syncValid_ = false;
+}
+
+void AnalysisModel::syncElementsForCommit() {
+  if (linearStale_ && fullExact_ && assembler.allLinear() && lowRankEnabled_) {
+    ++lazyCommits_;
+    return;
+  }
+  syncElements();
+}
+
 void AnalysisModel::setUp(const HandlerOptions& h, NumbererType n) {
+  domain.setElementSync([this] { syncForQuery(); });
   if (builtVersion == domain.version()) return;
+  syncForQuery();  // elements left for later by the old set-up (the flags are reset below)
   map.build(domain, h, n);
   elements.clear();
   for (auto& [tag, e] : domain.elements()) elements.push_back(e.get());

@@ -18,7 +18,7 @@ void Integrator::start(AnalysisModel& m) {
 
 void Integrator::commit(AnalysisModel& m) {
   m.keepCommittedResidual();
-  m.syncElements();
+  m.syncElementsForCommit();
   const auto t0 = std::chrono::steady_clock::now();
   m.Uc = m.U;
   m.Vc = m.V;

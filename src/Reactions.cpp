@@ -5,6 +5,7 @@
 namespace wrisees {
 
 void computeReactions(Domain& d, ReactionMode mode) {
+  d.syncElements();
   d.applyLoads(d.committedTime);
   for (auto& [tag, n] : d.nodes()) {
     n->reaction.setZero();

@@ -140,6 +140,7 @@ ElementRecorder::ElementRecorder(RecorderOutput out, std::vector<int> elements,
 
 void ElementRecorder::record(Domain& d, double time) {
   if (!due(time)) return;
+  d.syncElements();
   row_.clear();
   for (int tag : elements_) {
     Element* e = d.element(tag);

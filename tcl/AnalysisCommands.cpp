@@ -347,6 +347,7 @@ void cmdAnalysisStats(Session& s, Args& a) {
   put("lowRankEquations", lr.activeEquations);
   put("capacitanceSize", lr.capacitanceSize);
   put("incrementalResiduals", s.analysis->model().incrementalResiduals());
+  put("lazyCommits", s.analysis->model().lazyCommits());
   put("subspaceBlocks", lr.reducedBlocks);
   put("wholeBlocks", lr.fullBlocks);
   put("shiftedFactorizations", lr.shiftedFactorizations);

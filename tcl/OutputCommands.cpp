@@ -65,6 +65,7 @@ void cmdEleResponse(Session& s, Args& a) {
   std::vector<std::string> args;
   while (a.more()) args.push_back(a.str("response"));
   std::vector<double> out;
+  s.domain.syncElements();
   if (!e->response(args, out)) {
     // OpenSees returns an empty result; say why on stderr as well.
     std::cerr << "WARNING eleResponse " << tag << ": unknown response '"
@@ -155,6 +156,7 @@ void cmdRecorder(Session& s, Args& a) {
     r = std::make_unique<NodeRecorder>(out, tags, dofs, qq, mode);
   } else {
     // Check the response once on the first existing element.
+    s.domain.syncElements();
     for (int t : tags) {
       Element* e = s.domain.element(t);
       if (!e) continue;
@@ -169,6 +171,7 @@ void cmdRecorder(Session& s, Args& a) {
 }
 
 void cmdPrint(Session& s, Args& a) {
+  s.domain.syncElements();
   std::ostream* os = &std::cerr;
   std::ofstream file;
   std::vector<int> nodes, eles;

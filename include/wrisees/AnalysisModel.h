@@ -33,6 +33,10 @@ class AnalysisModel {
   /// The last condition estimate made (0: none yet).
   double lastCondition() const { return lastCondition_; }
   explicit AnalysisModel(Domain& d) : domain(d) {}
+  /// Leaves the domain's elements up to date (they may be read after the analysis is gone).
+  ~AnalysisModel();
+  AnalysisModel(const AnalysisModel&) = delete;
+  AnalysisModel& operator=(const AnalysisModel&) = delete;
 
   /// (Re)build maps, pattern and symbolic factorisation if the domain changed.
   void setUp(const HandlerOptions& h, NumbererType n);
@@ -49,6 +53,12 @@ class AnalysisModel {
   void pushCorrection(bool withRates, double c1, double c2, double c3);
   /// Bring every element up to the nodes' trial state (before a commit or a full residual).
   void syncElements();
+  /// Before the domain's commit: an all-linear model whose elements were not updated since
+  /// the last exact correction leaves them so (they are brought up to date when read, through
+  /// Domain::syncElements, or by the next full residual); everything else is synchronised.
+  void syncElementsForCommit();
+  /// Steps committed with the linear elements left for later (for the measurements).
+  long lazyCommits() const { return lazyCommits_; }
   /// R was formed by the low-rank shortcut (on the active set alone): exact only as far as the
   /// last solve was, so a step is not accepted on it (docs/fe-core.md §5b).
   bool residualIsShortcut() const { return residualSparse_; }
@@ -151,6 +161,10 @@ class AnalysisModel {
   bool rateMatricesBuilt_ = false;
   int stepsSinceFull_ = 0;
   long incrementalResiduals_ = 0;
+  long lazyCommits_ = 0;
+  /// Domain::syncElements' hook: the model's lists while they match the domain, else the
+  /// domain's own linear elements (an element removed since set-up is gone from the lists).
+  void syncForQuery();
   Eigen::VectorXd Ur_, Vr_, Ar_, Pr_, P_, dRate_;
   Eigen::SparseMatrix<double> Clin_, Mlin_;
   Assembler linearParts_;

@@ -1,6 +1,7 @@
 // The model: nodes, elements, constraints, load patterns and recorders, plus the
 // domain time. Any topological change bumps version() so analyses rebuild their maps.
 #pragma once
+#include <functional>
 #include <map>
 #include <memory>
 #include <vector>
@@ -54,6 +55,14 @@ class Domain {
   void record();
   void flushRecorders();
 
+  /// Bring every element's state up to the nodes' before it is read (responses, reactions,
+  /// element recorders, print): an analysis may leave its linear elements un-updated after a
+  /// step (docs/fe-core.md §5b, "Linear elements between steps") and installs the hook.
+  void syncElements() {
+    if (elementSync_) elementSync_();
+  }
+  void setElementSync(std::function<void()> f) { elementSync_ = std::move(f); }
+
   double time = 0.0;
   double committedTime = 0.0;
   int version() const { return version_; }
@@ -74,6 +83,7 @@ class Domain {
   std::vector<std::unique_ptr<Recorder>> recorders_;
   int nextSP_ = 0, nextMP_ = 0, nextRecorder_ = 0;
   int version_ = 0;
+  std::function<void()> elementSync_;
 };
 
 }  // namespace wrisees

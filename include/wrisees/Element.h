@@ -41,7 +41,9 @@ class Element {
   /// Resisting force including inertia and Rayleigh damping forces.
   virtual VecRef resistingForceIncInertia();
 
-  /// True when K, C and M are constant (lets the analysis reuse a factorisation).
+  /// True when K, C and M are constant and the state has no history (a function of the nodes'
+  /// trial response): lets the analysis reuse a factorisation, form residuals from K, C, M and
+  /// update the element only when it is read (docs/fe-core.md §5b).
   virtual bool isLinear() const { return false; }
   /// True when update() reads the nodes' velocities or accelerations; false lets an analysis skip
   /// the update after a predictor that keeps the displacements (Newmark, LoadControl).

@@ -110,6 +110,51 @@ foreach withColumn {1 0} what {"P-Delta column (low-rank)" "all-linear"} {
   assertTrue "$what: most first residuals incremental ([dict get $st incrementalResiduals] of 60)" {[dict get $st incrementalResiduals] >= 50}
 }
 
+# An all-linear model's elements are not updated after an exact correction, nor at the commit
+# (docs/fe-core.md §5b, "Linear elements between steps"): whatever reads them — an element
+# recorder, eleResponse, reactions, print, a removed element's neighbours, a wiped analysis —
+# sees them brought up to date first. Same numbers as -fullFactor, which updates them always.
+proc lazy {sysOpts tag withRecorder} {
+  beamWithColumn
+  remove element 200
+  timeSeries Path 1 -dt 0.01 -values {0 1 0.5 -1 0 0.3 0 1}
+  pattern Plain 1 1 { load 21 2.0e4 -6.0e5 0; load 11 0 -1e4 0 }
+  # (A recorder reads the elements at every commit; without one they stay behind until read.)
+  if {$withRecorder} { recorder Element -file $::outDir/lazy_$tag.out -time -ele 20 localForce }
+  constraints Plain; numberer RCM; system UmfPack {*}$sysOpts
+  test NormUnbalance 1e-6 30; algorithm Newton
+  integrator Newmark 0.5 0.25; analysis Transient
+  # Each reader right after steps that left the elements behind.
+  if {[analyze 40 0.002] != 0} { error "lazy $sysOpts: analyze failed" }
+  reactions
+  set out [list [nodeReaction 1 2] [nodeReaction 41 2]]
+  if {[analyze 5 0.002] != 0} { error "lazy $sysOpts: analyze failed" }
+  lappend out {*}[eleResponse 20 localForce]
+  if {[analyze 5 0.002] != 0} { error "lazy $sysOpts: analyze failed" }
+  set st [analysisStats]
+  wipeAnalysis
+  lappend out {*}[eleResponse 10 localForce]
+  constraints Plain; numberer RCM; system UmfPack {*}$sysOpts
+  test NormUnbalance 1e-6 30; algorithm Newton
+  integrator Newmark 0.5 0.25; analysis Transient
+  if {[analyze 5 0.002] != 0} { error "lazy $sysOpts: analyze failed" }
+  remove element 40
+  lappend out {*}[eleResponse 39 localForce]
+  remove recorders
+  return [list $out $st]
+}
+lassign [lazy -fullFactor full 0] ref refStats
+lassign [lazy "" lazy 0] out st
+compareHistories "element forces and reactions read after lazy commits" $out $ref
+lazy -fullFactor full 1
+lazy "" lazy 1
+set recFull [readRows $::outDir/lazy_full.out]
+set recLazy [readRows $::outDir/lazy_lazy.out]
+assertTrue "element recorder: 55 rows each" {[llength $recFull] == 55 && [llength $recLazy] == 55}
+compareHistories "element recorder after lazy commits" [concat {*}$recLazy] [concat {*}$recFull]
+assertTrue "commits left the elements for later ([dict get $st lazyCommits] of 50)" {[dict get $st lazyCommits] >= 40}
+assertTrue "-fullFactor: no lazy commit" {[dict get $refStats lazyCommits] == 0}
+
 # Static: the tip node 42 is held only by the P-Delta element 300, so the linear part is
 # singular; the split moves a diagonal shift from the update into the linear part.
 proc static {sysOpts} {
