@@ -53,7 +53,10 @@ void AnalysisModel::syncForQuery() {
 }
 
 void AnalysisModel::syncElementsForCommit() {
-  if (linearStale_ && fullExact_ && assembler.allLinear() && lowRankEnabled_) {
+  // All-linear, or the low-rank path (nonlinear elements current) once the residual is formed
+  // from the matrices: nothing needs the linear elements until they are read.
+  if (linearStale_ && lowRankEnabled_ &&
+      ((fullExact_ && assembler.allLinear()) || (!fullExact_ && affineValid_ && incrementalEligible()))) {
     ++lazyCommits_;
     return;
   }
@@ -75,7 +78,8 @@ void AnalysisModel::setUp(const HandlerOptions& h, NumbererType n) {
   const int neq = map.numEquations();
   for (Eigen::VectorXd* v : {&U, &V, &A, &Uc, &Vc, &Ac, &R, &dU, &lastX_, &rnl_, &Ur_, &Vr_, &Ar_, &Pr_, &P_, &dRate_})
     v->setZero(neq);
-  residualAtState_ = residualKept_ = predictorIncremental_ = rateMatricesBuilt_ = false;
+  residualAtState_ = residualKept_ = predictorIncremental_ = rateMatricesBuilt_ = affineValid_ = false;
+  for (Eigen::VectorXd* v : {&f0_, &fKept_}) v->setZero(neq);
   stepsSinceFull_ = 0;
   rnlSupport_.clear();
   rSupport_.clear();
@@ -116,6 +120,7 @@ void AnalysisModel::pushTrial(bool withRates) {
 
 void AnalysisModel::pushPredictor(bool withRates) {
   const bool gChanged = map.refreshPrescribed(domain);
+  if (gChanged) affineValid_ = false;
   residualAtState_ = false;
   predictorIncremental_ = false;
   // The first residual from the committed one: U and the prescribed values as at that residual,
@@ -156,6 +161,9 @@ void AnalysisModel::buildRateMatrices() {
   linearParts_.assembleMatrix(0.0, 0.0, 1.0, TangentKind::Current);
   Mlin_ = linearParts_.matrix();
   Mlin_.prune(0.0);
+  linearParts_.assembleMatrix(1.0, 0.0, 0.0, TangentKind::Current);
+  Klin_ = linearParts_.matrix();
+  Klin_.prune(0.0);
   linearParts_ = Assembler();  // its pattern is not needed any more
   rateMatricesBuilt_ = true;
 }
@@ -402,6 +410,10 @@ void AnalysisModel::formResidual(bool dynamic) {
     residualAtState_ = true;
     return;
   }
+  if (dynamic && affineValid_ && stepsSinceFull_ < kFullResidualEvery && incrementalEligible()) {
+    formMatrixResidual();
+    return;
+  }
   syncElements();
   ScopeTimer timer(times.residual);
   assembler.assembleResidual(R, dynamic, U);
@@ -412,6 +424,59 @@ void AnalysisModel::formResidual(bool dynamic) {
   rnlSupport_.clear();
   rnlValid_ = lowRankBuilt_ && lowRank_.applicable();
   if (rnlValid_) lowRank_.addNonlinearResidual(dynamic, rnl_, rnlSupport_);
+  if (dynamic && incrementalEligible()) captureAffinePart();
+}
+
+void AnalysisModel::linearForces(Eigen::VectorXd& F) {
+  F.noalias() = Klin_ * U;
+  F.noalias() += Clin_ * V;
+  F.noalias() += Mlin_ * A;
+}
+
+void AnalysisModel::captureAffinePart() {
+  // R = P − (K U + C V + M A + f0) + rnl with f0 the constant part (prescribed values entering
+  // through the constraints, the penalty rows' targets), at this very state.
+  if (!rateMatricesBuilt_) buildRateMatrices();
+  assembler.assembleLoads(P_);
+  linearForces(dRate_);
+  Eigen::VectorXd& f0 = f0_;
+  f0 = P_ - R - dRate_;
+  if (!assembler.allLinear())
+    for (int eq : rnlSupport_) f0[eq] += rnl_[eq];
+  if (affineValid_) {
+    // The premise checked every kFullResidualEvery steps: the matrices' residual at this state
+    // must be the elements' (an element claiming isLinear() while its forces are not affine in
+    // U, V, A would fail here instead of giving a wrong answer).
+    double scale = 0.0, worst = 0.0;
+    for (Eigen::Index i = 0; i < f0.size(); ++i) {
+      scale = std::max(scale, std::abs(P_[i]) + std::abs(dRate_[i]) + std::abs(R[i]));
+      worst = std::max(worst, std::abs(f0[i] - fKept_[i]));
+    }
+    if (worst > kAffineTolerance * scale)
+      throw NumericalError("analysis: the linear elements' forces are not K U + C V + M A + const "
+                           "(the residual from their matrices differs by " + std::to_string(worst) +
+                           " from the assembled one); an element reports isLinear() wrongly");
+  }
+  fKept_ = f0;
+  affineValid_ = true;
+}
+
+void AnalysisModel::formMatrixResidual() {
+  ScopeTimer timer(times.residual);
+  // docs/fe-core.md §5b, "Residual from the matrices": no linear element is updated.
+  assembler.assembleLoads(P_);
+  linearForces(dRate_);
+  R = P_ - dRate_ - fKept_;
+  for (int eq : rnlSupport_) rnl_[eq] = 0.0;
+  rnlSupport_.clear();
+  if (!assembler.allLinear()) {
+    lowRank_.addNonlinearResidual(true, rnl_, rnlSupport_);
+    for (int eq : rnlSupport_) R[eq] += rnl_[eq];
+    rnlValid_ = true;
+  }
+  residualSparse_ = false;
+  residualAtState_ = true;
+  ++matrixResiduals_;
 }
 
 void AnalysisModel::solve() {

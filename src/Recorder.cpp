@@ -140,11 +140,11 @@ ElementRecorder::ElementRecorder(RecorderOutput out, std::vector<int> elements,
 
 void ElementRecorder::record(Domain& d, double time) {
   if (!due(time)) return;
-  d.syncElements();
   row_.clear();
   for (int tag : elements_) {
     Element* e = d.element(tag);
     if (!e) continue;
+    d.syncElementsFor(*e);
     buf_.clear();
     if (e->response(args_, buf_)) row_.insert(row_.end(), buf_.begin(), buf_.end());
   }

@@ -348,6 +348,7 @@ void cmdAnalysisStats(Session& s, Args& a) {
   put("capacitanceSize", lr.capacitanceSize);
   put("incrementalResiduals", s.analysis->model().incrementalResiduals());
   put("lazyCommits", s.analysis->model().lazyCommits());
+  put("matrixResiduals", s.analysis->model().matrixResiduals());
   put("subspaceBlocks", lr.reducedBlocks);
   put("wholeBlocks", lr.fullBlocks);
   put("shiftedFactorizations", lr.shiftedFactorizations);

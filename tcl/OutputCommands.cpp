@@ -65,7 +65,7 @@ void cmdEleResponse(Session& s, Args& a) {
   std::vector<std::string> args;
   while (a.more()) args.push_back(a.str("response"));
   std::vector<double> out;
-  s.domain.syncElements();
+  s.domain.syncElementsFor(*e);
   if (!e->response(args, out)) {
     // OpenSees returns an empty result; say why on stderr as well.
     std::cerr << "WARNING eleResponse " << tag << ": unknown response '"

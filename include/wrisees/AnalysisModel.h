@@ -59,6 +59,10 @@ class AnalysisModel {
   void syncElementsForCommit();
   /// Steps committed with the linear elements left for later (for the measurements).
   long lazyCommits() const { return lazyCommits_; }
+  /// Residuals formed from the linear part's matrices (for the measurements).
+  long matrixResiduals() const { return matrixResiduals_; }
+  /// The affine-part check's tolerance, relative to the largest |P| + |F_lin| + |R| entry.
+  static constexpr double kAffineTolerance = 1e-9;
   /// R was formed by the low-rank shortcut (on the active set alone): exact only as far as the
   /// last solve was, so a step is not accepted on it (docs/fe-core.md §5b).
   bool residualIsShortcut() const { return residualSparse_; }
@@ -125,6 +129,13 @@ class AnalysisModel {
   void buildRateMatrices();
   /// R = R_c + (P − P_c) − C_lin (V − V_c) − M_lin (A − A_c) − rnl_c + rnl (all at the trial state).
   void formIncrementalResidual(bool dynamic);
+  /// F = K_lin U + C_lin V + M_lin A.
+  void linearForces(Eigen::VectorXd& F);
+  /// After an assembled dynamic residual: f0 = P + rnl − R − (K U + C V + M A), checked against
+  /// the kept one when there is one.
+  void captureAffinePart();
+  /// R = P − (K_lin U + C_lin V + M_lin A + f0) + rnl, no linear element touched.
+  void formMatrixResidual();
   /// The current factorisation is for (c1, c2, c3, kind).
   void markFactored(double c1, double c2, double c3, TangentKind kind);
   void checkCondition(LinearSolver& s, const Eigen::SparseMatrix<double>& A, double c1, double c2, double c3);
@@ -162,6 +173,10 @@ class AnalysisModel {
   int stepsSinceFull_ = 0;
   long incrementalResiduals_ = 0;
   long lazyCommits_ = 0;
+  long matrixResiduals_ = 0;
+  bool affineValid_ = false;  ///< fKept_ is the linear part's constant force at the prescribed values
+  Eigen::VectorXd f0_, fKept_;
+  Eigen::SparseMatrix<double> Klin_;
   /// Domain::syncElements' hook: the model's lists while they match the domain, else the
   /// domain's own linear elements (an element removed since set-up is gone from the lists).
   void syncForQuery();

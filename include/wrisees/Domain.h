@@ -62,6 +62,10 @@ class Domain {
     if (elementSync_) elementSync_();
   }
   void setElementSync(std::function<void()> f) { elementSync_ = std::move(f); }
+  /// The same before reading one element: only linear elements are ever left behind.
+  void syncElementsFor(const Element& e) {
+    if (e.isLinear()) syncElements();
+  }
 
   double time = 0.0;
   double committedTime = 0.0;

@@ -104,6 +104,10 @@ foreach withColumn {1 0} what {"P-Delta column (low-rank)" "all-linear"} {
   # the residual after each exact solve, whose round-off sometimes costs a second iteration
   # at this 1e-6 N tolerance; the default's R − A x does not: 91 vs 60 here.)
   if {$withColumn} {
+    # The accepted residual of each step from K, C, M of the linear part (no element update).
+    assertTrue "$what: residuals from the matrices ([dict get $st matrixResiduals])" {[dict get $st matrixResiduals] >= 50}
+    assertTrue "$what: commits leave the linear elements ([dict get $st lazyCommits])" {[dict get $st lazyCommits] >= 50}
+    assertTrue "$what: -fullFactor forms none" {[dict get $refStats matrixResiduals] == 0}
     assertTrue "$what: same iterations ([dict get $st iterations] vs [dict get $refStats iterations])" {[dict get $st iterations] == [dict get $refStats iterations]}
   }
   assertTrue "$what: -fullFactor assembles every residual" {[dict get $refStats incrementalResiduals] == 0}
