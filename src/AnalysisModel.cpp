@@ -56,7 +56,7 @@ void AnalysisModel::syncElementsForCommit() {
   // All-linear, or the low-rank path (nonlinear elements current) once the residual is formed
   // from the matrices: nothing needs the linear elements until they are read.
   if (linearStale_ && lowRankEnabled_ &&
-      ((fullExact_ && assembler.allLinear()) || (!fullExact_ && affineValid_ && incrementalEligible()))) {
+      ((fullExact_ && assembler.allLinear()) || (!fullExact_ && residualKept_ && incrementalEligible()))) {
     ++lazyCommits_;
     return;
   }
@@ -78,8 +78,10 @@ void AnalysisModel::setUp(const HandlerOptions& h, NumbererType n) {
   const int neq = map.numEquations();
   for (Eigen::VectorXd* v : {&U, &V, &A, &Uc, &Vc, &Ac, &R, &dU, &lastX_, &rnl_, &Ur_, &Vr_, &Ar_, &Pr_, &P_, &dRate_})
     v->setZero(neq);
-  residualAtState_ = residualKept_ = predictorIncremental_ = rateMatricesBuilt_ = affineValid_ = false;
-  for (Eigen::VectorXd* v : {&f0_, &fKept_}) v->setZero(neq);
+  residualAtState_ = residualKept_ = predictorIncremental_ = rateMatricesBuilt_ = keptUsable_ = false;
+  for (Eigen::VectorXd* v : {&Rc_, &Rcheck_}) v->setZero(neq);
+  rnlKeptEq_.clear();
+  rnlKeptVal_.clear();
   stepsSinceFull_ = 0;
   rnlSupport_.clear();
   rSupport_.clear();
@@ -120,7 +122,8 @@ void AnalysisModel::pushTrial(bool withRates) {
 
 void AnalysisModel::pushPredictor(bool withRates) {
   const bool gChanged = map.refreshPrescribed(domain);
-  if (gChanged) affineValid_ = false;
+  // The kept residual is for the old prescribed values: not for this step's residuals.
+  keptUsable_ = residualKept_ && !gChanged;
   residualAtState_ = false;
   predictorIncremental_ = false;
   // The first residual from the committed one: U and the prescribed values as at that residual,
@@ -169,43 +172,52 @@ void AnalysisModel::buildRateMatrices() {
 }
 
 void AnalysisModel::keepCommittedResidual() {
-  residualKept_ = false;
+  residualKept_ = keptUsable_ = false;
   ++stepsSinceFull_;
   if (!(residualAtState_ && !residualSparse_ && incrementalEligible())) return;
   Ur_ = U;
   Vr_ = V;
   Ar_ = A;
+  Rc_ = R;
+  rnlKeptEq_.assign(rnlSupport_.begin(), rnlSupport_.end());
+  rnlKeptVal_.resize(rnlKeptEq_.size());
+  for (std::size_t k = 0; k < rnlKeptEq_.size(); ++k) rnlKeptVal_[k] = rnl_[rnlKeptEq_[k]];
   assembler.assembleLoads(Pr_);
   residualKept_ = true;
 }
 
-void AnalysisModel::formIncrementalResidual(bool dynamic) {
+void AnalysisModel::formIncrementalResidual(bool dynamic, bool withK) {
   ScopeTimer timer(times.residual);
   predictorIncremental_ = false;
-  if (dynamic && !rateMatricesBuilt_) buildRateMatrices();
+  if (!rateMatricesBuilt_) buildRateMatrices();
   // Linear elements' forces are affine in (U, V, A) with the Jacobians K, C, M they report
-  // (the premise of §5b); U and the prescribed values are those of R_c.
+  // (the premise of §5b): R = R_c + (P − P_c) − K ΔU − C ΔV − M ΔA − rnl_c + rnl, with Δ from
+  // the committed state — small increments, so the products carry little round-off.
+  R = Rc_;
   assembler.assembleLoads(P_);
   R += P_;
   R -= Pr_;
+  if (withK) {
+    dRate_ = U - Ur_;
+    R.noalias() -= Klin_ * dRate_;
+  }
   if (dynamic) {
     dRate_ = V - Vr_;
     R.noalias() -= Clin_ * dRate_;
     dRate_ = A - Ar_;
     R.noalias() -= Mlin_ * dRate_;
   }
-  for (int eq : rnlSupport_) {
-    R[eq] -= rnl_[eq];
-    rnl_[eq] = 0.0;
-  }
+  for (std::size_t k = 0; k < rnlKeptEq_.size(); ++k) R[rnlKeptEq_[k]] -= rnlKeptVal_[k];
+  for (int eq : rnlSupport_) rnl_[eq] = 0.0;
   rnlSupport_.clear();
   if (!assembler.allLinear()) {
     lowRank_.addNonlinearResidual(dynamic, rnl_, rnlSupport_);
     for (int eq : rnlSupport_) R[eq] += rnl_[eq];
+    rnlValid_ = true;
   }
   residualSparse_ = false;
   residualAtState_ = true;
-  ++incrementalResiduals_;
+  ++(withK ? matrixResiduals_ : incrementalResiduals_);
 }
 
 void AnalysisModel::pushCorrection(bool withRates, double c1, double c2, double c3) {
@@ -410,8 +422,8 @@ void AnalysisModel::formResidual(bool dynamic) {
     residualAtState_ = true;
     return;
   }
-  if (dynamic && affineValid_ && stepsSinceFull_ < kFullResidualEvery && incrementalEligible()) {
-    formMatrixResidual();
+  if (dynamic && keptUsable_ && stepsSinceFull_ < kFullResidualEvery && incrementalEligible()) {
+    formIncrementalResidual(true, true);
     return;
   }
   syncElements();
@@ -424,59 +436,28 @@ void AnalysisModel::formResidual(bool dynamic) {
   rnlSupport_.clear();
   rnlValid_ = lowRankBuilt_ && lowRank_.applicable();
   if (rnlValid_) lowRank_.addNonlinearResidual(dynamic, rnl_, rnlSupport_);
-  if (dynamic && incrementalEligible()) captureAffinePart();
+  if (dynamic && keptUsable_ && incrementalEligible()) checkIncremental();
 }
 
-void AnalysisModel::linearForces(Eigen::VectorXd& F) {
-  F.noalias() = Klin_ * U;
-  F.noalias() += Clin_ * V;
-  F.noalias() += Mlin_ * A;
-}
-
-void AnalysisModel::captureAffinePart() {
-  // R = P − (K U + C V + M A + f0) + rnl with f0 the constant part (prescribed values entering
-  // through the constraints, the penalty rows' targets), at this very state.
-  if (!rateMatricesBuilt_) buildRateMatrices();
-  assembler.assembleLoads(P_);
-  linearForces(dRate_);
-  Eigen::VectorXd& f0 = f0_;
-  f0 = P_ - R - dRate_;
-  if (!assembler.allLinear())
-    for (int eq : rnlSupport_) f0[eq] += rnl_[eq];
-  if (affineValid_) {
-    // The premise checked every kFullResidualEvery steps: the matrices' residual at this state
-    // must be the elements' (an element claiming isLinear() while its forces are not affine in
-    // U, V, A would fail here instead of giving a wrong answer).
-    double scale = 0.0, worst = 0.0;
-    for (Eigen::Index i = 0; i < f0.size(); ++i) {
-      scale = std::max(scale, std::abs(P_[i]) + std::abs(dRate_[i]) + std::abs(R[i]));
-      worst = std::max(worst, std::abs(f0[i] - fKept_[i]));
-    }
-    if (worst > kAffineTolerance * scale)
-      throw NumericalError("analysis: the linear elements' forces are not K U + C V + M A + const "
-                           "(the residual from their matrices differs by " + std::to_string(worst) +
-                           " from the assembled one); an element reports isLinear() wrongly");
+void AnalysisModel::checkIncremental() {
+  // Every kFullResidualEvery steps the residual is assembled from the elements: the one from
+  // the committed residual and the matrices must be the same (an element claiming isLinear()
+  // while its forces are not affine in U, V, A fails here instead of giving wrong answers).
+  Rcheck_ = R;
+  formIncrementalResidual(true, true);
+  --matrixResiduals_;
+  double scale = 0.0, worst = 0.0;
+  for (Eigen::Index i = 0; i < R.size(); ++i) {
+    scale = std::max(scale, std::abs(Rc_[i]) + std::abs(P_[i]) + std::abs(Rcheck_[i]));
+    worst = std::max(worst, std::abs(R[i] - Rcheck_[i]));
   }
-  fKept_ = f0;
-  affineValid_ = true;
-}
-
-void AnalysisModel::formMatrixResidual() {
-  ScopeTimer timer(times.residual);
-  // docs/fe-core.md §5b, "Residual from the matrices": no linear element is updated.
-  assembler.assembleLoads(P_);
-  linearForces(dRate_);
-  R = P_ - dRate_ - fKept_;
-  for (int eq : rnlSupport_) rnl_[eq] = 0.0;
-  rnlSupport_.clear();
-  if (!assembler.allLinear()) {
-    lowRank_.addNonlinearResidual(true, rnl_, rnlSupport_);
-    for (int eq : rnlSupport_) R[eq] += rnl_[eq];
-    rnlValid_ = true;
-  }
-  residualSparse_ = false;
-  residualAtState_ = true;
-  ++matrixResiduals_;
+  dRate_.noalias() = Klin_ * U;
+  scale = std::max(scale, dRate_.cwiseAbs().maxCoeff());
+  R = Rcheck_;
+  if (worst > kIncrementalTolerance * scale)
+    throw NumericalError("analysis: the linear elements' forces are not affine in U, V, A (the "
+                         "residual from their matrices differs by " + std::to_string(worst) +
+                         " from the assembled one); an element reports isLinear() wrongly");
 }
 
 void AnalysisModel::solve() {

@@ -61,8 +61,8 @@ class AnalysisModel {
   long lazyCommits() const { return lazyCommits_; }
   /// Residuals formed from the linear part's matrices (for the measurements).
   long matrixResiduals() const { return matrixResiduals_; }
-  /// The affine-part check's tolerance, relative to the largest |P| + |F_lin| + |R| entry.
-  static constexpr double kAffineTolerance = 1e-9;
+  /// The check's tolerance, relative to the largest |R_c| + |P| + |R| or |K U| entry.
+  static constexpr double kIncrementalTolerance = 1e-8;
   /// R was formed by the low-rank shortcut (on the active set alone): exact only as far as the
   /// last solve was, so a step is not accepted on it (docs/fe-core.md §5b).
   bool residualIsShortcut() const { return residualSparse_; }
@@ -127,15 +127,11 @@ class AnalysisModel {
   /// low-rank update's nonlinear set (whose part of R is tracked in rnl_).
   bool incrementalEligible() const;
   void buildRateMatrices();
-  /// R = R_c + (P − P_c) − C_lin (V − V_c) − M_lin (A − A_c) − rnl_c + rnl (all at the trial state).
-  void formIncrementalResidual(bool dynamic);
-  /// F = K_lin U + C_lin V + M_lin A.
-  void linearForces(Eigen::VectorXd& F);
-  /// After an assembled dynamic residual: f0 = P + rnl − R − (K U + C V + M A), checked against
-  /// the kept one when there is one.
-  void captureAffinePart();
-  /// R = P − (K_lin U + C_lin V + M_lin A + f0) + rnl, no linear element touched.
-  void formMatrixResidual();
+  /// R = R_c + (P − P_c) − K_lin (U − U_c) − C_lin (V − V_c) − M_lin (A − A_c) − rnl_c + rnl
+  /// (the K term only withK; the predictor keeps U).
+  void formIncrementalResidual(bool dynamic, bool withK = false);
+  /// At an assembled residual: the incremental one at the same state must agree.
+  void checkIncremental();
   /// The current factorisation is for (c1, c2, c3, kind).
   void markFactored(double c1, double c2, double c3, TangentKind kind);
   void checkCondition(LinearSolver& s, const Eigen::SparseMatrix<double>& A, double c1, double c2, double c3);
@@ -174,8 +170,10 @@ class AnalysisModel {
   long incrementalResiduals_ = 0;
   long lazyCommits_ = 0;
   long matrixResiduals_ = 0;
-  bool affineValid_ = false;  ///< fKept_ is the linear part's constant force at the prescribed values
-  Eigen::VectorXd f0_, fKept_;
+  bool keptUsable_ = false;  ///< residualKept_ and the prescribed values unchanged since
+  Eigen::VectorXd Rc_, Rcheck_;
+  std::vector<int> rnlKeptEq_;     ///< the nonlinear part of R_c, by equation
+  std::vector<double> rnlKeptVal_;
   Eigen::SparseMatrix<double> Klin_;
   /// Domain::syncElements' hook: the model's lists while they match the domain, else the
   /// domain's own linear elements (an element removed since set-up is gone from the lists).
