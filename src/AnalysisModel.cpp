@@ -34,8 +34,10 @@ bool sameBits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
 AnalysisModel::~AnalysisModel() {
   try {
     syncForQuery();
-  } catch (...) {
-    // A linear element's update does not fail; nothing sensible to do in a destructor anyway.
+  } catch (const std::exception& e) {
+    // A destructor cannot throw; say it, so that element states read later are not trusted.
+    std::cerr << "WARNING analysis: the linear elements could not be brought up to date when the "
+                 "analysis was removed (" << e.what() << "); their responses are stale\n";
   }
   domain.setElementSync(nullptr);
 }
@@ -78,7 +80,7 @@ void AnalysisModel::setUp(const HandlerOptions& h, NumbererType n) {
   const int neq = map.numEquations();
   for (Eigen::VectorXd* v : {&U, &V, &A, &Uc, &Vc, &Ac, &R, &dU, &lastX_, &rnl_, &Ur_, &Vr_, &Ar_, &Pr_, &P_, &dRate_})
     v->setZero(neq);
-  residualAtState_ = residualKept_ = predictorIncremental_ = rateMatricesBuilt_ = keptUsable_ = false;
+  residualAtState_ = residualKept_ = predictorIncremental_ = linearMatricesBuilt_ = keptUsable_ = loadsAssembled_ = false;
   for (Eigen::VectorXd* v : {&Rc_, &Rcheck_}) v->setZero(neq);
   rnlKeptEq_.clear();
   rnlKeptVal_.clear();
@@ -128,8 +130,8 @@ void AnalysisModel::pushPredictor(bool withRates) {
   predictorIncremental_ = false;
   // The first residual from the committed one: U and the prescribed values as at that residual,
   // the linear elements left for the commit (docs/fe-core.md §5b, "First residual of a step").
-  if (residualKept_ && !gChanged && stepsSinceFull_ < kFullResidualEvery && sameBits(U, Ur_) &&
-      incrementalEligible()) {
+  loadsAssembled_ = false;  // the integrator applied this step's loads just before
+  if (committedResidualUsable() && sameBits(U, Ur_)) {
     ScopeTimer timer(times.element);
     map.setNodeTrial(U, withRates ? &V : nullptr, withRates ? &A : nullptr);
     if (!assembler.allLinear()) lowRank_.updateNonlinearElements();
@@ -150,12 +152,16 @@ void AnalysisModel::pushPredictor(bool withRates) {
   xValid_ = correctionExact_ = false;
 }
 
+bool AnalysisModel::committedResidualUsable() const {
+  return keptUsable_ && stepsSinceFull_ < kFullResidualEvery && incrementalEligible();
+}
+
 bool AnalysisModel::incrementalEligible() const {
   return lowRankEnabled_ && (assembler.allLinear() || (lowRankBuilt_ && lowRank_.applicable() && rnlValid_));
 }
 
-void AnalysisModel::buildRateMatrices() {
-  // The linear elements' and nodal masses' C and M, nonzeros only (a fastener damps three
+void AnalysisModel::buildLinearMatrices() {
+  // The linear elements' and nodal masses' K, C and M, nonzeros only (a fastener damps three
   // directions of its twelve DOFs; lumped masses are diagonal).
   linearParts_.build(domain, map, AssemblyPart::LinearOnly);
   linearParts_.assembleMatrix(0.0, 1.0, 0.0, TangentKind::Current);
@@ -168,7 +174,7 @@ void AnalysisModel::buildRateMatrices() {
   Klin_ = linearParts_.matrix();
   Klin_.prune(0.0);
   linearParts_ = Assembler();  // its pattern is not needed any more
-  rateMatricesBuilt_ = true;
+  linearMatricesBuilt_ = true;
 }
 
 void AnalysisModel::keepCommittedResidual() {
@@ -182,19 +188,23 @@ void AnalysisModel::keepCommittedResidual() {
   rnlKeptEq_.assign(rnlSupport_.begin(), rnlSupport_.end());
   rnlKeptVal_.resize(rnlKeptEq_.size());
   for (std::size_t k = 0; k < rnlKeptEq_.size(); ++k) rnlKeptVal_[k] = rnl_[rnlKeptEq_[k]];
-  assembler.assembleLoads(Pr_);
+  if (loadsAssembled_) Pr_ = P_;  // loads do not change within a step
+  else assembler.assembleLoads(Pr_);
   residualKept_ = true;
 }
 
 void AnalysisModel::formIncrementalResidual(bool dynamic, bool withK) {
   ScopeTimer timer(times.residual);
   predictorIncremental_ = false;
-  if (!rateMatricesBuilt_) buildRateMatrices();
+  if (!linearMatricesBuilt_) buildLinearMatrices();
   // Linear elements' forces are affine in (U, V, A) with the Jacobians K, C, M they report
   // (the premise of §5b): R = R_c + (P − P_c) − K ΔU − C ΔV − M ΔA − rnl_c + rnl, with Δ from
   // the committed state — small increments, so the products carry little round-off.
   R = Rc_;
-  assembler.assembleLoads(P_);
+  if (!loadsAssembled_) {
+    assembler.assembleLoads(P_);
+    loadsAssembled_ = true;
+  }
   R += P_;
   R -= Pr_;
   if (withK) {
@@ -422,7 +432,7 @@ void AnalysisModel::formResidual(bool dynamic) {
     residualAtState_ = true;
     return;
   }
-  if (dynamic && keptUsable_ && stepsSinceFull_ < kFullResidualEvery && incrementalEligible()) {
+  if (dynamic && committedResidualUsable()) {
     formIncrementalResidual(true, true);
     return;
   }

@@ -233,20 +233,10 @@ bool LowRankSolve::formAndFactor(double c1, double c2, double c3, TangentKind ki
     }
   }
   stats_.activeEquations = m_;
-  if (general_->requiresSymmetric()) {
-    // A symmetric solver must not meet a nonsymmetric A: check the assembled block sum.
-    auto B = B_.topLeftCorner(m_, m_);
-    B.setZero();
-    for (const NonlinearElement& ne : nonlinear_) {
-      Eigen::Map<Eigen::MatrixXd> W(elem_.data(), ne.size, ne.size);
-      formElementMatrix(*ne.element, c1, c2, c3, kind, W);
-      const std::vector<Term>& terms = ne.active();
-      for (const Term& a : terms)
-        for (const Term& b : terms) B(pos_[a.eq], pos_[b.eq]) += a.c * b.c * W(a.local, b.local);
-    }
-    const double scale = B.cwiseAbs().maxCoeff();
-    if ((B - B.transpose()).cwiseAbs().maxCoeff() > 1e-10 * scale) return false;
-  }
+  // A symmetric solver must not meet a nonsymmetric A: the block sum is assembled to check.
+  const bool checkSymmetry = general_->requiresSymmetric();
+  auto B = B_.topLeftCorner(m_, m_);
+  if (checkSymmetry) B.setZero();
 
   // B = Ũ Ṽᵀ, block by block. An element whose tangent has its rows (or columns) in a
   // subspace of dimension kc gives kc columns: W = (W Q) Qᵀ (or Q (Qᵀ W)); otherwise the block
@@ -257,6 +247,9 @@ bool LowRankSolve::formAndFactor(double c1, double c2, double c3, TangentKind ki
     const int n = ne.size;
     Eigen::Map<Eigen::MatrixXd> W(elem_.data(), n, n);
     formElementMatrix(*ne.element, c1, c2, c3, kind, W);
+    if (checkSymmetry)
+      for (const Term& a : ne.active())
+        for (const Term& b : ne.active()) B(pos_[a.eq], pos_[b.eq]) += a.c * b.c * W(a.local, b.local);
     const double wmax = W.cwiseAbs().maxCoeff();
     if (wmax == 0.0) continue;  // lift-off: the element adds nothing to A
     int kc = 0;
@@ -285,12 +278,13 @@ bool LowRankSolve::formAndFactor(double c1, double c2, double c3, TangentKind ki
       }
     }
     if (taken) {
-      ++stats_.reducedBlocks;
+      ++stats_.subspaceBlocks;
     } else {
       appendWhole(ne, W);
-      ++stats_.fullBlocks;
+      ++stats_.wholeBlocks;
     }
   }
+  if (checkSymmetry && (B - B.transpose()).cwiseAbs().maxCoeff() > 1e-10 * B.cwiseAbs().maxCoeff()) return false;
   shiftPos_.clear();
   if (shift_ != 0.0)
     for (int eq : alwaysActive_) {

@@ -349,8 +349,8 @@ void cmdAnalysisStats(Session& s, Args& a) {
   put("incrementalResiduals", s.analysis->model().incrementalResiduals());
   put("lazyCommits", s.analysis->model().lazyCommits());
   put("matrixResiduals", s.analysis->model().matrixResiduals());
-  put("subspaceBlocks", lr.reducedBlocks);
-  put("wholeBlocks", lr.fullBlocks);
+  put("subspaceBlocks", lr.subspaceBlocks);
+  put("wholeBlocks", lr.wholeBlocks);
   put("shiftedFactorizations", lr.shiftedFactorizations);
   const TimeBreakdown& tb = s.analysis->model().times;
   auto putD = [&](const char* k, double v) {

@@ -126,7 +126,10 @@ class AnalysisModel {
   /// The model qualifies for the incremental first residual: every element linear or in the
   /// low-rank update's nonlinear set (whose part of R is tracked in rnl_).
   bool incrementalEligible() const;
-  void buildRateMatrices();
+  /// The kept committed residual may start this step's residuals (prescribed values unchanged,
+  /// not yet time for an assembled one).
+  bool committedResidualUsable() const;
+  void buildLinearMatrices();
   /// R = R_c + (P − P_c) − K_lin (U − U_c) − C_lin (V − V_c) − M_lin (A − A_c) − rnl_c + rnl
   /// (the K term only withK; the predictor keeps U).
   void formIncrementalResidual(bool dynamic, bool withK = false);
@@ -165,7 +168,8 @@ class AnalysisModel {
   bool residualAtState_ = false;   ///< R was formed at the current U, V, A (no push since)
   bool residualKept_ = false;      ///< Rc_ etc. hold an accurate committed residual
   bool predictorIncremental_ = false;  ///< the next formResidual is the incremental one
-  bool rateMatricesBuilt_ = false;
+  bool linearMatricesBuilt_ = false;
+  bool loadsAssembled_ = false;  ///< P_ holds this step's nodal loads
   int stepsSinceFull_ = 0;
   long incrementalResiduals_ = 0;
   long lazyCommits_ = 0;

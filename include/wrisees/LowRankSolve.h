@@ -21,8 +21,8 @@ struct LowRankStats {
   long columnSolves = 0;          ///< columns A_lin⁻¹ e_j computed (cached while in use)
   int activeEquations = 0;        ///< |J| at the last formation
   int capacitanceSize = 0;        ///< k, the capacitance matrix's order, at the last formation
-  long reducedBlocks = 0;         ///< element blocks taken on their tangent subspace
-  long fullBlocks = 0;            ///< element blocks taken whole (no exact subspace)
+  long subspaceBlocks = 0;        ///< element blocks taken on their tangent subspace
+  long wholeBlocks = 0;           ///< element blocks taken whole (no exact subspace)
   long shiftedFactorizations = 0; ///< of which with the diagonal shift (singular linear part)
   double linearCondition = 0.0;   ///< 1-norm condition estimate of the last linear part
 };
