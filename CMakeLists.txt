@@ -96,6 +96,12 @@ add_executable(track_irregularity tools/track_irregularity.cpp)
 target_link_libraries(track_irregularity PRIVATE wricore)
 set_target_properties(track_irregularity PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
+# The Manchester contact benchmark A-2.2 (docs/results/manchester-benchmark.md).
+add_executable(manchester_a22 examples/benchmarks/manchester_a22/manchester_a22.cpp)
+target_include_directories(manchester_a22 PRIVATE elements/wri)
+target_link_libraries(manchester_a22 PRIVATE wricore)
+set_target_properties(manchester_a22 PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
 # Continuity scan of the contact force over the lateral position (docs/wri-element.md).
 add_executable(wri_continuity_scan tools/wri_continuity_scan.cpp)
 target_include_directories(wri_continuity_scan PRIVATE elements/wri)

@@ -27,11 +27,13 @@ struct Jet {
   T f, f1, f2;
 };
 template <class T>
-Jet<T> jet(const Profile& p, const T& x) {
-  const double x0 = valueOf(x);
-  const Profile::Value v = p.eval(x0);
-  const T dx = x - x0;
+Jet<T> jetOf(const Profile::Value& v, const T& x) {
+  const T dx = x - valueOf(x);
   return {v.f + v.f1 * dx, v.f1 + v.f2 * dx, v.f2 + v.f3 * dx};
+}
+template <class T>
+Jet<T> jet(const Profile& p, const T& x) {
+  return jetOf(p.eval(valueOf(x)), x);
 }
 
 /// Kinematics of the active portion (docs/contact-theory.md §2): virtual rail node by
@@ -44,7 +46,9 @@ struct Pose {
   V6<T> ur, vr;               ///< virtual rail node displacement / velocity
   T Yw, Zw, Yr, Zr;           ///< deformed wheel centre and rail axis (global y, z)
   T rhoR;                     ///< rail-profile frame angle in the side-local frame (incl. cant)
-  T rho;                      ///< wheel roll relative to the rail-profile frame
+  /// Wheel body axes (forward, axle, up) in the rail-profile frame: Rx(-rhoR) Rz(psi) Rx(phi),
+  /// psi the wheel's yaw relative to the rail's, phi its roll, both side-local (§3.5).
+  Eigen::Matrix<T, 3, 3> M;
   T c0l, c0z;                 ///< wheel centre in the rail-profile frame
   T Opl, Opz;                 ///< rail-profile origin in the side-local frame
 };
@@ -69,7 +73,14 @@ Pose<T> makePose(const ContactSetup& s, const SegmentGeometry& g, const V18<T>& 
   p.Zr = (1.0 - xi) * g.railI.z() + xi * g.railJ.z() + p.ur[2];
   const T rhoRail = m * p.ur[3];
   p.rhoR = rhoRail + s.cant;
-  p.rho = m * u[3] - p.rhoR;
+  {
+    const T psi = m * (u[5] - p.ur[5]), phi = m * u[3];
+    const T cp = cos(psi), sp = sin(psi), cf = cos(phi), sf = sin(phi);
+    const T cR = cos(p.rhoR), sR = sin(p.rhoR);
+    p.M << cp, -sp * cf, sp * sf,
+        cR * sp, cR * cp * cf + sR * sf, -cR * cp * sf + sR * cf,
+        -sR * sp, -sR * cp * cf + cR * sf, sR * cp * sf + cR * cf;
+  }
   const T cr = cos(rhoRail), sr = sin(rhoRail);
   // The irregularity moves the running surface, not the rail axis (the moment arm of the rail
   // forces stays the beam's): the profile origin at the moving station, exact in u_x through
@@ -91,63 +102,146 @@ Pose<T> makePose(const ContactSetup& s, const SegmentGeometry& g, const V18<T>& 
   return p;
 }
 
-/// Interpenetration g(s) = h(u_w(s)) - zeta_w(s) and its first two derivatives along the
-/// wheel parameter (double; docs/contact-theory.md §3).
-GapSample gap(const ContactSetup& s, const Pose<double>& p, double cr, double sr, double sw,
-              const Profile::Value& F) {
-  const double q1 = s.wheelOffset + sw, q2 = -(s.r0 + F.f), dq2 = -F.f1, ddq2 = -F.f2;
-  const double uw = p.c0l + cr * q1 - sr * q2;
-  const double zw = p.c0z + sr * q1 + cr * q2;
-  GapSample e;
-  if (uw < s.rail->xmin || uw > s.rail->xmax) {
-    e.g = -1.0;
-    return e;
+/// The overlap of one lateral strip of the wheel (the circle of radius r0 + F(s) at wheel
+/// parameter s) with the rail, maximised over the angular position theta on the circle: the
+/// yawed wheel's envelope (docs/contact-theory.md §3.5). theta = 0 is the lowest point in the
+/// axle plane; the wheel point in body axes is b = (-r sin theta, wheelOffset + s, -r cos theta).
+struct Envelope {
+  GapSample e;           ///< G(s) = max_theta g(s, theta) and its s-derivatives (G'' with theta following)
+  double theta = 0.0;    ///< the maximiser theta*(s)
+  double gtt = -1.0;     ///< d2g/dtheta2 there (< 0)
+  double gst = 0.0;      ///< d2g/ds dtheta there
+  Profile::Value h;      ///< rail profile at the wheel point (last evaluation)
+};
+
+/// Newton on dg/dtheta = 0, always from theta = 0, so that theta*(s) is one function of the
+/// strip and the state wherever it is asked for (search, peaks, region nodes). The last step,
+/// below kThetaStep, is applied through the quadratic model, so that the values belong to
+/// theta* to round-off without another rail evaluation. Without yaw theta* = 0 exactly and this
+/// is the axle-plane search of earlier versions (one rail evaluation). A strip whose maximum
+/// lies beyond kThetaMax (more than ~r0 kThetaMax = 46 mm ahead or behind: the flange against a
+/// near-vertical gauge face at large yaw) or off the rail profile is treated as off the rail.
+constexpr double kThetaStep = 1e-9;
+constexpr double kThetaMax = 0.1;
+Envelope envelopeAt(const ContactSetup& s, const Pose<double>& p, double sw, const Profile::Value& F) {
+  const Eigen::Matrix3d& M = p.M;
+  const double q1 = s.wheelOffset + sw, r = s.r0 + F.f, r1 = F.f1, r2 = F.f2;
+  Envelope out;
+  double th = 0.0;
+  for (int it = 0; it < 12; ++it) {
+    const double c = std::cos(th), sn = std::sin(th);
+    const Eigen::Vector3d b(-r * sn, q1, -r * c), bs(-r1 * sn, 1.0, -r1 * c), bss(-r2 * sn, 0.0, -r2 * c);
+    const Eigen::Vector3d bt(-r * c, 0.0, r * sn), btt(r * sn, 0.0, r * c), bst(-r1 * c, 0.0, r1 * sn);
+    const double l = p.c0l + M.row(1).dot(b), z = p.c0z + M.row(2).dot(b);
+    out.theta = th;
+    if (l < s.rail->xmin || l > s.rail->xmax) {
+      out.e = GapSample{};
+      out.e.g = -1.0;
+      return out;
+    }
+    const Profile::Value h = s.rail->eval(l);
+    out.h = h;
+    const double Ls = M.row(1).dot(bs), Zs = M.row(2).dot(bs), Lt = M.row(1).dot(bt), Zt = M.row(2).dot(bt);
+    GapSample& e = out.e;
+    e.onRail = true;
+    e.g = h.f - z;
+    e.g1 = h.f1 * Ls - Zs;
+    e.g2 = h.f2 * Ls * Ls + h.f1 * M.row(1).dot(bss) - M.row(2).dot(bss);
+    const double gt = h.f1 * Lt - Zt;
+    out.gtt = h.f2 * Lt * Lt + h.f1 * M.row(1).dot(btt) - M.row(2).dot(btt);
+    out.gst = h.f2 * Ls * Lt + h.f1 * M.row(1).dot(bst) - M.row(2).dot(bst);
+    const double dth = out.gtt < 0.0 ? -gt / out.gtt : 0.0;
+    if (!(out.gtt < 0.0) || !(std::fabs(th + dth) < kThetaMax)) break;  // no maximum within reach
+    if (std::fabs(dth) < kThetaStep) {
+      e.g += 0.5 * gt * dth;
+      e.g1 += out.gst * dth;
+      out.theta = th + dth;
+      e.g2 -= out.gst * out.gst / out.gtt;  // G'' = g_ss - g_st^2 / g_tt (theta follows s)
+      return out;
+    }
+    th += dth;
   }
-  e.onRail = true;
-  const Profile::Value h = s.rail->eval(uw);
-  const double uw1 = cr - sr * dq2, zw1 = sr + cr * dq2;
-  const double uw2 = -sr * ddq2, zw2 = cr * ddq2;
-  e.g = h.f - zw;
-  e.g1 = h.f1 * uw1 - zw1;
-  e.g2 = h.f2 * uw1 * uw1 + h.f1 * uw2 - zw2;
-  return e;
+  out.e = GapSample{};
+  out.e.g = -1.0;
+  return out;
 }
 
-GapSample gap(const ContactSetup& s, const Pose<double>& p, double cr, double sr, double sw) {
-  return gap(s, p, cr, sr, sw, s.wheel->eval(sw));
-}
-
-/// g at a fixed wheel parameter with its dependence on the state (AD). At a minimum or
-/// maximum g'(s) = 0, so this is also the total derivative (envelope theorem).
+/// A wheel point at parameter sw (double or AD) and the double theta* of its strip, with the
+/// state dependence of theta* from one Newton step in AD (implicit function theorem): its
+/// rail-frame coordinates (x ahead of the wheel centre, lateral l, height z) follow theta*; the
+/// overlap g is taken at theta* fixed (envelope theorem: dg/dtheta = 0 there).
 template <class T>
-T gapAtFixedS(const ContactSetup& s, const Pose<T>& p, const T& cr, const T& sr, double sw) {
-  const Profile::Value F = s.wheel->eval(sw);
-  const double q1 = s.wheelOffset + sw, q2 = -(s.r0 + F.f);
-  const T uw = p.c0l + cr * q1 - sr * q2;
-  const T zw = p.c0z + sr * q1 + cr * q2;
-  if (valueOf(uw) < s.rail->xmin || valueOf(uw) > s.rail->xmax) return T(-1.0);
-  return jet(*s.rail, uw).f - zw;
+struct WheelPoint {
+  T x, l, z;   ///< rail-frame position relative to the rail-profile origin (x: to the wheel centre)
+  T g;         ///< overlap h(l) - z
+  T gs;        ///< dG/ds with theta* following the state
+  T theta;     ///< theta* with its derivatives
+  Jet<T> h;    ///< rail profile at l
+  bool onRail = false;
+};
+template <class T, class S>
+WheelPoint<T> wheelPointAt(const ContactSetup& s, const Pose<T>& p, const S& sw, const Jet<T>& F,
+                           const Envelope& ev) {
+  using std::cos;
+  using std::sin;
+  WheelPoint<T> w;
+  const double th = ev.theta, c = std::cos(th), sn = std::sin(th);
+  const T q1 = s.wheelOffset + sw, r = s.r0 + F.f;
+  const Eigen::Matrix<T, 3, 1> b(-r * sn, q1, -r * c), bs(-F.f1 * sn, T(1.0), -F.f1 * c), bt(-r * c, T(0.0), r * sn);
+  const T l0 = p.c0l + p.M.row(1).dot(b), z0 = p.c0z + p.M.row(2).dot(b), x0 = p.M.row(0).dot(b);
+  if (valueOf(l0) < s.rail->xmin || valueOf(l0) > s.rail->xmax) {
+    w.x = x0;
+    w.l = l0;
+    w.z = z0;
+    w.g = T(-1.0);
+    w.gs = T(0.0);
+    w.theta = T(th);
+    return w;
+  }
+  w.onRail = true;
+  const Profile::Value hv = s.rail->eval(valueOf(l0));
+  const Jet<T> h0 = jetOf(hv, l0);
+  const T Lt = p.M.row(1).dot(bt), Zt = p.M.row(2).dot(bt);
+  const T gt = h0.f1 * Lt - Zt;
+  w.theta = th - (gt - valueOf(gt)) / ev.gtt;
+  const T dth = w.theta - th;  // value 0: only its derivatives matter
+  w.x = x0 + valueOf(p.M.row(0).dot(bt)) * dth;
+  w.l = l0 + valueOf(Lt) * dth;
+  w.z = z0 + valueOf(Zt) * dth;
+  w.g = h0.f - z0;
+  w.gs = h0.f1 * p.M.row(1).dot(bs) - p.M.row(2).dot(bs) + ev.gst * dth;
+  w.h = jetOf(hv, w.l);
+  return w;
 }
 
-/// Rail-side lateral curvature term at a wheel parameter s fixed: the overlap there and the
-/// curvature sum B (docs/contact-theory.md §3) with the rail's curvature at the moving rail point.
+/// The overlap at a region node s (fixed) and the curvature sum B (docs/contact-theory.md §3)
+/// with the rail's curvature at the moving rail point.
 template <class T>
 struct StripValue {
   T g, B;
   bool onRail;
 };
 template <class T>
-StripValue<T> stripAt(const ContactSetup& s, const Pose<T>& p, const T& cr, const T& sr, double sw,
-                      const Profile::Value& F) {
-  const double q1 = s.wheelOffset + sw, q2 = -(s.r0 + F.f);
-  const T uw = p.c0l + cr * q1 - sr * q2;
-  if (valueOf(uw) < s.rail->xmin || valueOf(uw) > s.rail->xmax) return {T(-1.0), T(0.0), false};
-  const T zw = p.c0z + sr * q1 + cr * q2;
-  const Jet<T> h = jet(*s.rail, uw);
+StripValue<T> stripAt(const ContactSetup& s, const Pose<T>& p, double sw, const Profile::Value& F,
+                      const Envelope& ev) {
+  if (!ev.e.onRail) return {T(-1.0), T(0.0), false};
+  T g;
+  Jet<T> h;
+  if constexpr (std::is_same_v<T, double>) {
+    // The double pose is the envelope's own: its values, no second rail evaluation.
+    (void)p;
+    g = ev.e.g;
+    h = {ev.h.f, ev.h.f1, ev.h.f2};
+  } else {
+    const WheelPoint<T> w = wheelPointAt<T>(s, p, sw, Jet<T>{T(F.f), T(F.f1), T(F.f2)}, ev);
+    if (!w.onRail) return {T(-1.0), T(0.0), false};
+    g = w.g;
+    h = w.h;
+  }
   const double cw = 1.0 / std::sqrt(1.0 + F.f1 * F.f1);
   using std::sqrt;
   const T cg = 1.0 / sqrt(1.0 + h.f1 * h.f1);
-  return {h.f - zw, 0.5 * (-F.f2 * cw * cw * cw - h.f2 * cg * cg * cg), true};
+  return {g, 0.5 * (-F.f2 * cw * cw * cw - h.f2 * cg * cg * cg), true};
 }
 
 /// Patch region (docs/contact-theory.md §3.3): the part of a peak above g_peak - eps e (eps = 1/2
@@ -192,14 +286,12 @@ struct Region {
 /// curvature and the conformal cap.
 template <class T>
 Region<T> patchRegion(const ContactSetup& s_, const std::vector<Profile::Value>& nodeF_, int nodeM0_,
-                      const Pose<T>& p, const T& cr, const T& sr, const Pose<double>& pd,
-                      const OverlapPeaks& peaks, int k, const T* gPeak, const T* gValley, const T* e,
-                      const T* sw) {
+                      const Pose<T>& p, const Pose<double>& pd, const OverlapPeaks& peaks, int k,
+                      const T* gPeak, const T* gValley, const T* e, const T* sw, const Envelope& evPeak) {
   // docs/contact-theory.md §3.3. Called only for e_k > 0.
   using std::sqrt;
   const int np = peaks.n;
   Region<T> out{sw[k], T(0.0), false};
-    const double crd = std::cos(pd.rho), srd = std::sin(pd.rho);
     const T cut = gPeak[k] - kRegionFraction * e[k];
     const double cutd = valueOf(cut), s0 = peaks.s[k];
     const Profile& w = *s_.wheel;
@@ -213,7 +305,8 @@ Region<T> patchRegion(const ContactSetup& s_, const std::vector<Profile::Value>&
       for (int m = dir < 0 ? std::min(mc, m1) : std::max(mc + 1, m0); dir < 0 ? m >= m0 : m <= m1; m += dir) {
         const double sm = m * kNodeStep;
         const Profile::Value& Fm = nodeF_[m - nodeM0_];
-        const StripValue<double> sd = stripAt<double>(s_, pd, crd, srd, sm, Fm);
+        const Envelope ev = envelopeAt(s_, pd, sm, Fm);
+        const StripValue<double> sd = stripAt<double>(s_, pd, sm, Fm, ev);
         // The overlap reachable from the peak without going below it: a neighbour's region
         // beyond a valley counts only up to the valley's level (continuous as valleys move).
         double reachd = sd.g;
@@ -231,7 +324,7 @@ Region<T> patchRegion(const ContactSetup& s_, const std::vector<Profile::Value>&
           reach = limiting < 0 ? sd.g : gValley[limiting];
           B = sd.B;
         } else {
-          const StripValue<T> st = stripAt<T>(s_, p, cr, sr, sm, Fm);
+          const StripValue<T> st = stripAt<T>(s_, p, sm, Fm, ev);
           reach = limiting < 0 ? st.g : gValley[limiting];
           B = st.B;
         }
@@ -249,8 +342,7 @@ Region<T> patchRegion(const ContactSetup& s_, const std::vector<Profile::Value>&
     const T W0 = kRegionFraction * e[k] * lack * lack;
     // The point's own curvature, for the share W0.
     const Jet<T> F0 = jet(*s_.wheel, sw[k]);
-    const T uw0 = p.c0l + cr * (s_.wheelOffset + sw[k]) - sr * (-(s_.r0 + F0.f));
-    const Jet<T> h0 = jet(*s_.rail, uw0);
+    const Jet<T> h0 = wheelPointAt<T>(s_, p, sw[k], F0, evPeak).h;
     const T cw0 = 1.0 / sqrt(1.0 + F0.f1 * F0.f1), cg0 = 1.0 / sqrt(1.0 + h0.f1 * h0.f1);
     const T B0 = 0.5 * (-F0.f2 * cw0 * cw0 * cw0 - h0.f2 * cg0 * cg0 * cg0);
     const T total = W0 + sumW;
@@ -308,13 +400,14 @@ Eigen::Matrix<double, 6, 12> ContactKernel::shapeMatrix(const SegmentGeometry& g
 
 OverlapPeaks ContactKernel::search(const SegmentGeometry& g, const Vec18& u) const {
   const Pose<double> p = makePose<double>(s_, g, u, Vec18::Zero());
-  const double cr = std::cos(p.rho), sr = std::sin(p.rho);
   const Profile& w = *s_.wheel;
   // Grid over the whole wheel profile, no warm start: the S1002/UIC60 contact point jumps
-  // (docs/contact-geometry.md), and a new patch may appear anywhere.
+  // (docs/contact-geometry.md), and a new patch may appear anywhere. Each strip is the yawed
+  // wheel's envelope (§3.5).
   const int n = static_cast<int>(gridF_.size());
-  auto gapAt = [&](double sw) { return gap(s_, p, cr, sr, sw); };
-  auto gridAt = [&](int i, double sw) { return gap(s_, p, cr, sr, sw, gridF_[i]); };
+  auto strip = [&](double sw, const Profile::Value& F) { return envelopeAt(s_, p, sw, F).e; };
+  auto gapAt = [&](double sw) { return strip(sw, s_.wheel->eval(sw)); };
+  auto gridAt = [&](int i, double sw) { return strip(sw, gridF_[i]); };
   OverlapPeaks peaks = findOverlapPeaks(gapAt, gridAt, w.xmin, w.xmax, n, kPeakFloor);
   lastClearance_ = std::isfinite(peaks.gMax) ? -peaks.gMax : std::numeric_limits<double>::infinity();
   return peaks;
@@ -350,62 +443,70 @@ void ContactKernel::core(const SegmentGeometry& g, const Eigen::Matrix<T, 18, 1>
   Rw.setZero();
   Rr.setZero();
   const double m = s_.side;
-  const T cr = cos(p.rho), sr = sin(p.rho);
   const T cR = cos(p.rhoR), sR = sin(p.rhoR);
   const V3<T> Cw(p.x, p.Yw, p.Zw), Or(p.x, p.Yr, p.Zr);
   const int np = peaks.n;
-  // Contact parameters with their implicit dependence on the state (g'(s*) = 0, one Newton
+  if (np == 0) {
+    R.template head<6>() = Rw;
+    R.template tail<12>() = p.S.transpose() * Rr;
+    return;
+  }
+  // The same pose in double: the strips' theta* and the region's nodes are found on it.
+  Pose<double> pd;
+  if constexpr (std::is_same_v<T, double>) {
+    pd = p;
+  } else {
+    Vec18 ud, vd;
+    for (int i = 0; i < 18; ++i) {
+      ud[i] = valueOf(u[i]);
+      vd[i] = valueOf(v[i]);
+    }
+    pd = makePose<double>(s_, g, ud, vd);
+  }
+  // Contact parameters with their implicit dependence on the state (G'(s*) = 0, one Newton
   // step in AD; a peak at the end of the range stays there), and the overlap at each.
   T sw[kMaxPeaks], gPeak[kMaxPeaks], gValley[kMaxPeaks], e[kMaxPeaks];
+  Envelope evPeak[kMaxPeaks];
   for (int k = 0; k < np; ++k) {
     const double s0 = peaks.s[k];
-    if (peaks.boundary[k]) {
-      sw[k] = T(s0);
-    } else {
-      const Profile::Value F0 = s_.wheel->eval(s0);
-      const double q1 = s_.wheelOffset + s0, q2 = -(s_.r0 + F0.f), dq2 = -F0.f1, ddq2 = -F0.f2;
-      const T uw = p.c0l + cr * q1 - sr * q2;
-      const T uw1 = cr - sr * dq2, zw1 = sr + cr * dq2;
-      const Jet<T> h = jet(*s_.rail, uw);
-      const T g1 = h.f1 * uw1 - zw1;
-      const double g2 = valueOf(h.f2) * valueOf(uw1) * valueOf(uw1) +
-                        valueOf(h.f1) * valueOf(-sr * ddq2) - valueOf(cr) * ddq2;
-      sw[k] = s0 - (g1 - valueOf(g1)) / g2;  // value stays s0 (g'(s0) = 0 to round-off)
+    const Profile::Value F0 = s_.wheel->eval(s0);
+    evPeak[k] = envelopeAt(s_, pd, s0, F0);
+    const WheelPoint<T> wp = wheelPointAt<T>(s_, p, s0, Jet<T>{T(F0.f), T(F0.f1), T(F0.f2)}, evPeak[k]);
+    gPeak[k] = wp.onRail ? wp.g : T(-1.0);
+    // value stays s0 (G'(s0) = 0 to round-off)
+    sw[k] = peaks.boundary[k] || !wp.onRail ? T(s0) : T(s0 - (wp.gs - valueOf(wp.gs)) / evPeak[k].e.g2);
+    if (k + 1 < np) {
+      if (peaks.valleyOffRail[k]) {
+        gValley[k] = T(-1.0);
+      } else {
+        const double sv = peaks.sValley[k];
+        const Profile::Value Fv = s_.wheel->eval(sv);
+        const Envelope ev = envelopeAt(s_, pd, sv, Fv);
+        const WheelPoint<T> wv = wheelPointAt<T>(s_, p, sv, Jet<T>{T(Fv.f), T(Fv.f1), T(Fv.f2)}, ev);
+        gValley[k] = wv.onRail ? wv.g : T(-1.0);
+      }
     }
-    gPeak[k] = gapAtFixedS(s_, p, cr, sr, s0);
-    if (k + 1 < np) gValley[k] = peaks.valleyOffRail[k] ? T(-1.0) : gapAtFixedS(s_, p, cr, sr, peaks.sValley[k]);
   }
-  if (np > 0) shareOverlap(0, np - 1, gPeak, gValley, peaks.valleyOffRail, T(0.0), T(0.0), e);
-  Pose<double> pd;  // the same pose in double, to find the region's nodes cheaply
-  bool havePd = false;
+  shareOverlap(0, np - 1, gPeak, gValley, peaks.valleyOffRail, T(0.0), T(0.0), e);
   for (int k = 0; k < np; ++k) {
     if (!(valueOf(e[k]) > -kTouchMargin)) continue;  // cos(angle) <= 1: no approach beyond the margin
     // Patch position and lateral curvature from its region (docs/contact-theory.md §3.3).
     T sBar = sw[k], Bbar(0.0);
     bool regional = false;
     if (valueOf(e[k]) > 0.0) {
-      if (!havePd) {
-        if constexpr (std::is_same_v<T, double>) {
-          pd = p;
-        } else {
-          Vec18 ud, vd;
-          for (int i = 0; i < 18; ++i) {
-            ud[i] = valueOf(u[i]);
-            vd[i] = valueOf(v[i]);
-          }
-          pd = makePose<double>(s_, g, ud, vd);
-        }
-        havePd = true;
-      }
-      const Region<T> reg = patchRegion(s_, nodeF_, nodeM0_, p, cr, sr, pd, peaks, k, gPeak, gValley, e, sw);
+      const Region<T> reg = patchRegion(s_, nodeF_, nodeM0_, p, pd, peaks, k, gPeak, gValley, e, sw, evPeak[k]);
       sBar = reg.sBar;
       Bbar = reg.B;
       regional = reg.regional;
     }
+    // The contact point on the wheel's envelope at s-bar: theta* there, off the axle plane by the
+    // lead when the wheel yaws (§3.5).
     const Jet<T> F = jet(*s_.wheel, sBar);
-    const T q1 = s_.wheelOffset + sBar, q2 = -(s_.r0 + F.f);
-    const T uw = p.c0l + cr * q1 - sr * q2;
-    const Jet<T> h = jet(*s_.rail, uw);
+    const Envelope evBar = envelopeAt(s_, pd, valueOf(sBar), s_.wheel->eval(valueOf(sBar)));
+    const WheelPoint<T> wb = wheelPointAt<T>(s_, p, sBar, F, evBar);
+    if (!wb.onRail) continue;  // the centroid of an on-rail region is on the rail (not met)
+    const T uw = wb.l;
+    const Jet<T> h = wb.h;
     const T cg = 1.0 / sqrt(1.0 + h.f1 * h.f1);  // cos of the contact angle in the rail frame
     const T delta = e[k] * cg;                   // approach along the normal (CM: not the vertical overlap)
     if (!(valueOf(delta) > -kTouchMargin)) continue;
@@ -414,7 +515,7 @@ void ContactKernel::core(const SegmentGeometry& g, const Eigen::Matrix<T, 18, 1>
     const T nl = cg * (-cR * h.f1 - sR), nz = cg * (-sR * h.f1 + cR);
     const T tl = cg * (cR - sR * h.f1), tz = cg * (sR + cR * h.f1);
     // (t1, t2, n) right-handed on both sides (t2 = n x t1), as Kalker's spin sign requires.
-    const V3<T> P(p.x, m * Pl, Pz), nv(T(0.0), m * nl, nz), t2(T(0.0), tl, m * tz);
+    const V3<T> P(p.x + wb.x, m * Pl, Pz), nv(T(0.0), m * nl, nz), t2(T(0.0), tl, m * tz);
     const V3<T> t1(T(1.0), T(0.0), T(0.0));
     // Curvature sums (docs/contact-theory.md §3).
     const T rr = s_.r0 + F.f;
@@ -466,11 +567,13 @@ void ContactKernel::core(const SegmentGeometry& g, const Eigen::Matrix<T, 18, 1>
     pi.Fy = valueOf(cf.Fy);
     pi.Mz = valueOf(cf.Mz);
     pi.sWheel = valueOf(sBar);
+    pi.lead = -valueOf(s_.r0 + F.f) * std::sin(valueOf(wb.theta));
     pi.uRail = valueOf(uw);
     pi.contactAngle = std::atan(valueOf(h.f1)) + valueOf(p.rhoR);
     pi.rollingRadius = valueOf(rr);
     pi.a = valueOf(nf.a);
     pi.b = valueOf(nf.b);
+    pi.p0 = pi.a > 0 && pi.b > 0 ? 1.5 * pi.N / (M_PI * pi.a * pi.b) : 0.0;
     pi.xi_x = valueOf(xix);
     pi.xi_y = valueOf(xiy);
     pi.spin = valueOf(spin);

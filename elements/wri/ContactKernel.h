@@ -59,6 +59,8 @@ struct PatchInfo {
   double normalApproach = 0;     ///< Hertz approach: the share along the normal
   double N = 0, Fx = 0, Fy = 0, Mz = 0;
   double sWheel = 0, uRail = 0, contactAngle = 0, rollingRadius = 0, a = 0, b = 0;
+  double p0 = 0;    ///< Hertz peak pressure 3N/(2 pi a b) [Pa]
+  double lead = 0;  ///< contact point ahead of the wheel's axle plane, in the wheel's frame [m] (§3.5)
   double xi_x = 0, xi_y = 0, spin = 0;
   Eigen::Vector3d point = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::Zero();
 };

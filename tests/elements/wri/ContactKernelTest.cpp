@@ -440,3 +440,157 @@ TEST(ContactKernel, ReplayOfTheWheelsetsHardestFlangeStep) {
   }
   EXPECT_EQ(states, 4);
 }
+
+namespace {
+
+/// Overlap of the wheel surface point (s, theta) with the rail, computed directly in global
+/// axes (not through the kernel's side-local frame or its rotation matrix): the wheel point is
+/// C_w + Rz(yaw) Rx(roll) (-r sin theta, side (wheelOffset + s), -r cos theta), the rail is
+/// prismatic along x with its profile canted about its origin (rigid rails, zero rail DOFs).
+double bruteOverlap(const ContactSetup& s, const SegmentGeometry& g, const Vec18& u, double sw, double th,
+                    double* lead = nullptr) {
+  const double m = s.side;
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(u[5], Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(u[3], Eigen::Vector3d::UnitX())).toRotationMatrix();
+  const double r = s.r0 + s.wheel->eval(sw).f;
+  const Eigen::Vector3d body(-r * std::sin(th), m * (s.wheelOffset + sw), -r * std::cos(th));
+  const Eigen::Vector3d P = Eigen::Vector3d(g.wheel.x() + u[0], g.wheel.y() + u[1], g.wheel.z() + u[2]) + R * body;
+  if (lead) *lead = body.x();
+  // Rail frame: lateral towards this rail's field side, rotated by the cant about the origin.
+  const double dl = m * (P.y() - g.railI.y()), dz = P.z() - g.railI.z();
+  const double c = std::cos(s.cant), sn = std::sin(s.cant);
+  const double l = c * dl + sn * dz, z = -sn * dl + c * dz;
+  if (l < s.rail->xmin || l > s.rail->xmax) return -1.0;
+  return s.rail->eval(l).f - z;
+}
+
+/// Golden-section maximum of f on [a, b] (f unimodal there).
+template <class F>
+double goldenMax(const F& f, double a, double b, double tol, double* xBest) {
+  const double gr = 0.5 * (std::sqrt(5.0) - 1.0);
+  double c = b - gr * (b - a), d = a + gr * (b - a), fc = f(c), fd = f(d);
+  while (b - a > tol) {
+    if (fc > fd) {
+      b = d; d = c; fd = fc; c = b - gr * (b - a); fc = f(c);
+    } else {
+      a = c; c = d; fc = fd; d = a + gr * (b - a); fd = f(d);
+    }
+  }
+  *xBest = 0.5 * (a + b);
+  return f(*xBest);
+}
+
+/// A yawed flange state (yaw 10-25 mrad, lateral 6.6-7.4 mm; further in, the flange tip soon
+/// reaches past the lowest point of the rail profile): the wheel lowered to a given largest overlap.
+Vec18 yawedFlangeState(const ContactKernel& k, const SegmentGeometry& g, std::mt19937& rng, double target) {
+  std::uniform_real_distribution<double> U(-1, 1);
+  Vec18 u = Vec18::Zero();
+  const int side = k.setup().side;
+  u[0] = 0.1 * U(rng);
+  u[1] = side * (7.0e-3 + 0.4e-3 * U(rng));
+  u[3] = 1e-3 * U(rng);
+  u[4] = 1e-2 * U(rng);
+  u[5] = (U(rng) < 0 ? -1 : 1) * (17.5e-3 + 7.5e-3 * U(rng));
+  u[2] = -1e-3;
+  for (int it = 0; it < 10; ++it) {
+    const OverlapPeaks pk = k.search(g, u);
+    if (!std::isfinite(pk.gMax)) break;
+    u[2] += (pk.gMax - target) / std::cos(0.025);
+  }
+  return u;
+}
+
+}  // namespace
+
+TEST(ContactKernel, YawedFlangeContactMatchesABruteForceSurfaceSearch) {
+  // docs/contact-theory.md §3.5: the largest overlap over the whole wheel surface (s and the
+  // angular position theta), found by nested golden sections on a direct global-axes
+  // computation, against the kernel's peak; and at the kernel's patch parameter s-bar, the
+  // brute-force theta* gives the kernel's lead.
+  int states = 0, atRailEnd = 0;
+  double worstG = 0, worstLead = 0, minLead = 1, maxLead = 0;
+  for (int side : {+1, -1}) {
+    ContactSetup s = s1002Setup(side);
+    const ContactKernel k(s);
+    const SegmentGeometry g = geometry(side);
+    std::mt19937 rng(31 + side);
+    std::uniform_real_distribution<double> U(0, 1);
+    for (int n = 0; n < 30; ++n) {
+      const Vec18 u = yawedFlangeState(k, g, rng, 2e-5 + 6e-5 * U(rng));
+      const ContactResult r = k.evaluate(g, u, Vec18::Zero());
+      ASSERT_GT(r.nPatches, 0);
+      int f = 0;  // the flange patch
+      for (int j = 1; j < r.nPatches; ++j)
+        if (std::fabs(r.patch[j].contactAngle) > std::fabs(r.patch[f].contactAngle)) f = j;
+      const PatchInfo& p = r.patch[f];
+      if (std::fabs(p.contactAngle) < 0.5) continue;  // still on the flange root
+      // Its peak; one at the end of the rail profile (the flange tip past the lowest point of
+      // the gauge face, docs/contact-theory.md §7) is not a stationary point: left out.
+      const OverlapPeaks pk = k.search(g, u);
+      int kp = -1;
+      for (int j = 0; j < pk.n; ++j)
+        if (std::fabs(pk.g[j] - p.penetration) < 1e-15) kp = j;
+      ASSERT_GE(kp, 0);
+      if (pk.boundary[kp]) {
+        ++atRailEnd;
+        continue;
+      }
+      // theta* at a strip: golden section over +-0.2 rad (twice the kernel's reach).
+      auto stripMax = [&](double sw, double* th) {
+        return goldenMax([&](double t) { return bruteOverlap(s, g, u, sw, t); }, -0.2, 0.2, 1e-10, th);
+      };
+      double sBest, th;
+      const double gBrute = goldenMax([&](double sw) { return stripMax(sw, &th); }, pk.s[kp] - 1e-3,
+                                      pk.s[kp] + 1e-3, 1e-9, &sBest);
+      EXPECT_NEAR(p.penetration, gBrute, 1e-9) << "side " << side << " state " << n;
+      EXPECT_NEAR(pk.s[kp], sBest, 2e-6);
+      stripMax(p.sWheel, &th);
+      double lead;
+      bruteOverlap(s, g, u, p.sWheel, th, &lead);
+      EXPECT_NEAR(p.lead, lead, 1e-7) << "side " << side << " state " << n;
+      worstG = std::max(worstG, std::fabs(p.penetration - gBrute));
+      worstLead = std::max(worstLead, std::fabs(p.lead - lead));
+      minLead = std::min(minLead, std::fabs(lead));
+      maxLead = std::max(maxLead, std::fabs(lead));
+      ++states;
+    }
+  }
+  EXPECT_GT(maxLead, 15e-3);  // states where the lead matters
+  EXPECT_GE(states, 16);
+  std::printf("yawed flange, %d states (%d more with the peak at the rail profile's end): largest overlap "
+              "within %.1e m of the brute-force surface search, lead within %.1e m (leads %.1f-%.1f mm)\n",
+              states, atRailEnd, worstG, worstLead, minLead * 1e3, maxLead * 1e3);
+}
+
+TEST(ContactKernel, CTSAgreesWithCentralDifferencesOnYawedFlangeStates) {
+  // The 3D search's implicit theta*(s, state) in the CTS (docs/contact-theory.md §5), at flange
+  // contact with 10-25 mrad of yaw, both sides, with creep (K and C).
+  int states = 0;
+  double worst = 0;
+  for (int side : {+1, -1}) {
+    const ContactKernel k(s1002Setup(side));
+    const SegmentGeometry g = geometry(side);
+    std::mt19937 rng(77 + side);
+    std::uniform_real_distribution<double> U(-1, 1);
+    for (int n = 0; n < 80 && states < 60; ++n) {
+      Vec18 u = yawedFlangeState(k, g, rng, 3e-5 + 1.5e-4 * 0.5 * (1 + U(rng)));
+      for (int i = 6; i < 18; ++i) u[i] = (i % 6 < 3 ? 1e-4 : 5e-4) * U(rng) * (i % 6 == 2 ? 0 : 1);
+      Vec18 v;
+      for (int i = 0; i < 18; ++i) v[i] = (i % 6 < 3 ? 0.05 : 0.02) * U(rng);
+      const ContactResult r = k.evaluate(g, u, v);
+      if (r.nPatches == 0 || std::fabs(r.patch[0].lead) < 2e-3) continue;
+      bool nearKink = false;
+      for (int j = 0; j < r.nPatches; ++j)
+        nearKink |= nearJoint(*k.setup().wheel, r.patch[j].sWheel, 3e-4) ||
+                    nearJoint(*k.setup().rail, r.patch[j].uRail, 3e-4) ||
+                    nearKalkerRow(r.patch[j].a, r.patch[j].b, 1e-3);
+      if (nearKink) continue;
+      const double e = ctsError(k, g, u, v, 1e-3 * r.patch[0].normalApproach);
+      EXPECT_LT(e, 1e-6) << "side " << side << " u_y " << u[1] << " yaw " << u[5];
+      worst = std::max(worst, e);
+      ++states;
+    }
+  }
+  EXPECT_GE(states, 40);
+  std::printf("CTS vs central differences on %d yawed flange states: worst %.2e\n", states, worst);
+}
