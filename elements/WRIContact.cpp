@@ -278,6 +278,19 @@ bool WRIContact::response(const std::vector<std::string>& args, std::vector<doub
     out = {c ? p.penetration : 0.0, c ? p.normalApproach : 0.0};
   } else if (a == "contactPoint") {
     out = {c ? p.sWheel : 0.0, c ? p.uRail : 0.0, c ? p.contactAngle : 0.0, c ? p.rollingRadius : 0.0};
+  } else if (a == "contactPatches") {
+    // Every patch (kMaxPatches, largest normal force first; zeros without): s on the wheel, u on
+    // the rail, contact angle, lead ahead of the axle plane, semi-axes a, b, Hertz peak pressure
+    // p0, and the global contact point (docs/wri-element.md, "Responses").
+    for (int k = 0; k < wri::kMaxPatches; ++k) {
+      const wri::PatchInfo& q = r.patch[k];
+      if (k >= r.nPatches) {
+        out.insert(out.end(), 10, 0.0);
+        continue;
+      }
+      out.insert(out.end(), {q.sWheel, q.uRail, q.contactAngle, q.lead, q.a, q.b, q.p0, q.point.x(),
+                             q.point.y(), q.point.z()});
+    }
   } else if (a == "creepage") {
     out = {c ? p.xi_x : 0.0, c ? p.xi_y : 0.0, c ? p.spin : 0.0};
   } else if (a == "QP") {

@@ -30,3 +30,10 @@ add_test(NAME opensees.test_plugin
          COMMAND wrisees ${CMAKE_CURRENT_SOURCE_DIR}/opensees/test_plugin.tcl
                  ${CMAKE_CURRENT_BINARY_DIR}/opensees_out "${WRISEES_OPENSEES_EXE}" ${CMAKE_BINARY_DIR})
 set_tests_properties(opensees.test_plugin PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+# The Manchester contact benchmark A-2.2 against CONTACT's exact results, at the levels the
+# 3D contact search reaches (docs/contact-theory.md §8).
+add_test(NAME examples.manchester_a22
+         COMMAND manchester_a22 ${CMAKE_SOURCE_DIR}/examples/benchmarks/manchester_a22/reference_a22.csv
+                 ${CMAKE_CURRENT_BINARY_DIR}/manchester-benchmark.md --check)
+set_tests_properties(examples.manchester_a22 PROPERTIES TIMEOUT 300)

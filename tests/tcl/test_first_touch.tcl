@@ -89,6 +89,20 @@ lassign [eleResponse 1 QP] qp P
 # (Y towards the field side, +y for a left wheel; Q the load, the downward force on the rail)
 assertClose "QP from the patch forces (left wheel: field side +y)" [expr {([lindex $pf 1] + [lindex $pf 4]) / -([lindex $pf 2] + [lindex $pf 5])}] $qp 1e-9 1e-12
 assertTrue "S1002 transient: the wheel is on the rail" {[lindex [eleResponse 1 patches] 0] >= 1}
+# every patch's geometry: 4 x 10 values; patch 1 matches contactPoint and contactForce, p0 is
+# Hertz's 3N/(2 pi a b), the lead is zero for an unyawed wheel, unused patches are zeros
+set cp [eleResponse 1 contactPatches]
+assertTrue "contactPatches: 40 values" {[llength $cp] == 40}
+lassign [eleResponse 1 contactPoint] sW uR ang
+foreach got [lrange $cp 0 2] want [list $sW $uR $ang] name {s u angle} {
+  assertClose "contactPatches: $name of patch 1" $got $want 0 1e-15
+}
+lassign [lrange $cp 3 6] lead a b p0
+set N1 [lindex [eleResponse 1 contactForce] 0]
+assertClose "contactPatches: p0 = 3N/(2 pi a b)" $p0 [expr {1.5 * $N1 / (acos(-1) * $a * $b)}] 1e-12
+assertClose "contactPatches: no lead without yaw" $lead 0.0 0 1e-12
+set np [lindex [eleResponse 1 patches] 0]
+foreach v [lrange $cp [expr {10 * $np}] end] { assertClose "contactPatches: zero beyond the patches" $v 0.0 0 0 }
 
 # 3. One millimetre above nominal: the default datum seats it (1.09 mm), the load converges.
 s1002Model 0.431 {} 0
