@@ -214,6 +214,47 @@ WheelPoint<T> wheelPointAt(const ContactSetup& s, const Pose<T>& p, const S& sw,
   return w;
 }
 
+/// The same at a fixed (double) wheel parameter: the body vectors are constants, so each
+/// coordinate is three AD-by-double products (the region nodes, peaks and valleys; half the
+/// AD work of the general form). withSlope: also dG/ds (peaks).
+template <class T>
+WheelPoint<T> wheelPointFixed(const ContactSetup& s, const Pose<T>& p, double sw, const Profile::Value& F,
+                              const Envelope& ev, bool withSlope) {
+  WheelPoint<T> w;
+  const double th = ev.theta, c = std::cos(th), sn = std::sin(th);
+  const double r = s.r0 + F.f;
+  const double b[3] = {-r * sn, s.wheelOffset + sw, -r * c}, bt[3] = {-r * c, 0.0, r * sn};
+  auto row = [&](int i, const double* v) { return T(p.M(i, 0) * v[0] + p.M(i, 1) * v[1] + p.M(i, 2) * v[2]); };
+  const T l0 = p.c0l + row(1, b), z0 = p.c0z + row(2, b);
+  w.l = l0;
+  w.z = z0;
+  if (valueOf(l0) < s.rail->xmin || valueOf(l0) > s.rail->xmax) {
+    w.g = T(-1.0);
+    w.gs = T(0.0);
+    w.theta = T(th);
+    return w;
+  }
+  w.onRail = true;
+  const Profile::Value hv = s.rail->eval(valueOf(l0));
+  const T dl = l0 - valueOf(l0);
+  const T h1 = hv.f1 + hv.f2 * dl;
+  const T Lt = row(1, bt), Zt = row(2, bt);
+  const T gt = h1 * Lt - Zt;
+  w.theta = th - (gt - valueOf(gt)) / ev.gtt;
+  const T dth = w.theta - th;
+  w.l = l0 + valueOf(Lt) * dth;
+  w.z = z0 + valueOf(Zt) * dth;
+  w.g = hv.f + hv.f1 * dl - z0;
+  if (withSlope) {
+    const double bs[3] = {-F.f1 * sn, 1.0, -F.f1 * c};
+    w.gs = h1 * row(1, bs) - row(2, bs) + ev.gst * dth;
+  } else {
+    w.gs = T(0.0);
+  }
+  w.h = jetOf(hv, w.l);
+  return w;
+}
+
 /// The overlap at a region node s (fixed) and the curvature sum B (docs/contact-theory.md §3)
 /// with the rail's curvature at the moving rail point.
 template <class T>
@@ -233,7 +274,7 @@ StripValue<T> stripAt(const ContactSetup& s, const Pose<T>& p, double sw, const 
     g = ev.e.g;
     h = {ev.h.f, ev.h.f1, ev.h.f2};
   } else {
-    const WheelPoint<T> w = wheelPointAt<T>(s, p, sw, Jet<T>{T(F.f), T(F.f1), T(F.f2)}, ev);
+    const WheelPoint<T> w = wheelPointFixed<T>(s, p, sw, F, ev, false);
     if (!w.onRail) return {T(-1.0), T(0.0), false};
     g = w.g;
     h = w.h;
@@ -471,7 +512,7 @@ void ContactKernel::core(const SegmentGeometry& g, const Eigen::Matrix<T, 18, 1>
     const double s0 = peaks.s[k];
     const Profile::Value F0 = s_.wheel->eval(s0);
     evPeak[k] = envelopeAt(s_, pd, s0, F0);
-    const WheelPoint<T> wp = wheelPointAt<T>(s_, p, s0, Jet<T>{T(F0.f), T(F0.f1), T(F0.f2)}, evPeak[k]);
+    const WheelPoint<T> wp = wheelPointFixed<T>(s_, p, s0, F0, evPeak[k], !peaks.boundary[k]);
     gPeak[k] = wp.onRail ? wp.g : T(-1.0);
     // value stays s0 (G'(s0) = 0 to round-off)
     sw[k] = peaks.boundary[k] || !wp.onRail ? T(s0) : T(s0 - (wp.gs - valueOf(wp.gs)) / evPeak[k].e.g2);
@@ -482,7 +523,7 @@ void ContactKernel::core(const SegmentGeometry& g, const Eigen::Matrix<T, 18, 1>
         const double sv = peaks.sValley[k];
         const Profile::Value Fv = s_.wheel->eval(sv);
         const Envelope ev = envelopeAt(s_, pd, sv, Fv);
-        const WheelPoint<T> wv = wheelPointAt<T>(s_, p, sv, Jet<T>{T(Fv.f), T(Fv.f1), T(Fv.f2)}, ev);
+        const WheelPoint<T> wv = wheelPointFixed<T>(s_, p, sv, Fv, ev, false);
         gValley[k] = wv.onRail ? wv.g : T(-1.0);
       }
     }
@@ -631,18 +672,25 @@ ContactResult ContactKernel::evaluate(const SegmentGeometry& g, const Vec18& u, 
   }
   // Finite differences of the full evaluation (search included), docs/contact-theory.md §6.
   // Step rule: N ~ delta^1.5 has a third derivative ~ delta^-1.5, so a central difference
-  // with h = 1e-3 * delta has truncation ~ (h/delta)^2/6 ~ 2e-7 relative, while round-off
+  // with h = 1e-3 * delta (the smallest patch's) has truncation ~ (h/delta)^2/6 ~ 2e-7 relative, while round-off
   // stays ~ eps/1e-3.
   const bool central = mode == TangentMode::PerturbCentral;
   ContactResult base = evaluate(g, u, v);
-  double dmax = 0.0;
-  for (int k = 0; k < base.nPatches; ++k) dmax = std::max(dmax, base.patch[k].normalApproach);
-  const double hu = h > 0 ? h : (dmax > 0 ? std::max(1e-11, (central ? 1e-3 : 1e-6) * dmax) : 1e-7);
+  // The step follows the smallest patch in contact: a second patch just past first touch
+  // (approach ~1 um beside a 40 um one) is as nonlinear as its own approach says, while the
+  // round-off of the large one stays ~eps |R| / (h |K|) ~ 1e-9 relative.
+  double dmin = 0.0;
+  for (int k = 0; k < base.nPatches; ++k)
+    if (base.patch[k].normalApproach > 0.0 && (dmin == 0.0 || base.patch[k].normalApproach < dmin))
+      dmin = base.patch[k].normalApproach;
+  const double hu = h > 0 ? h : (dmin > 0 ? std::max(1e-11, (central ? 1e-3 : 1e-6) * dmin) : 1e-7);
   // Velocities: creep forces saturate within a creepage ~ 3 mu N / (G a b c) ~ N^(1/3) (a b ~
   // N^(2/3)), so the step shrinks with the patch below 10 kN (a 2 N patch needs 1/17 of it).
-  double nmax = 0.0;
-  for (int k = 0; k < base.nPatches; ++k) nmax = std::max(nmax, base.patch[k].N);
-  const double creepScale = std::clamp(std::cbrt(nmax / 1e4), 1e-3, 1.0);
+  // (the smallest patch's, as for the displacement step)
+  double nmin = 0.0;
+  for (int k = 0; k < base.nPatches; ++k)
+    if (base.patch[k].N > 0.0 && (nmin == 0.0 || base.patch[k].N < nmin)) nmin = base.patch[k].N;
+  const double creepScale = std::clamp(std::cbrt(nmin / 1e4), 1e-3, 1.0);
   const double hv = (central ? 1e-6 : 1e-8) * std::max(1.0, s_.V) * creepScale;
   for (int j = 0; j < 36; ++j) {
     const double step = j < 18 ? hu : hv;
