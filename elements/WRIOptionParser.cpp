@@ -193,12 +193,13 @@ WRISpec parseWRI(OptionWords& a) {
       else if (v == "zhai") st.normal = wri::NormalLaw::Zhai;
       else a.fail("-normal: expected hertz or zhai, got '" + v + "'");
     } else if (f == "-creep") {
-      const std::string v = a.str("-creep (kalker, polach, polach2005 or none)");
+      const std::string v = a.str("-creep (kalker, polach, polach2005, she or none)");
       if (v == "kalker") st.creep = wri::CreepLaw::Kalker;
+      else if (v == "she") st.creep = wri::CreepLaw::ShenHedrickElkins;
       else if (v == "polach") st.creep = wri::CreepLaw::Polach;
       else if (v == "polach2005") st.creep = wri::CreepLaw::Polach2005;
       else if (v == "none") st.creep = wri::CreepLaw::None;
-      else a.fail("-creep: expected kalker, polach, polach2005 or none, got '" + v + "'");
+      else a.fail("-creep: expected kalker, polach, polach2005, she or none, got '" + v + "'");
     } else if (f == "-tangent") {
       const std::string v = a.str("-tangent (CTS, perturb, perturbForward, BP or auto)");
       if (v == "CTS" || v == "cts") o.tangent = WRITangent::CTS;

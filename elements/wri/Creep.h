@@ -8,7 +8,7 @@
 
 namespace wri {
 
-enum class CreepLaw { None, Kalker, Polach, Polach2005 };
+enum class CreepLaw { None, Kalker, Polach, Polach2005, ShenHedrickElkins };
 
 struct Polach2005Params {
   double kA = 1.0, kS = 0.4;  ///< reduction factors (dry rail, Polach 2005)
@@ -36,10 +36,22 @@ CreepForces<T> creepForces(CreepLaw law, const KalkerCoefficients<T>& c, const T
   if (law == CreepLaw::None) return f;
   const T ab = a * b;
   const T sab = sqrt(ab);
-  if (law == CreepLaw::Kalker) {
+  if (law == CreepLaw::Kalker || law == CreepLaw::ShenHedrickElkins) {
     f.Fx = -G * ab * c.C11 * xi_x;
     f.Fy = -G * ab * c.C22 * xi_y - G * ab * sab * c.C23 * phi;
     f.Mz = G * ab * sab * c.C23 * xi_y - G * ab * ab * c.C33 * phi;
+    if (law == CreepLaw::Kalker) return f;
+    // Shen, Hedrick & Elkins (1983): the linear force, spin term included, saturated in
+    // magnitude by Johnson-Vermeulen's cubic, F = mu Q (beta - beta^2/3 + beta^3/27) up to
+    // beta = |F_lin| / (mu Q) = 3 (C2 there), mu Q beyond; all three components scaled alike
+    // (docs/contact-theory.md §4). At |F_lin| = 0 the factor is 1 (F_lin carries the zero).
+    const T Flin = sqrt(f.Fx * f.Fx + f.Fy * f.Fy);
+    if (!(valueOf(Flin) > 0.0)) return f;
+    const T beta = Flin / (mu * Q);
+    const T scale = valueOf(beta) < 3.0 ? T(1.0 - beta / 3.0 + beta * beta / 27.0) : T(1.0 / beta);
+    f.Fx *= scale;
+    f.Fy *= scale;
+    f.Mz *= scale;
     return f;
   }
   // Polach: lateral creepage including spin (the larger in magnitude, Polach's rule).

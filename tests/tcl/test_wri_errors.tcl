@@ -14,7 +14,7 @@ expectError "unknown rail node" {element WRI 1 10 -rail 1 2 99 -v 10 -side left}
 expectError "connect all" {element WRI 1 10 -rail 1 2 3 -v 10 -side left -connect all} "element WRI 1: -connect all is the OpenSees plugin's naive layout*wrisees always assembles only the active segment*"
 expectError "connect what" {element WRI 1 10 -rail 1 2 3 -v 10 -side left -connect some} "element WRI 1: -connect: expected segments or all, got 'some'"
 expectError "bad wheel" {element WRI 1 10 -rail 1 2 3 -v 10 -side left -wheel S1003} "*-wheel: expected S1002, conical tanGamma or file path*"
-expectError "bad creep" {element WRI 1 10 -rail 1 2 3 -v 10 -side left -creep fastsim} "*-creep: expected kalker, polach, polach2005 or none*"
+expectError "bad creep" {element WRI 1 10 -rail 1 2 3 -v 10 -side left -creep fastsim} "*-creep: expected kalker, polach, polach2005, she or none*"
 expectError "bad tangent" {element WRI 1 10 -rail 1 2 3 -v 10 -side left -tangent Bayes} "*-tangent: expected CTS, perturb, perturbForward, BP or auto*"
 expectError "negative speed" {element WRI 1 10 -rail 1 2 3 -v -1 -side left} "*-v must be >= 0*"
 expectError "bad nu" {element WRI 1 10 -rail 1 2 3 -v 10 -side left -nu 0.7} {*-nu must be in ?0, 0.5)*}

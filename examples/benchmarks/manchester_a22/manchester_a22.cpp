@@ -70,7 +70,7 @@ struct Bench {
   double yHigh = 0.0;     // track-frame lateral position of the canted head's highest point [m]
 };
 
-Bench makeBench() {
+Bench makeBench(CreepLaw law) {
   Bench b;
   const double cant = std::atan(1.0 / 40);
   ContactSetup s;
@@ -82,7 +82,7 @@ Bench makeBench() {
   s.E = 2.0 * 82e9 * (1.0 + s.nu);
   s.mu = 0.3;
   s.V = kSpeed;
-  s.creep = CreepLaw::Polach;
+  s.creep = law;
   const double Yr = railOriginForGauge(*s.rail, cant);
   for (int k = 0; k < 2; ++k) {
     const int side = k == 0 ? +1 : -1;
@@ -197,10 +197,18 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::vector<Ref> refs = readReference(argv[1]);
-  const Bench bench = makeBench();
-  std::vector<Ours> ours;
-  ours.reserve(refs.size());
-  for (const Ref& r : refs) ours.push_back(solve(bench, r));
+  struct Law {
+    CreepLaw law;
+    const char* name;
+    std::vector<Ours> ours;
+  };
+  std::vector<Law> laws = {{CreepLaw::Polach, "Polach (the default)", {}},
+                           {CreepLaw::ShenHedrickElkins, "Shen-Hedrick-Elkins (-creep she)", {}}};
+  for (Law& L : laws) {
+    const Bench bench = makeBench(L.law);
+    L.ours.reserve(refs.size());
+    for (const Ref& r : refs) L.ours.push_back(solve(bench, r));
+  }
 
   FILE* f = std::fopen(argv[2], "w");
   if (!f) {
@@ -212,98 +220,117 @@ int main(int argc, char** argv) {
                   "docs/results/manchester-benchmark.md` (the setup and conventions: docs/contact-theory.md §8).\n\n");
   std::fprintf(f, "Reference: CONTACT's exact non-Hertzian results (eve70a/CONTACT `examples/mbench_a22_*.ref_out`, "
                   "extracted to `examples/benchmarks/manchester_a22/reference_a22.csv`). Ours: the WRI kernel "
-                  "(Hertz per patch, Polach creep forces) with the same positions, roll, yaw, pitch rate and 10 kN "
-                  "vertical force per wheel. All in CONTACT's frame (x forward, y towards the right rail, z down; "
-                  "mm, rad, N, MPa). dz: wheel-centre height change from case 1 (up positive).\n\n");
-  // Per-case table, one per wheel.
-  double z1[2] = {NAN, NAN}, z1ref[2] = {NAN, NAN};
+                  "(3D contact search, Hertz per patch) with the same positions, roll, yaw, pitch rate and 10 kN "
+                  "vertical force per wheel, with two creep force laws. All in CONTACT's frame (x forward, y towards "
+                  "the right rail, z down; mm, rad, N, MPa). dz: wheel-centre height change from case 1 (up positive).\n\n");
   auto wheelZref = [](const Ref& r) {  // CONTACT's wheel centre: z_ws + e_y sin(roll), e_y = -+750 mm
     const double ey = r.wheel == "left" ? -750.0 : 750.0;
     return r.z + ey * std::sin(r.roll);
   };
-  for (std::size_t i = 0; i < refs.size(); ++i)
-    if (refs[i].kase == 1) {
-      const int k = refs[i].wheel == "left" ? 0 : 1;
-      z1[k] = ours[i].zWheel;
-      z1ref[k] = wheelZref(refs[i]);
-    }
-  for (const char* wheel : {"left", "right"}) {
-    std::fprintf(f, "## %s wheel\n\n", wheel);
-    std::fprintf(f, "| case | y | yaw | lead XCP(W) | wheel YCP(W) | rail YCP(R) | angle | approach | FN | FX | FS | "
-                    "p0 | dz | CKSI [1e-3] | CETA [1e-3] | CPHI [1e-3/mm] | patches (sum FN) |\n"
-                    "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-    for (std::size_t i = 0; i < refs.size(); ++i) {
-      const Ref& r = refs[i];
-      const Ours& o = ours[i];
-      if (r.wheel != wheel) continue;
-      const int k = r.wheel == "left" ? 0 : 1;
-      if (!o.ok) {
-        std::fprintf(f, "| %d | %.1f | %.1f | no equilibrium found ||||||||||||||\n", r.kase, r.y, r.yaw * 1e3);
-        continue;
-      }
-      std::fprintf(f,
-                   "| %d | %.1f | %.1f | %.2f / %.2f | %.2f / %.2f | %.2f / %.2f | %.4f / %.4f | %.4f / %.4f | "
-                   "%.0f / %.0f | %.0f / %.0f | %.0f / %.0f | %.0f / %.0f | %.3f / %.3f | %.2f / %.2f | %.2f / %.2f | "
-                   "%.3f / %.3f | %d (%.0f) |\n",
-                   r.kase, r.y, r.yaw * 1e3, o.xw, r.xw, o.yw, r.yw, o.yr, r.yr, o.delta, r.delta, o.approach,
-                   r.approach, o.fn, r.fn, o.fx, r.fx, o.fs, r.fs, o.pmax, r.pmax, -(o.zWheel - z1[k]),
-                   -(wheelZref(r) - z1ref[k]), o.cksi * 1e3, r.cksi * 1e3, o.ceta * 1e3, r.ceta * 1e3,
-                   o.cphi * 1e3, r.cphi * 1e3, o.patches, o.fnTotal);
-    }
-    std::fprintf(f, "\nEach cell: ours / CONTACT.\n\n");
-  }
-  // Summary per regime.
-  std::fprintf(f, "## Summary per regime (median / max of the deviation)\n\n");
-  std::fprintf(f, "| regime | cases | lead [mm] | wheel pos. [mm] | rail pos. [mm] | angle [rad] | approach | FN | FX [N] | FS | dz [mm] |\n"
-                  "|---|---|---|---|---|---|---|---|---|---|---|\n");
   struct Medians {
     double pos, fn, fs, dz;
   };
-  std::vector<std::pair<std::string, Medians>> medians;
-  for (const char* reg : {"tread", "flange root (conformal)", "flange"}) {
-    std::vector<double> dl, dyw, dyr, dd, da, dn, dfx, dfs, dz;
-    for (std::size_t i = 0; i < refs.size(); ++i) {
-      const Ref& r = refs[i];
-      const Ours& o = ours[i];
-      if (regime(r) != reg || !o.ok) continue;
-      const int k = r.wheel == "left" ? 0 : 1;
-      dl.push_back(std::fabs(o.xw - r.xw));
-      dyw.push_back(std::fabs(o.yw - r.yw));
-      dyr.push_back(std::fabs(o.yr - r.yr));
-      dd.push_back(std::fabs(o.delta - r.delta));
-      da.push_back(std::fabs(o.approach / r.approach - 1.0) * 100);
-      dn.push_back(std::fabs(o.fn / r.fn - 1.0) * 100);
-      dfx.push_back(std::fabs(o.fx - r.fx));
-      dfs.push_back(std::fabs(o.fs / r.fs - 1.0) * 100);
-      dz.push_back(std::fabs((o.zWheel - z1[k]) - (wheelZref(r) - z1ref[k])));
+  std::vector<std::vector<std::pair<std::string, Medians>>> medians(laws.size());
+  // Summaries first (what a reader looks for), then the cases.
+  std::fprintf(f, "## Summary per regime (median / max of the deviation)\n\n");
+  for (std::size_t li = 0; li < laws.size(); ++li) {
+    const std::vector<Ours>& ours = laws[li].ours;
+    double z1[2] = {NAN, NAN}, z1ref[2] = {NAN, NAN};
+    for (std::size_t i = 0; i < refs.size(); ++i)
+      if (refs[i].kase == 1) {
+        const int k = refs[i].wheel == "left" ? 0 : 1;
+        z1[k] = ours[i].zWheel;
+        z1ref[k] = wheelZref(refs[i]);
+      }
+    std::fprintf(f, "### %s\n\n", laws[li].name);
+    std::fprintf(f, "| regime | cases | lead [mm] | wheel pos. [mm] | rail pos. [mm] | angle [rad] | approach | FN | FX [N] | FS | dz [mm] |\n"
+                    "|---|---|---|---|---|---|---|---|---|---|---|\n");
+    for (const char* reg : {"tread", "flange root (conformal)", "flange"}) {
+      std::vector<double> dl, dyw, dyr, dd, da, dn, dfx, dfs, dz;
+      for (std::size_t i = 0; i < refs.size(); ++i) {
+        const Ref& r = refs[i];
+        const Ours& o = ours[i];
+        if (regime(r) != reg || !o.ok) continue;
+        const int k = r.wheel == "left" ? 0 : 1;
+        dl.push_back(std::fabs(o.xw - r.xw));
+        dyw.push_back(std::fabs(o.yw - r.yw));
+        dyr.push_back(std::fabs(o.yr - r.yr));
+        dd.push_back(std::fabs(o.delta - r.delta));
+        da.push_back(std::fabs(o.approach / r.approach - 1.0) * 100);
+        dn.push_back(std::fabs(o.fn / r.fn - 1.0) * 100);
+        dfx.push_back(std::fabs(o.fx - r.fx));
+        dfs.push_back(std::fabs(o.fs / r.fs - 1.0) * 100);
+        dz.push_back(std::fabs((o.zWheel - z1[k]) - (wheelZref(r) - z1ref[k])));
+      }
+      std::fprintf(f, "| %s | %zu | %.3f / %.3f | %.3f / %.3f | %.3f / %.3f | %.4f / %.4f | %.2f / %.2f %% | "
+                      "%.2f / %.2f %% | %.0f / %.0f | %.1f / %.1f %% | %.3f / %.3f |\n",
+                   reg, dl.size(), median(dl), maxOf(dl), median(dyw), maxOf(dyw), median(dyr), maxOf(dyr),
+                   median(dd), maxOf(dd), median(da), maxOf(da), median(dn), maxOf(dn), median(dfx), maxOf(dfx),
+                   median(dfs), maxOf(dfs), median(dz), maxOf(dz));
+      medians[li].push_back({reg, {std::max(median(dyw), median(dyr)), median(dn), median(dfs), median(dz)}});
     }
-    std::fprintf(f, "| %s | %zu | %.3f / %.3f | %.3f / %.3f | %.3f / %.3f | %.4f / %.4f | %.2f / %.2f %% | "
-                    "%.2f / %.2f %% | %.0f / %.0f | %.1f / %.1f %% | %.3f / %.3f |\n",
-                 reg, dl.size(), median(dl), maxOf(dl), median(dyw), maxOf(dyw), median(dyr), maxOf(dyr),
-                 median(dd), maxOf(dd), median(da), maxOf(da), median(dn), maxOf(dn), median(dfx), maxOf(dfx),
-                 median(dfs), maxOf(dfs), median(dz), maxOf(dz));
-    medians.push_back({reg, {std::max(median(dyw), median(dyr)), median(dn), median(dfs), median(dz)}});
+    std::fprintf(f, "\n");
+  }
+  for (std::size_t li = 0; li < laws.size(); ++li) {
+    const std::vector<Ours>& ours = laws[li].ours;
+    double z1[2] = {NAN, NAN}, z1ref[2] = {NAN, NAN};
+    for (std::size_t i = 0; i < refs.size(); ++i)
+      if (refs[i].kase == 1) {
+        const int k = refs[i].wheel == "left" ? 0 : 1;
+        z1[k] = ours[i].zWheel;
+        z1ref[k] = wheelZref(refs[i]);
+      }
+    for (const char* wheel : {"left", "right"}) {
+      std::fprintf(f, "## %s wheel, %s\n\n", wheel, laws[li].name);
+      std::fprintf(f, "| case | y | yaw | lead XCP(W) | wheel YCP(W) | rail YCP(R) | angle | approach | FN | FX | FS | "
+                      "p0 | dz | CKSI [1e-3] | CETA [1e-3] | CPHI [1e-3/mm] | patches (sum FN) |\n"
+                      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+      for (std::size_t i = 0; i < refs.size(); ++i) {
+        const Ref& r = refs[i];
+        const Ours& o = ours[i];
+        if (r.wheel != wheel) continue;
+        const int k = r.wheel == "left" ? 0 : 1;
+        if (!o.ok) {
+          std::fprintf(f, "| %d | %.1f | %.1f | no equilibrium found ||||||||||||||\n", r.kase, r.y, r.yaw * 1e3);
+          continue;
+        }
+        std::fprintf(f,
+                     "| %d | %.1f | %.1f | %.2f / %.2f | %.2f / %.2f | %.2f / %.2f | %.4f / %.4f | %.4f / %.4f | "
+                     "%.0f / %.0f | %.0f / %.0f | %.0f / %.0f | %.0f / %.0f | %.3f / %.3f | %.2f / %.2f | %.2f / %.2f | "
+                     "%.3f / %.3f | %d (%.0f) |\n",
+                     r.kase, r.y, r.yaw * 1e3, o.xw, r.xw, o.yw, r.yw, o.yr, r.yr, o.delta, r.delta, o.approach,
+                     r.approach, o.fn, r.fn, o.fx, r.fx, o.fs, r.fs, o.pmax, r.pmax, -(o.zWheel - z1[k]),
+                     -(wheelZref(r) - z1ref[k]), o.cksi * 1e3, r.cksi * 1e3, o.ceta * 1e3, r.ceta * 1e3,
+                     o.cphi * 1e3, r.cphi * 1e3, o.patches, o.fnTotal);
+      }
+      std::fprintf(f, "\nEach cell: ours / CONTACT.\n\n");
+    }
   }
   std::fclose(f);
   int failed = 0;
-  for (const Ours& o : ours) failed += !o.ok;
-  std::printf("manchester_a22: %zu cases, %d without equilibrium; wrote %s\n", refs.size(), failed, argv[2]);
+  for (const Law& L : laws)
+    for (const Ours& o : L.ours) failed += !o.ok;
+  std::printf("manchester_a22: %zu cases x %zu creep laws, %d without equilibrium; wrote %s\n", refs.size(),
+              laws.size(), failed, argv[2]);
   if (failed) return 1;
   if (argc > 3 && std::string(argv[3]) == "--check") {
     // The levels reached with the 3D search (docs/contact-theory.md §8): positions [mm], FN and
-    // FS [%], height [mm]. The flange FN level is the measured 5.6 %, above the 5 % aimed at.
+    // FS [%], height [mm], per creep law.
     struct Level {
+      std::size_t law;
       const char* regime;
       double pos, fn, fs, dz;
     };
-    const Level levels[] = {{"tread", 0.1, 0.3, 2.0, 0.005}, {"flange", 0.1, 6.0, 20.0, 0.01}};
+    const Level levels[] = {{0, "tread", 0.1, 0.3, 2.0, 0.005}, {0, "flange", 0.1, 6.0, 20.0, 0.01},
+                            {1, "tread", 0.1, 0.3, 5.0, 0.005}, {1, "flange", 0.1, 5.0, 20.0, 0.01}};
     int bad = 0;
     for (const Level& l : levels)
-      for (const auto& [name, m] : medians) {
+      for (const auto& [name, m] : medians[l.law]) {
         if (name != l.regime) continue;
         const bool ok = m.pos <= l.pos && m.fn <= l.fn && m.fs <= l.fs && m.dz <= l.dz;
-        std::printf("%s: position %.3f mm (<= %.2f), FN %.2f %% (<= %.1f), FS %.1f %% (<= %.0f), height %.4f mm (<= %.3f): %s\n",
-                    name.c_str(), m.pos, l.pos, m.fn, l.fn, m.fs, l.fs, m.dz, l.dz, ok ? "ok" : "FAILED");
+        std::printf("%s, %s: position %.3f mm (<= %.2f), FN %.2f %% (<= %.1f), FS %.1f %% (<= %.0f), height %.4f mm "
+                    "(<= %.3f): %s\n", laws[l.law].name, name.c_str(), m.pos, l.pos, m.fn, l.fn, m.fs, l.fs, m.dz,
+                    l.dz, ok ? "ok" : "FAILED");
         bad += !ok;
       }
     return bad ? 1 : 0;

@@ -146,7 +146,7 @@ TEST(ContactKernel, CTSAgreesWithCentralDifferences) {
   std::uniform_real_distribution<double> U(-1, 1);
   int tread = 0, flange = 0, refined = 0;
   double worstK = 0, worstC = 0;
-  for (CreepLaw law : {CreepLaw::Polach, CreepLaw::Kalker, CreepLaw::Polach2005}) {
+  for (CreepLaw law : {CreepLaw::Polach, CreepLaw::Kalker, CreepLaw::Polach2005, CreepLaw::ShenHedrickElkins}) {
     ContactKernel k(s1002Setup(+1, law));
     const SegmentGeometry g = geometry(+1);
     for (int n = 0; n < 150; ++n) {
@@ -213,8 +213,8 @@ TEST(ContactKernel, CTSAgreesWithCentralDifferences) {
       (std::fabs(r.patch[0].contactAngle) > 0.3 ? flange : tread)++;
     }
   }
-  EXPECT_GT(tread, 100);
-  EXPECT_GT(flange, 30);
+  EXPECT_GT(tread, 130);
+  EXPECT_GT(flange, 40);
   std::printf("CTS vs central differences: %d tread and %d flange states (%d needed Richardson), "
               "worst |dK|/|K| %.2e, |dC|/|C| %.2e\n", tread, flange, refined, worstK, worstC);
 }

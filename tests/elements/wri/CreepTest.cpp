@@ -74,3 +74,50 @@ TEST(Polach, KalkerSlopeSaturationMonotone) {
   auto h3 = creepForces(CreepLaw::Polach2005, c, Q, a, b, G, mu, p, 20.0, 0.05, 0.0, 0.0);
   EXPECT_LT(std::fabs(h3.Fx), mu * Q * 0.9);
 }
+
+TEST(ShenHedrickElkins, KalkerLimitCubicSaturationAndSpin) {
+  // docs/contact-theory.md §4: Kalker's linear force (spin included) saturated in magnitude by
+  // F = mu Q (beta - beta^2/3 + beta^3/27), beta = |F_lin| / (mu Q), mu Q beyond beta = 3.
+  KalkerTable t(0.28);
+  const double a = 6e-3, b = 4e-3, G = 8.2e10, mu = 0.3, Q = 1e5;
+  const auto c = t.at(a, b);
+  const Polach2005Params p;
+  const double ab = a * b;
+  // Small creepage: Kalker's forces and spin moment to first order.
+  const double xi = 1e-8, phi = 1e-6;
+  const auto f = creepForces(CreepLaw::ShenHedrickElkins, c, Q, a, b, G, mu, p, 20.0, xi, xi, phi);
+  const auto k = creepForces(CreepLaw::Kalker, c, Q, a, b, G, mu, p, 20.0, xi, xi, phi);
+  EXPECT_NEAR(f.Fx, k.Fx, 1e-4 * std::fabs(k.Fx));
+  EXPECT_NEAR(f.Fy, k.Fy, 1e-4 * std::fabs(k.Fy));
+  EXPECT_NEAR(f.Mz, k.Mz, 1e-4 * std::fabs(k.Mz));
+  // Along a ray of creepages: the magnitude follows the cubic exactly, the direction is Kalker's,
+  // and it is mu Q beyond beta = 3, monotone throughout.
+  double prev = 0.0;
+  for (double x = 1e-6; x < 0.1; x *= 1.25) {
+    const auto s = creepForces(CreepLaw::ShenHedrickElkins, c, Q, a, b, G, mu, p, 20.0, x, 0.5 * x, 20 * x);
+    const auto l = creepForces(CreepLaw::Kalker, c, Q, a, b, G, mu, p, 20.0, x, 0.5 * x, 20 * x);
+    const double Fl = std::hypot(l.Fx, l.Fy), beta = Fl / (mu * Q);
+    const double want = beta < 3 ? mu * Q * (beta - beta * beta / 3 + beta * beta * beta / 27) : mu * Q;
+    const double F = std::hypot(s.Fx, s.Fy);
+    EXPECT_NEAR(F, want, 1e-12 * mu * Q);
+    EXPECT_NEAR(s.Fx * l.Fy - s.Fy * l.Fx, 0.0, 1e-9 * F * Fl);  // parallel to Kalker's
+    EXPECT_GE(F, prev * (1 - 1e-14));
+    EXPECT_LE(F, mu * Q * (1 + 1e-12));
+    prev = F;
+  }
+  EXPECT_NEAR(prev, mu * Q, 1e-12 * mu * Q);
+  // Smooth at beta = 3 (value, slope and curvature of the cubic meet mu Q there): the
+  // magnitude's second difference across beta = 3 is as small as on either side.
+  const double x3 = 3 * mu * Q / (G * ab * c.C11);
+  auto mag = [&](double x) {
+    const auto s = creepForces(CreepLaw::ShenHedrickElkins, c, Q, a, b, G, mu, p, 20.0, x, 0.0, 0.0);
+    return std::fabs(s.Fx);
+  };
+  const double h = 1e-3 * x3;
+  EXPECT_LT(std::fabs(mag(x3 + h) - 2 * mag(x3) + mag(x3 - h)), 1e-6 * mu * Q);
+  // Zero creepage: zero force, no NaN.
+  const auto z = creepForces(CreepLaw::ShenHedrickElkins, c, Q, a, b, G, mu, p, 20.0, 0.0, 0.0, 0.0);
+  EXPECT_EQ(z.Fx, 0.0);
+  EXPECT_EQ(z.Fy, 0.0);
+  EXPECT_EQ(z.Mz, 0.0);
+}
