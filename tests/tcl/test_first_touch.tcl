@@ -101,7 +101,7 @@ lassign [lrange $cp 3 6] lead a b p0
 set N1 [lindex [eleResponse 1 contactForce] 0]
 assertClose "contactPatches: p0 = 3N/(2 pi a b)" $p0 [expr {1.5 * $N1 / (acos(-1) * $a * $b)}] 1e-12
 assertClose "contactPatches: no lead without yaw" $lead 0.0 0 1e-12
-set np [lindex [eleResponse 1 patches] 0]
+set np [expr {int([lindex [eleResponse 1 patches] 0])}]
 foreach v [lrange $cp [expr {10 * $np}] end] { assertClose "contactPatches: zero beyond the patches" $v 0.0 0 0 }
 
 # 3. One millimetre above nominal: the default datum seats it (1.09 mm), the load converges.
