@@ -115,50 +115,79 @@ struct Envelope {
 };
 
 /// Newton on dg/dtheta = 0, always from theta = 0, so that theta*(s) is one function of the
-/// strip and the state wherever it is asked for (search, peaks, region nodes). The last step,
-/// below kThetaStep, is applied through the quadratic model, so that the values belong to
-/// theta* to round-off without another rail evaluation. Without yaw theta* = 0 exactly and this
-/// is the axle-plane search of earlier versions (one rail evaluation). A strip whose maximum
-/// lies beyond kThetaMax (more than ~r0 kThetaMax = 46 mm ahead or behind: the flange against a
-/// near-vertical gauge face at large yaw) or off the rail profile is treated as off the rail.
+/// strip and the state wherever it is asked for (search, peaks, region nodes). Safeguarded, as
+/// g(theta) is far from quadratic where the rail is steep (a flange against the gauge face: its
+/// maximum 25-40 mm ahead at 20 mrad): steps at most kThetaTrust, a step that lowers g or leaves
+/// the rail profile is halved, a convex stretch is climbed by kThetaTrust. The last step, below
+/// kThetaStep, is applied through the quadratic model, so that the values belong to theta* to
+/// round-off without another rail evaluation. Without yaw theta* = 0 exactly and this is the
+/// axle-plane search of earlier versions (one rail evaluation). A strip whose maximum lies
+/// beyond kThetaMax (more than ~r0 kThetaMax = 92 mm ahead or behind) or that Newton cannot keep
+/// on the rail profile is treated as off the rail.
 constexpr double kThetaStep = 1e-9;
-constexpr double kThetaMax = 0.1;
+constexpr double kThetaMax = 0.2;
+constexpr double kThetaTrust = 0.03;
+constexpr double kEnterDepth = 0.5e-3;
+constexpr int kThetaIterations = 30;
 Envelope envelopeAt(const ContactSetup& s, const Pose<double>& p, double sw, const Profile::Value& F) {
   const Eigen::Matrix3d& M = p.M;
   const double q1 = s.wheelOffset + sw, r = s.r0 + F.f, r1 = F.f1, r2 = F.f2;
   Envelope out;
-  double th = 0.0;
-  for (int it = 0; it < 12; ++it) {
+  double th = 0.0, thPrev = 0.0, gPrev = -std::numeric_limits<double>::infinity();
+  bool havePrev = false;
+  for (int it = 0; it < kThetaIterations; ++it) {
     const double c = std::cos(th), sn = std::sin(th);
     const Eigen::Vector3d b(-r * sn, q1, -r * c), bs(-r1 * sn, 1.0, -r1 * c), bss(-r2 * sn, 0.0, -r2 * c);
     const Eigen::Vector3d bt(-r * c, 0.0, r * sn), btt(r * sn, 0.0, r * c), bst(-r1 * c, 0.0, r1 * sn);
     const double l = p.c0l + M.row(1).dot(b), z = p.c0z + M.row(2).dot(b);
     out.theta = th;
     if (l < s.rail->xmin || l > s.rail->xmax) {
-      out.e = GapSample{};
-      out.e.g = -1.0;
-      return out;
+      if (havePrev) {  // overshot off the profile: back towards the last on-rail iterate
+        th = 0.5 * (th + thPrev);
+        continue;
+      }
+      // The axle-plane point hangs beside the rail profile (a flange tip beside the gauge
+      // face): with yaw the strip's points ahead or behind move across it, so Newton starts
+      // where the strip enters the profile, kEnterDepth inside (lateral position linear in
+      // theta there to ~r theta^2 |M12|).
+      const double Lt0 = M.row(1).dot(Eigen::Vector3d(-r, 0.0, 0.0));
+      const double target = l < s.rail->xmin ? s.rail->xmin + kEnterDepth : s.rail->xmax - kEnterDepth;
+      const double th1 = Lt0 != 0.0 ? (target - l) / Lt0 : 0.0;
+      if (it == 0 && Lt0 != 0.0 && std::fabs(th1) < kThetaMax) {
+        th = th1;
+        continue;
+      }
+      break;
     }
     const Profile::Value h = s.rail->eval(l);
+    const double g = h.f - z;
+    if (havePrev && g < gPrev && std::fabs(th - thPrev) > 1e-7) {  // overshot: halve the step
+      th = 0.5 * (th + thPrev);
+      continue;
+    }
     out.h = h;
     const double Ls = M.row(1).dot(bs), Zs = M.row(2).dot(bs), Lt = M.row(1).dot(bt), Zt = M.row(2).dot(bt);
     GapSample& e = out.e;
     e.onRail = true;
-    e.g = h.f - z;
+    e.g = g;
     e.g1 = h.f1 * Ls - Zs;
     e.g2 = h.f2 * Ls * Ls + h.f1 * M.row(1).dot(bss) - M.row(2).dot(bss);
     const double gt = h.f1 * Lt - Zt;
     out.gtt = h.f2 * Lt * Lt + h.f1 * M.row(1).dot(btt) - M.row(2).dot(btt);
     out.gst = h.f2 * Ls * Lt + h.f1 * M.row(1).dot(bst) - M.row(2).dot(bst);
-    const double dth = out.gtt < 0.0 ? -gt / out.gtt : 0.0;
-    if (!(out.gtt < 0.0) || !(std::fabs(th + dth) < kThetaMax)) break;  // no maximum within reach
-    if (std::fabs(dth) < kThetaStep) {
+    const double dth = out.gtt < 0.0 ? std::clamp(-gt / out.gtt, -kThetaTrust, kThetaTrust)
+                                     : std::copysign(kThetaTrust, gt);
+    if (out.gtt < 0.0 && std::fabs(dth) < kThetaStep) {
       e.g += 0.5 * gt * dth;
       e.g1 += out.gst * dth;
       out.theta = th + dth;
       e.g2 -= out.gst * out.gst / out.gtt;  // G'' = g_ss - g_st^2 / g_tt (theta follows s)
       return out;
     }
+    if (!(std::fabs(th + dth) < kThetaMax)) break;  // no maximum within reach
+    thPrev = th;
+    gPrev = g;
+    havePrev = true;
     th += dth;
   }
   out.e = GapSample{};

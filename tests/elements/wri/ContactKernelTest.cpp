@@ -480,8 +480,8 @@ double goldenMax(const F& f, double a, double b, double tol, double* xBest) {
   return f(*xBest);
 }
 
-/// A yawed flange state (yaw 10-25 mrad, lateral 6.6-7.4 mm; further in, the flange tip soon
-/// reaches past the lowest point of the rail profile): the wheel lowered to a given largest overlap.
+/// A yawed flange state (yaw 10-25 mrad, lateral 6.6-7.4 mm, the wheel riding up the flange):
+/// the wheel lowered to a given largest overlap.
 Vec18 yawedFlangeState(const ContactKernel& k, const SegmentGeometry& g, std::mt19937& rng, double target) {
   std::uniform_real_distribution<double> U(-1, 1);
   Vec18 u = Vec18::Zero();
@@ -525,7 +525,7 @@ TEST(ContactKernel, YawedFlangeContactMatchesABruteForceSurfaceSearch) {
       const PatchInfo& p = r.patch[f];
       if (std::fabs(p.contactAngle) < 0.5) continue;  // still on the flange root
       // Its peak; one at the end of the rail profile (the flange tip past the lowest point of
-      // the gauge face, docs/contact-theory.md §7) is not a stationary point: left out.
+      // the gauge face, docs/contact-theory.md §7) would not be a stationary point: counted.
       const OverlapPeaks pk = k.search(g, u);
       int kp = -1;
       for (int j = 0; j < pk.n; ++j)
@@ -535,7 +535,7 @@ TEST(ContactKernel, YawedFlangeContactMatchesABruteForceSurfaceSearch) {
         ++atRailEnd;
         continue;
       }
-      // theta* at a strip: golden section over +-0.2 rad (twice the kernel's reach).
+      // theta* at a strip: golden section over +-0.2 rad (the kernel's reach).
       auto stripMax = [&](double sw, double* th) {
         return goldenMax([&](double t) { return bruteOverlap(s, g, u, sw, t); }, -0.2, 0.2, 1e-10, th);
       };
@@ -556,7 +556,8 @@ TEST(ContactKernel, YawedFlangeContactMatchesABruteForceSurfaceSearch) {
     }
   }
   EXPECT_GT(maxLead, 15e-3);  // states where the lead matters
-  EXPECT_GE(states, 16);
+  EXPECT_GE(states, 50);
+  EXPECT_LE(atRailEnd, 2);
   std::printf("yawed flange, %d states (%d more with the peak at the rail profile's end): largest overlap "
               "within %.1e m of the brute-force surface search, lead within %.1e m (leads %.1f-%.1f mm)\n",
               states, atRailEnd, worstG, worstLead, minLead * 1e3, maxLead * 1e3);
