@@ -152,7 +152,11 @@ void Domain::refreshLists() {
   nodeList_.clear();
   elementList_.clear();
   for (auto& [t, n] : nodes_) nodeList_.push_back(n.get());
-  for (auto& [t, e] : elements_) elementList_.push_back(e.get());
+  historyList_.clear();
+  for (auto& [t, e] : elements_) {
+    elementList_.push_back(e.get());
+    if (!e->isLinear()) historyList_.push_back(e.get());
+  }
   listVersion_ = version_;
 }
 
@@ -161,9 +165,12 @@ void Domain::applyLoads(double t) {
   for (Node* n : nodeList_) n->load.setZero();
   for (auto& [tag, p] : patterns_) {
     double lambda = p->factor(t);
-    for (const NodalLoad& l : p->loads) {
-      Node* n = node(l.node);
-      if (n) n->load += lambda * l.values;
+    for (NodalLoad& l : p->loads) {
+      if (l.cachedVersion != version_) {
+        l.cached = node(l.node);
+        l.cachedVersion = version_;
+      }
+      if (l.cached) l.cached->load += lambda * l.values;
     }
     for (int spTag : p->spTags) {
       SPConstraint& sp = sps_.at(spTag);
@@ -182,7 +189,8 @@ void Domain::setLoadConst() {
 void Domain::commit() {
   refreshLists();
   for (Node* n : nodeList_) n->commit();
-  for (Element* e : elementList_) e->commit();
+  // Linear elements have no history (Element::isLinear): nothing of theirs to commit.
+  for (Element* e : historyList_) e->commit();
   committedTime = time;
 }
 

@@ -78,6 +78,7 @@ class Domain {
   void refreshLists();
   std::vector<Node*> nodeList_;
   std::vector<Element*> elementList_;
+  std::vector<Element*> historyList_;  ///< elements with a history (not isLinear): committed
   int listVersion_ = -1;
   std::map<int, std::unique_ptr<Node>> nodes_;
   std::map<int, std::unique_ptr<Element>> elements_;

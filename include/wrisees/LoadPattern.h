@@ -12,6 +12,9 @@ namespace wrisees {
 struct NodalLoad {
   int node;
   Eigen::VectorXd values;
+  /// The node, looked up once per domain version (applyLoads runs every step).
+  class Node* cached = nullptr;
+  int cachedVersion = -1;
 };
 
 class LoadPattern {
