@@ -18,7 +18,7 @@ struct Case {
   ContactKernel k;
   SegmentGeometry g;
   Vec18 u, v;
-  explicit Case(double dy) : k(makeSetup()) {
+  explicit Case(double dy, double yaw = 0.0) : k(makeSetup()) {
     g.railI = {0, 0.75304, 0};
     g.railJ = {0.6, 0.75304, 0};
     g.wheel = {0.25, 0.75, 0.43};
@@ -26,6 +26,7 @@ struct Case {
     u.setZero();
     v.setZero();
     u[1] = dy;
+    u[5] = yaw;  // with yaw the 3D search's Newton over the strip angle takes its steps
     u[2] = -0.02;
     for (int it = 0; it < 4; ++it) {  // 0.1 mm penetration
       ContactResult r = k.evaluate(g, u, v);
@@ -51,6 +52,14 @@ Case& tread() {
 }
 Case& flange() {
   static Case c(6.5e-3);
+  return c;
+}
+Case& treadYawed() {
+  static Case c(2e-3, 2e-3);
+  return c;
+}
+Case& flangeYawed() {
+  static Case c(6.5e-3, 2e-2);
   return c;
 }
 
@@ -133,6 +142,10 @@ BENCHMARK_CAPTURE(BM_CTS, tread, tread)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Central, tread, tread)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Forward, tread, tread)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_R, flange, flange)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_R, tread_yaw2mrad, treadYawed)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_CTS, tread_yaw2mrad, treadYawed)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_R, flange_yaw20mrad, flangeYawed)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_CTS, flange_yaw20mrad, flangeYawed)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_CTS, flange, flange)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Central, flange, flange)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Forward, flange, flange)->Unit(benchmark::kMicrosecond);

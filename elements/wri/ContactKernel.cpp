@@ -128,6 +128,8 @@ constexpr double kThetaStep = 1e-9;
 constexpr double kThetaMax = 0.2;
 constexpr double kThetaTrust = 0.03;
 constexpr double kEnterDepth = 0.5e-3;
+constexpr double kThetaModel = 1e-3;
+constexpr double kFarBelow = -1e-4;
 constexpr int kThetaIterations = 30;
 Envelope envelopeAt(const ContactSetup& s, const Pose<double>& p, double sw, const Profile::Value& F) {
   const Eigen::Matrix3d& M = p.M;
@@ -177,7 +179,11 @@ Envelope envelopeAt(const ContactSetup& s, const Pose<double>& p, double sw, con
     out.gst = h.f2 * Ls * Lt + h.f1 * M.row(1).dot(bst) - M.row(2).dot(bst);
     const double dth = out.gtt < 0.0 ? std::clamp(-gt / out.gtt, -kThetaTrust, kThetaTrust)
                                      : std::copysign(kThetaTrust, gt);
-    if (out.gtt < 0.0 && std::fabs(dth) < kThetaStep) {
+    // Converged; or far below any patch (the search's floor is -1.7 um) with a step small enough
+    // for the quadratic model to be exact to ~1e-9 m: that strip's overlap only has to be known
+    // to be low (most strips of the profile; it saves the second rail evaluation there).
+    if (out.gtt < 0.0 && (std::fabs(dth) < kThetaStep ||
+                          (std::fabs(dth) < kThetaModel && g + 0.5 * gt * dth < kFarBelow))) {
       e.g += 0.5 * gt * dth;
       e.g1 += out.gst * dth;
       out.theta = th + dth;
