@@ -2,7 +2,7 @@
 // S1002 / UIC60 1:40 pair (docs/results/contact-robustness.md).
 //   wri_continuity_scan sweep [wheelLoad N = 5000] [yMax mm = 6]
 //       quasi-static lateral sweep in 1 um steps at a constant vertical wheel load
-//   wri_continuity_scan paths [nPaths = 1000] [seed = 1] [csv file]
+//   wri_continuity_scan paths [nPaths = 1000] [seed = 1] [csv file or -] [yawMax mrad = 5]
 //       random straight paths through the 18 displacement DOFs (1 um / 1 urad per step) from
 //       tread, flange-root, flange, two-point and near-lift-off states; per path, the largest
 //       |dR| of a step against the median of its 10 neighbouring steps in contact. A step
@@ -90,6 +90,8 @@ struct PathResult {
 
 /// Straight path from a random state of the regime: nSteps steps of du (1 um / 1 urad
 /// components of a random direction), each step's |dR| against its neighbours' median.
+double gYawMax = 5e-3;  ///< the start states' yaw is uniform in +-gYawMax [rad]
+
 PathResult runPath(const ContactKernel& k, const SegmentGeometry& g, int regime, std::mt19937& rng, int nSteps) {
   std::uniform_real_distribution<double> U(-1, 1);
   Vec18 u = Vec18::Zero(), v = Vec18::Zero();
@@ -98,7 +100,7 @@ PathResult runPath(const ContactKernel& k, const SegmentGeometry& g, int regime,
   u[1] = yRange[regime][0] + (yRange[regime][1] - yRange[regime][0]) * 0.5 * (1 + U(rng));
   u[3] = 2e-3 * U(rng);
   u[4] = 1e-2 * U(rng);
-  u[5] = 5e-3 * U(rng);
+  u[5] = gYawMax * U(rng);
   for (int i = 6; i < 18; ++i) u[i] = (i % 6 < 3 ? 2e-4 : 1e-3) * U(rng);
   for (int i = 0; i < 18; ++i) v[i] = (i % 6 < 3 ? 0.05 : 0.02) * U(rng);
   // Wheel height: the largest overlap at the target (near lift-off: -2 .. +3 um).
@@ -251,7 +253,9 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "usage: wri_continuity_scan paths [nPaths >= 1] [seed] [csv file]\n");
       return 2;
     }
-    return paths(n, seed, argc > 4 ? argv[4] : nullptr);
+    if (argc > 5) gYawMax = std::atof(argv[5]) * 1e-3;
+    const bool csv = argc > 4 && std::string(argv[4]) != "-";
+    return paths(n, seed, csv ? argv[4] : nullptr);
   }
   std::fprintf(stderr, "usage: wri_continuity_scan sweep|paths ...\n");
   return 2;

@@ -565,7 +565,9 @@ void ContactKernel::core(const SegmentGeometry& g, const Eigen::Matrix<T, 18, 1>
   }
   shareOverlap(0, np - 1, gPeak, gValley, peaks.valleyOffRail, T(0.0), T(0.0), e);
   for (int k = 0; k < np; ++k) {
-    if (!(valueOf(e[k]) > -kTouchMargin)) continue;  // cos(angle) <= 1: no approach beyond the margin
+    // No filter on e here: the normal approach delta = e cos(angle) is nearer zero than e when
+    // e < 0, so a steep patch (a flange, cos 0.34) is within the first-touch continuation for
+    // e down to -kTouchMargin / cos; the search's floor keeps every such peak, and delta decides.
     // Patch position and lateral curvature from its region (docs/contact-theory.md §3.3).
     T sBar = sw[k], Bbar(0.0);
     bool regional = false;

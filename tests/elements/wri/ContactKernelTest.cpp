@@ -595,3 +595,31 @@ TEST(ContactKernel, CTSAgreesWithCentralDifferencesOnYawedFlangeStates) {
   EXPECT_GE(states, 40);
   std::printf("CTS vs central differences on %d yawed flange states: worst %.2e\n", states, worst);
 }
+
+TEST(ContactKernel, SteepPatchAtFirstTouchIsContinuousInTheVerticalOverlap) {
+  // docs/contact-theory.md §3.2: the first-touch continuation is in the normal approach
+  // delta = e cos(angle). On a flange (cos ~ 0.35) a peak whose vertical overlap e is just below
+  // -kTouchMargin still has delta well inside the continuation: its force must not switch on
+  // when e crosses -kTouchMargin (found by the continuity scan with 25 mrad of yaw: 0.72 N).
+  const ContactKernel k(s1002Setup(+1));
+  const SegmentGeometry g = geometry(+1);
+  Vec18 u = Vec18::Zero();
+  u[1] = 7.0e-3;
+  u[5] = 0.02;
+  std::mt19937 rng(3);
+  auto at = [&](double target) {
+    Vec18 w = u;
+    w[2] = -1e-3;
+    for (int it = 0; it < 30; ++it) {
+      const OverlapPeaks pk = k.search(g, w);
+      w[2] += (pk.gMax - target) / std::cos(0.025);
+    }
+    return k.evaluate(g, w, Vec18::Zero());
+  };
+  const ContactResult below = at(-kTouchMargin * 1.001), above = at(-kTouchMargin * 0.999);
+  ASSERT_EQ(below.nPatches, 1);
+  ASSERT_EQ(above.nPatches, 1);
+  EXPECT_GT(std::fabs(below.patch[0].contactAngle), 1.0);  // a flange patch
+  EXPECT_GT(below.patch[0].N, 0.0);
+  EXPECT_NEAR(below.patch[0].N, above.patch[0].N, 0.01 * above.patch[0].N);
+}
