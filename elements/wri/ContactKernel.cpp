@@ -129,7 +129,7 @@ constexpr double kThetaMax = 0.2;
 constexpr double kThetaTrust = 0.03;
 constexpr double kEnterDepth = 0.5e-3;
 constexpr double kThetaModel = 1e-3;
-constexpr double kFarBelow = -1e-4;
+constexpr double kFarBelow = -1e-5;
 constexpr int kThetaIterations = 30;
 Envelope envelopeAt(const ContactSetup& s, const Pose<double>& p, double sw, const Profile::Value& F) {
   const Eigen::Matrix3d& M = p.M;
@@ -137,11 +137,15 @@ Envelope envelopeAt(const ContactSetup& s, const Pose<double>& p, double sw, con
   Envelope out;
   double th = 0.0, thPrev = 0.0, gPrev = -std::numeric_limits<double>::infinity();
   bool havePrev = false;
+  // Rows 1 (lateral) and 2 (vertical) of M; every body vector is (-a sin, b, -a cos) or its
+  // theta-derivatives, so each coordinate is a combination of these with sin and cos.
+  const double L0 = M(1, 0), L1 = M(1, 1), L2 = M(1, 2), Z0 = M(2, 0), Z1 = M(2, 1), Z2 = M(2, 2);
   for (int it = 0; it < kThetaIterations; ++it) {
-    const double c = std::cos(th), sn = std::sin(th);
-    const Eigen::Vector3d b(-r * sn, q1, -r * c), bs(-r1 * sn, 1.0, -r1 * c), bss(-r2 * sn, 0.0, -r2 * c);
-    const Eigen::Vector3d bt(-r * c, 0.0, r * sn), btt(r * sn, 0.0, r * c), bst(-r1 * c, 0.0, r1 * sn);
-    const double l = p.c0l + M.row(1).dot(b), z = p.c0z + M.row(2).dot(b);
+    const double c = th == 0.0 ? 1.0 : std::cos(th), sn = th == 0.0 ? 0.0 : std::sin(th);
+    // L(b) for b = (-a sn, q, -a c) and for its theta-derivative (-a c, 0, a sn):
+    const double Lsc = L0 * sn + L2 * c, Zsc = Z0 * sn + Z2 * c;  // the (sin, cos) part
+    const double Lcs = L0 * c - L2 * sn, Zcs = Z0 * c - Z2 * sn;  // its theta-derivative part
+    const double l = p.c0l + L1 * q1 - r * Lsc, z = p.c0z + Z1 * q1 - r * Zsc;
     out.theta = th;
     if (l < s.rail->xmin || l > s.rail->xmax) {
       if (havePrev) {  // overshot off the profile: back towards the last on-rail iterate
@@ -152,7 +156,7 @@ Envelope envelopeAt(const ContactSetup& s, const Pose<double>& p, double sw, con
       // face): with yaw the strip's points ahead or behind move across it, so Newton starts
       // where the strip enters the profile, kEnterDepth inside (lateral position linear in
       // theta there to ~r theta^2 |M12|).
-      const double Lt0 = M.row(1).dot(Eigen::Vector3d(-r, 0.0, 0.0));
+      const double Lt0 = -r * L0;
       const double target = l < s.rail->xmin ? s.rail->xmin + kEnterDepth : s.rail->xmax - kEnterDepth;
       const double th1 = Lt0 != 0.0 ? (target - l) / Lt0 : 0.0;
       if (it == 0 && Lt0 != 0.0 && std::fabs(th1) < kThetaMax) {
@@ -168,15 +172,17 @@ Envelope envelopeAt(const ContactSetup& s, const Pose<double>& p, double sw, con
       continue;
     }
     out.h = h;
-    const double Ls = M.row(1).dot(bs), Zs = M.row(2).dot(bs), Lt = M.row(1).dot(bt), Zt = M.row(2).dot(bt);
+    // b_s = (-r1 sn, 1, -r1 c), b_ss = (-r2 sn, 0, -r2 c), b_t = (-r c, 0, r sn),
+    // b_tt = (r sn, 0, r c), b_st = (-r1 c, 0, r1 sn).
+    const double Ls = L1 - r1 * Lsc, Zs = Z1 - r1 * Zsc, Lt = -r * Lcs, Zt = -r * Zcs;
     GapSample& e = out.e;
     e.onRail = true;
     e.g = g;
     e.g1 = h.f1 * Ls - Zs;
-    e.g2 = h.f2 * Ls * Ls + h.f1 * M.row(1).dot(bss) - M.row(2).dot(bss);
+    e.g2 = h.f2 * Ls * Ls - r2 * (h.f1 * Lsc - Zsc);
     const double gt = h.f1 * Lt - Zt;
-    out.gtt = h.f2 * Lt * Lt + h.f1 * M.row(1).dot(btt) - M.row(2).dot(btt);
-    out.gst = h.f2 * Ls * Lt + h.f1 * M.row(1).dot(bst) - M.row(2).dot(bst);
+    out.gtt = h.f2 * Lt * Lt + r * (h.f1 * Lsc - Zsc);
+    out.gst = h.f2 * Ls * Lt - r1 * (h.f1 * Lcs - Zcs);
     const double dth = out.gtt < 0.0 ? std::clamp(-gt / out.gtt, -kThetaTrust, kThetaTrust)
                                      : std::copysign(kThetaTrust, gt);
     // Converged; or far below any patch (the search's floor is -1.7 um) with a step small enough
@@ -580,7 +586,8 @@ void ContactKernel::core(const SegmentGeometry& g, const Eigen::Matrix<T, 18, 1>
     // The contact point on the wheel's envelope at s-bar: theta* there, off the axle plane by the
     // lead when the wheel yaws (§3.5).
     const Jet<T> F = jet(*s_.wheel, sBar);
-    const Envelope evBar = envelopeAt(s_, pd, valueOf(sBar), s_.wheel->eval(valueOf(sBar)));
+    // (without a region, s-bar is the peak's own parameter: its envelope is the peak's)
+    const Envelope evBar = regional ? envelopeAt(s_, pd, valueOf(sBar), s_.wheel->eval(valueOf(sBar))) : evPeak[k];
     const WheelPoint<T> wb = wheelPointAt<T>(s_, p, sBar, F, evBar);
     if (!wb.onRail) continue;  // the centroid of an on-rail region is on the rail (not met)
     const T uw = wb.l;

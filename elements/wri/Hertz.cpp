@@ -50,11 +50,18 @@ void hertzEccentricity(double q, double& m, double& dqdm) {
     double qm, dq;
     ratioAndSlope(m, qm, dq);
     const double f = qm - q;
+    if (f == 0.0) break;  // on the root (then the Newton point is the bracket's end, not inside it)
     if (f > 0) lo = m;
     else hi = m;
     double next = m - f / dq;
+    // Converged: tested before the bracket, since a converged step lands on the bracket's end
+    // (which used to send it into ~50 bisections: 6 us of a 7 us contact evaluation).
+    if (std::fabs(next - m) <= 1e-15 * std::max(1.0, m)) {
+      m = next;
+      break;
+    }
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (std::fabs(next - m) <= 1e-15 * std::max(1.0, m) || hi - lo < 1e-16) {
+    if (hi - lo < 1e-16) {
       m = next;
       break;
     }
