@@ -220,11 +220,26 @@ struct WheelPoint {
   Jet<T> h;    ///< rail profile at l
   bool onRail = false;
 };
+/// The common part of both forms: given the point at theta* fixed (l0, z0, the rail there and
+/// the theta-derivatives Lt, Zt of its coordinates), theta* with its AD step, the point moved
+/// with it, the overlap at theta* fixed and the rail at the moved point. Returns theta* - value.
+template <class T>
+T followTheta(WheelPoint<T>& w, const Profile::Value& hv, const T& l0, const T& z0, const T& Lt, const T& Zt,
+              const Envelope& ev) {
+  const Jet<T> h0 = jetOf(hv, l0);
+  const T gt = h0.f1 * Lt - Zt;
+  w.theta = ev.theta - (gt - valueOf(gt)) / ev.gtt;
+  const T dth = w.theta - ev.theta;  // value 0: only its derivatives matter
+  w.l = l0 + valueOf(Lt) * dth;
+  w.z = z0 + valueOf(Zt) * dth;
+  w.g = h0.f - z0;
+  w.h = jetOf(hv, w.l);
+  return dth;
+}
+
 template <class T, class S>
 WheelPoint<T> wheelPointAt(const ContactSetup& s, const Pose<T>& p, const S& sw, const Jet<T>& F,
                            const Envelope& ev) {
-  using std::cos;
-  using std::sin;
   WheelPoint<T> w;
   const double th = ev.theta, c = std::cos(th), sn = std::sin(th);
   const T q1 = s.wheelOffset + sw, r = s.r0 + F.f;
@@ -241,17 +256,9 @@ WheelPoint<T> wheelPointAt(const ContactSetup& s, const Pose<T>& p, const S& sw,
   }
   w.onRail = true;
   const Profile::Value hv = s.rail->eval(valueOf(l0));
-  const Jet<T> h0 = jetOf(hv, l0);
-  const T Lt = p.M.row(1).dot(bt), Zt = p.M.row(2).dot(bt);
-  const T gt = h0.f1 * Lt - Zt;
-  w.theta = th - (gt - valueOf(gt)) / ev.gtt;
-  const T dth = w.theta - th;  // value 0: only its derivatives matter
+  const T dth = followTheta(w, hv, l0, z0, T(p.M.row(1).dot(bt)), T(p.M.row(2).dot(bt)), ev);
   w.x = x0 + valueOf(p.M.row(0).dot(bt)) * dth;
-  w.l = l0 + valueOf(Lt) * dth;
-  w.z = z0 + valueOf(Zt) * dth;
-  w.g = h0.f - z0;
-  w.gs = h0.f1 * p.M.row(1).dot(bs) - p.M.row(2).dot(bs) + ev.gst * dth;
-  w.h = jetOf(hv, w.l);
+  w.gs = (hv.f1 + hv.f2 * (l0 - valueOf(l0))) * p.M.row(1).dot(bs) - p.M.row(2).dot(bs) + ev.gst * dth;
   return w;
 }
 
@@ -277,22 +284,13 @@ WheelPoint<T> wheelPointFixed(const ContactSetup& s, const Pose<T>& p, double sw
   }
   w.onRail = true;
   const Profile::Value hv = s.rail->eval(valueOf(l0));
-  const T dl = l0 - valueOf(l0);
-  const T h1 = hv.f1 + hv.f2 * dl;
-  const T Lt = row(1, bt), Zt = row(2, bt);
-  const T gt = h1 * Lt - Zt;
-  w.theta = th - (gt - valueOf(gt)) / ev.gtt;
-  const T dth = w.theta - th;
-  w.l = l0 + valueOf(Lt) * dth;
-  w.z = z0 + valueOf(Zt) * dth;
-  w.g = hv.f + hv.f1 * dl - z0;
+  const T dth = followTheta(w, hv, l0, z0, row(1, bt), row(2, bt), ev);
   if (withSlope) {
     const double bs[3] = {-F.f1 * sn, 1.0, -F.f1 * c};
-    w.gs = h1 * row(1, bs) - row(2, bs) + ev.gst * dth;
+    w.gs = (hv.f1 + hv.f2 * (l0 - valueOf(l0))) * row(1, bs) - row(2, bs) + ev.gst * dth;
   } else {
     w.gs = T(0.0);
   }
-  w.h = jetOf(hv, w.l);
   return w;
 }
 

@@ -57,7 +57,7 @@ std::vector<Ref> readReference(const std::string& path) {
 struct Ours {
   bool ok = false;
   int patches = 0;
-  double zWheel, xtr, ytr, delta, yr, xw, yw, cksi, ceta, cphi, fn, fnTotal, fx, fs, approach, pmax, ftx, fty;
+  double zWheel, delta, yr, xw, yw, cksi, ceta, cphi, fn, fnTotal, fx, fs, approach, pmax;
 };
 
 constexpr double kE0 = 0.75;        // half the distance between the tread datums [m]
@@ -65,7 +65,7 @@ constexpr double kLoad = 10000.0;   // vertical force per wheel [N]
 constexpr double kSpeed = 2.0;      // VX_WS [m/s]
 
 struct Bench {
-  ContactSetup setup[2];  // [0]: CONTACT's left wheel (wrisees side +1), [1]: right (side -1)
+  std::vector<ContactKernel> kernel;  // [0]: CONTACT's left wheel (wrisees side +1), [1]: right (side -1)
   SegmentGeometry geo[2];
   double yHigh = 0.0;     // track-frame lateral position of the canted head's highest point [m]
 };
@@ -86,8 +86,9 @@ Bench makeBench(CreepLaw law) {
   const double Yr = railOriginForGauge(*s.rail, cant);
   for (int k = 0; k < 2; ++k) {
     const int side = k == 0 ? +1 : -1;
-    b.setup[k] = s;
-    b.setup[k].side = side;
+    ContactSetup sk = s;
+    sk.side = side;
+    b.kernel.emplace_back(sk);
     SegmentGeometry g;
     g.railI = {-0.3, side * Yr, 0.0};
     g.railJ = {0.3, side * Yr, 0.0};
@@ -112,7 +113,7 @@ Bench makeBench(CreepLaw law) {
 Ours solve(const Bench& b, const Ref& r) {
   const int k = r.wheel == "left" ? 0 : 1;
   const int side = k == 0 ? +1 : -1;
-  ContactKernel kernel(b.setup[k]);
+  const ContactKernel& kernel = b.kernel[k];
   const SegmentGeometry& g = b.geo[k];
   const double y = -r.y * 1e-3, phi = r.roll, psi = -r.yaw;
   const double e = side * kE0;
@@ -122,7 +123,7 @@ Ours solve(const Bench& b, const Ref& r) {
   u[1] = y + e * (std::cos(psi) * std::cos(phi) - 1.0);
   u[3] = phi;
   u[5] = psi;
-  v[4] = -r.vpitch - kSpeed / b.setup[k].r0;  // pitch rate on top of the nominal V / r0
+  v[4] = -r.vpitch - kSpeed / kernel.setup().r0;  // pitch rate on top of the nominal V / r0
   // Seat the wheel, then Newton on its height for the vertical force.
   kernel.search(g, u);
   u[2] = -std::max(0.0, kernel.lastClearance()) - 20e-6;
@@ -148,8 +149,6 @@ Ours solve(const Bench& b, const Ref& r) {
   const PatchInfo& p = res.patch[0];
   o.patches = res.nPatches;
   o.zWheel = -(g.wheel.z() + u[2]) * 1e3;  // z down, as CONTACT
-  o.xtr = p.point[0] * 1e3;
-  o.ytr = -p.point[1] * 1e3;
   o.delta = side > 0 ? p.contactAngle : -p.contactAngle;
   const double lateral = std::fabs(p.point[1]);
   o.yr = (k == 1 ? 1.0 : -1.0) * (lateral - b.yHigh) * 1e3;
@@ -168,8 +167,6 @@ Ours solve(const Bench& b, const Ref& r) {
   o.fs = p.Fy;
   o.approach = p.normalApproach * 1e3;
   o.pmax = p.p0 * 1e-6;
-  o.ftx = res.Rw[0];
-  o.fty = -res.Rw[1];
   return o;
 }
 
@@ -227,6 +224,15 @@ int main(int argc, char** argv) {
     const double ey = r.wheel == "left" ? -750.0 : 750.0;
     return r.z + ey * std::sin(r.roll);
   };
+  // Case 1's wheel-centre heights, ours and CONTACT's, per wheel: the datum of dz.
+  auto caseOneHeights = [&](const std::vector<Ours>& ours, double* z1, double* z1ref) {
+    for (std::size_t i = 0; i < refs.size(); ++i)
+      if (refs[i].kase == 1) {
+        const int k = refs[i].wheel == "left" ? 0 : 1;
+        z1[k] = ours[i].zWheel;
+        z1ref[k] = wheelZref(refs[i]);
+      }
+  };
   struct Medians {
     double pos, fn, fs, dz;
   };
@@ -236,12 +242,7 @@ int main(int argc, char** argv) {
   for (std::size_t li = 0; li < laws.size(); ++li) {
     const std::vector<Ours>& ours = laws[li].ours;
     double z1[2] = {NAN, NAN}, z1ref[2] = {NAN, NAN};
-    for (std::size_t i = 0; i < refs.size(); ++i)
-      if (refs[i].kase == 1) {
-        const int k = refs[i].wheel == "left" ? 0 : 1;
-        z1[k] = ours[i].zWheel;
-        z1ref[k] = wheelZref(refs[i]);
-      }
+    caseOneHeights(ours, z1, z1ref);
     std::fprintf(f, "### %s\n\n", laws[li].name);
     std::fprintf(f, "| regime | cases | lead [mm] | wheel pos. [mm] | rail pos. [mm] | angle [rad] | approach | FN | FX [N] | FS | dz [mm] |\n"
                     "|---|---|---|---|---|---|---|---|---|---|---|\n");
@@ -274,12 +275,7 @@ int main(int argc, char** argv) {
   for (std::size_t li = 0; li < laws.size(); ++li) {
     const std::vector<Ours>& ours = laws[li].ours;
     double z1[2] = {NAN, NAN}, z1ref[2] = {NAN, NAN};
-    for (std::size_t i = 0; i < refs.size(); ++i)
-      if (refs[i].kase == 1) {
-        const int k = refs[i].wheel == "left" ? 0 : 1;
-        z1[k] = ours[i].zWheel;
-        z1ref[k] = wheelZref(refs[i]);
-      }
+    caseOneHeights(ours, z1, z1ref);
     for (const char* wheel : {"left", "right"}) {
       std::fprintf(f, "## %s wheel, %s\n\n", wheel, laws[li].name);
       std::fprintf(f, "| case | y | yaw | lead XCP(W) | wheel YCP(W) | rail YCP(R) | angle | approach | FN | FX | FS | "

@@ -606,7 +606,6 @@ TEST(ContactKernel, SteepPatchAtFirstTouchIsContinuousInTheVerticalOverlap) {
   Vec18 u = Vec18::Zero();
   u[1] = 7.0e-3;
   u[5] = 0.02;
-  std::mt19937 rng(3);
   auto at = [&](double target) {
     Vec18 w = u;
     w[2] = -1e-3;
