@@ -3,13 +3,16 @@
 # wheelsets on the seven-span bridge, with the low-rank solve (docs/fe-core.md §5b); the
 # seven-span single wheelset also with a full refactorisation per iteration for comparison.
 #
-#   wrisees bench/low_rank_scaling.tcl ?nSteps? ?fullSteps? ?cases? ?wholeToo?
+#   wrisees bench/low_rank_scaling.tcl ?nSteps? ?fullSteps? ?cases? ?variants?
 #
 # nSteps     transient steps of 1 ms per case (default 300)
 # fullSteps  steps of the -fullFactor reference run (default 100; 0 skips it)
 # cases      list of {spans wheelsets} (default {7 1} {14 1} {28 1} {7 2} {7 4} {7 8})
-# wholeToo   1 (default): each case also with `system … -wholeBlocks` (every WRI block taken
-#            whole, k = 18 per wheel) just before the default run (k = 12 per wheel); 0: not
+# variants   list of {label systemOptions} run one after the other for each case; default
+#            {{"low-rank, full iterations" -fullIterations} {low-rank ""}}: every iteration
+#            forming the whole correction and pushing every node (docs/fe-core.md §5b), then
+#            the condensed iterations (§5d, the default). `-wholeBlocks` takes every WRI block
+#            whole (k = 18 per wheel instead of 12).
 # Prints one markdown table row per case: equations, active equations m, capacitance order k, the first transient
 # step (set-up included), then over the other steps: ms per step and per iteration, and the
 # per-iteration ms of element state, residual, tangent (incl. the low-rank formation), solve
@@ -17,7 +20,7 @@
 set nSteps    [expr {$argc > 0 ? [lindex $argv 0] : 300}]
 set fullSteps [expr {$argc > 1 ? [lindex $argv 1] : 100}]
 set cases     [expr {$argc > 2 ? [lindex $argv 2] : {{7 1} {14 1} {28 1} {7 2} {7 4} {7 8}}}]
-set wholeToo  [expr {$argc > 3 ? [lindex $argv 3] : 1}]
+set variants  [expr {$argc > 3 ? [lindex $argv 3] : {{"low-rank, full iterations" -fullIterations} {low-rank ""}}}]
 source [file join [file dirname [info script]] .. examples bridge seven_span_model.tcl]
 
 # One wheelset k at x0: axle-centre node 100+10k, wheel nodes +1 / +2, WRI elements 90011+100k.
@@ -109,8 +112,10 @@ puts stdout "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
 if {$fullSteps > 0} { set full [row "full refactorisation" 7 1 $fullSteps -fullFactor] }
 foreach c $cases {
   lassign $c spans nW
-  if {$wholeToo} { row "low-rank, whole blocks" $spans $nW $nSteps -wholeBlocks }
-  set ms [row "low-rank" $spans $nW $nSteps ""]
+  foreach v $variants {
+    lassign $v label opts
+    set ms [row $label $spans $nW $nSteps $opts]
+  }
   if {$spans == 7 && $nW == 1} { set low $ms }
 }
 if {[info exists full] && [info exists low]} {

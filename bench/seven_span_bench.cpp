@@ -68,6 +68,30 @@ void BM_Solve(benchmark::State& st) {
   for (auto _ : st) m.solver()->solve(m.R, m.dU);
 }
 
+// The residual after an exact correction is R − A x: the stored CSC product (a scatter per
+// column) against the transposed one (a gather per row, the same for a symmetric A).
+void BM_SpMVColumns(benchmark::State& st) {
+  auto& m = model().am();
+  m.assembler.assembleMatrix(1.0, 2000.0, 4.0e6, wrisees::TangentKind::Current);
+  m.dU.setOnes();
+  for (auto _ : st) {
+    m.R.noalias() -= m.assembler.matrix() * m.dU;
+    benchmark::DoNotOptimize(m.R.data());
+  }
+  setCounters(st);
+}
+
+void BM_SpMVRows(benchmark::State& st) {
+  auto& m = model().am();
+  m.assembler.assembleMatrix(1.0, 2000.0, 4.0e6, wrisees::TangentKind::Current);
+  m.dU.setOnes();
+  for (auto _ : st) {
+    m.R.noalias() -= m.assembler.matrix().transpose() * m.dU;
+    benchmark::DoNotOptimize(m.R.data());
+  }
+  setCounters(st);
+}
+
 void BM_UpdateElements(benchmark::State& st) {
   auto& m = model().am();
   for (auto _ : st) m.pushTrial(true);
@@ -91,6 +115,8 @@ BENCHMARK(BM_AssembleTangent)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AssembleResidual)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Factorize)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Solve)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SpMVColumns)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SpMVRows)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_UpdateElements)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StepLinear)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StepNewton)->Unit(benchmark::kMillisecond);

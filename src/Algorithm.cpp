@@ -22,6 +22,10 @@ namespace {
 void confirmResidual(AnalysisModel& m, Integrator& in, ConvergenceTest* test, const Eigen::VectorXd& dx) {
   if (m.residualIsShortcut() && test->measure(m.R, dx) <= test->tolerance()) in.formUnbalance(m);
 }
+void confirmResidual(AnalysisModel& m, Integrator& in, ConvergenceTest* test,
+                     const ConvergenceTest::Increment& dx) {
+  if (m.residualIsShortcut() && test->measure(m.R, dx) <= test->tolerance()) in.formUnbalance(m);
+}
 
 }  // namespace
 
@@ -56,8 +60,10 @@ int NewtonAlgorithm::solveStep(AnalysisModel& m, Integrator& in, ConvergenceTest
     m.solve();
     in.update(m);
     in.formUnbalance(m);
-    confirmResidual(m, in, test, m.dU);
-    result = test->test(m.R, m.dU);
+    // The correction is formed only if the test reads it (docs/fe-core.md §5d).
+    const ConvergenceTest::Increment dx = [&m]() -> const Eigen::VectorXd& { return m.increment(); };
+    confirmResidual(m, in, test, dx);
+    result = test->test(m.R, dx);
     ++iter;
   } while (result == -1);
   lastIterations = iter;
@@ -86,7 +92,7 @@ int KrylovNewtonAlgorithm::solveStep(AnalysisModel& m, Integrator& in, Convergen
     m.solve();
     // Krylov acceleration of the modified-Newton correction (OpenSees KrylovAccelerator).
     Eigen::VectorXd& r = work_;
-    r = m.dU;
+    r = m.increment();
     Av_[dim] = r;
     if (dim > 0) {
       Av_[dim - 1] -= r;
@@ -127,7 +133,7 @@ int NewtonLineSearchAlgorithm::solveStep(AnalysisModel& m, Integrator& in, Conve
   do {
     in.formTangent(m, TangentKind::Current);
     m.solve();
-    dx_ = m.dU;
+    dx_ = m.increment();
     const double sInit = -dx_.dot(m.R);
     in.update(m);
     in.formUnbalance(m);

@@ -43,6 +43,7 @@ AnalysisModel::~AnalysisModel() {
 }
 
 void AnalysisModel::syncForQuery() {
+  if (domain.version() == builtVersion) syncNodes();
   if (!linearStale_) return;
   if (domain.version() == builtVersion) {
     syncElements();
@@ -73,13 +74,19 @@ void AnalysisModel::setUp(const HandlerOptions& h, NumbererType n) {
   elements.clear();
   for (auto& [tag, e] : domain.elements()) elements.push_back(e.get());
   rateElements_.clear();
-  for (Element* e : elements)
+  nonlinearElements_.clear();
+  for (Element* e : elements) {
     if (e->dependsOnRates()) rateElements_.push_back(e);
+    if (!e->isLinear()) nonlinearElements_.push_back(e);
+  }
+  lowRank_.discardPending();
+  nodesStale_ = lastImplicit_ = false;
   syncValid_ = false;
   assembler.build(domain, map);
   const int neq = map.numEquations();
   for (Eigen::VectorXd* v : {&U, &V, &A, &Uc, &Vc, &Ac, &R, &dU, &lastX_, &rnl_, &Ur_, &Vr_, &Ar_, &Pr_, &P_, &dRate_})
     v->setZero(neq);
+  lowRank_.attachState(&U, &V, &A);
   residualAtState_ = residualKept_ = predictorIncremental_ = linearMatricesBuilt_ = keptUsable_ = loadsAssembled_ = false;
   for (Eigen::VectorXd* v : {&Rc_, &Rcheck_}) v->setZero(neq);
   rnlKeptEq_.clear();
@@ -113,8 +120,10 @@ void AnalysisModel::setLowRankEnabled(bool on) {
 
 void AnalysisModel::pushTrial(bool withRates) {
   ScopeTimer timer(times.element);
+  lowRank_.flushPending();
   map.refreshPrescribed(domain);
   map.setNodeTrial(U, withRates ? &V : nullptr, withRates ? &A : nullptr);
+  nodesStale_ = false;
   for (Element* e : elements) e->update();
   linearStale_ = xValid_ = correctionExact_ = false;
   residualAtState_ = predictorIncremental_ = false;
@@ -133,8 +142,16 @@ void AnalysisModel::pushPredictor(bool withRates) {
   loadsAssembled_ = false;  // the integrator applied this step's loads just before
   if (committedResidualUsable() && sameBits(U, Ur_)) {
     ScopeTimer timer(times.element);
-    map.setNodeTrial(U, withRates ? &V : nullptr, withRates ? &A : nullptr);
-    if (!assembler.allLinear()) lowRank_.updateNonlinearElements();
+    if (condensed_) {
+      // Only the nonlinear elements read nodes before the commit (§5d).
+      nodesStale_ = true;
+      staleRates_ = withRates;
+      if (!assembler.allLinear()) updateNonlinearFromState(withRates);
+    } else {
+      map.setNodeTrial(U, withRates ? &V : nullptr, withRates ? &A : nullptr);
+      nodesStale_ = false;
+      if (!assembler.allLinear()) lowRank_.updateNonlinearElements();
+    }
     linearStale_ = true;
     fullExact_ = assembler.allLinear();
     syncValid_ = false;
@@ -148,6 +165,7 @@ void AnalysisModel::pushPredictor(bool withRates) {
   }
   ScopeTimer timer(times.element);
   map.setNodeTrial(U, withRates ? &V : nullptr, withRates ? &A : nullptr);
+  nodesStale_ = false;
   for (Element* e : rateElements_) e->update();
   xValid_ = correctionExact_ = false;
 }
@@ -178,6 +196,7 @@ void AnalysisModel::buildLinearMatrices() {
 }
 
 void AnalysisModel::keepCommittedResidual() {
+  lowRank_.flushPending();
   residualKept_ = keptUsable_ = false;
   ++stepsSinceFull_;
   if (!(residualAtState_ && !residualSparse_ && incrementalEligible())) return;
@@ -196,6 +215,7 @@ void AnalysisModel::keepCommittedResidual() {
 void AnalysisModel::formIncrementalResidual(bool dynamic, bool withK) {
   ScopeTimer timer(times.residual);
   predictorIncremental_ = false;
+  lowRank_.flushPending();  // U, V, A whole
   if (!linearMatricesBuilt_) buildLinearMatrices();
   // Linear elements' forces are affine in (U, V, A) with the Jacobians K, C, M they report
   // (the premise of §5b): R = R_c + (P − P_c) − K ΔU − C ΔV − M ΔA − rnl_c + rnl, with Δ from
@@ -237,16 +257,96 @@ void AnalysisModel::pushCorrection(bool withRates, double c1, double c2, double 
   }
   ScopeTimer timer(times.element);
   residualAtState_ = false;
-  map.setNodeTrial(U, withRates ? &V : nullptr, withRates ? &A : nullptr);
   fullExact_ = !lowRankActive_;
-  if (!fullExact_) lowRank_.updateNonlinearElements();
+  if (condensed_) {
+    nodesStale_ = true;
+    staleRates_ = withRates;
+    if (!fullExact_) updateNonlinearFromState(withRates);
+  } else {
+    map.setNodeTrial(U, withRates ? &V : nullptr, withRates ? &A : nullptr);
+    nodesStale_ = false;
+    if (!fullExact_) lowRank_.updateNonlinearElements();
+  }
   linearStale_ = true;
   syncValid_ = false;
   xValid_ = false;
   correctionExact_ = true;
 }
 
+void AnalysisModel::syncNodes() {
+  if (!nodesStale_ && !lowRank_.hasPending()) return;
+  ScopeTimer timer(times.element);
+  lowRank_.flushPending();
+  if (!nodesStale_) return;
+  map.setNodeTrial(U, staleRates_ ? &V : nullptr, staleRates_ ? &A : nullptr);
+  nodesStale_ = false;
+}
+
+void AnalysisModel::updateNonlinearFromState(bool withRates) {
+  const bool pending = lowRank_.hasPending();
+  const double cv = lowRank_.pendingCv(), ca = lowRank_.pendingCa();
+  auto extra = [&](int eq) { return pending ? lowRank_.pendingAt(eq) : 0.0; };
+  const Eigen::VectorXd* v = withRates ? &V : nullptr;
+  const Eigen::VectorXd* a = withRates ? &A : nullptr;
+  for (Element* e : nonlinearElements_) {
+    // The active nodes are those of the last update; an update that moves them (the wheel
+    // crossing a rail node) read stale nodes: push the new ones and update again.
+    bool settled = false;
+    for (int pass = 0; pass < 4 && !settled; ++pass) {
+      nodeScratch_.assign(e->activeNodes().begin(), e->activeNodes().end());
+      for (Node* n : nodeScratch_) map.setNodeTrial(*n, U, v, a, extra, cv, ca);
+      e->update();
+      settled = e->activeNodes() == nodeScratch_;
+    }
+    if (!settled) {
+      // Never seen; the safe answer: every node current, the element updated from them.
+      syncNodes();
+      e->update();
+    }
+  }
+}
+
+const Eigen::VectorXd& AnalysisModel::increment() {
+  if (lastImplicit_ && !dUFormed_) {
+    lowRank_.expandLast(dU);
+    lastX_ = dU;
+    dUFormed_ = true;
+  }
+  return dU;
+}
+
+void AnalysisModel::applyCorrection(bool withRates, double c1, double c2, double c3) {
+  if (lastImplicit_ && !dUFormed_ && !implicitConsumed_ && xValid_ && c1 == fc1_ && c2 == fc2_ &&
+      c3 == fc3_) {
+    ScopeTimer timer(times.element);
+    implicitConsumed_ = true;
+    ++condensedCorrections_;
+    lowRank_.addLastToPending(withRates ? c2 : 0.0, withRates ? c3 : 0.0);
+    residualAtState_ = false;
+    fullExact_ = false;
+    nodesStale_ = true;
+    staleRates_ = withRates;
+    updateNonlinearFromState(withRates);
+    linearStale_ = true;
+    syncValid_ = false;
+    xValid_ = false;
+    correctionExact_ = true;
+    return;
+  }
+  increment();
+  {
+    ScopeTimer timer(times.element);
+    U += dU;
+    if (withRates) {
+      V += c2 * dU;
+      A += c3 * dU;
+    }
+  }
+  pushCorrection(withRates, c1, c2, c3);
+}
+
 void AnalysisModel::syncElements() {
+  syncNodes();
   if (!linearStale_) return;
   ScopeTimer timer(times.element);
   if (fullExact_)
@@ -296,7 +396,7 @@ bool AnalysisModel::factorConstantSPD(const Eigen::SparseMatrix<double>& A) {
 
 void AnalysisModel::factorFull(double c1, double c2, double c3, TangentKind kind, bool constantMatrix) {
   lowRankActive_ = false;
-  fullMatrixCurrent_ = false;
+  fullMatrixCurrent_ = fullExactSymmetric_ = false;
   factored_ = nullptr;
   assembler.assembleMatrix(c1, c2, c3, kind);
   auto& Amat = assembler.matrix();
@@ -312,6 +412,7 @@ void AnalysisModel::factorFull(double c1, double c2, double c3, TangentKind kind
     factored_ = spd_.get();
     ++numFactor_;
     fullMatrixCurrent_ = true;
+    fullExactSymmetric_ = assembler.isExactlySymmetric();
     markFactored(c1, c2, c3, kind);
     return;
   }
@@ -399,7 +500,8 @@ void AnalysisModel::formResidual(bool dynamic) {
   if (correctionExact_ && fullExact_) {
     ScopeTimer timer(times.residual);
     correctionExact_ = false;
-    R.noalias() -= assembler.matrix() * lastX_;
+    if (fullExactSymmetric_) R.noalias() -= assembler.matrix().transpose() * lastX_;
+    else R.noalias() -= assembler.matrix() * lastX_;
     residualSparse_ = false;
     residualAtState_ = true;
     return;
@@ -476,11 +578,21 @@ void AnalysisModel::solve() {
     // The residual's support, J's equations and the nonlinear elements' ones, is ≤ a few dozen.
     bool onJ = residualSparse_;
     for (std::size_t k = 0; onJ && k < rSupport_.size(); ++k) onJ = lowRank_.inActiveSet(rSupport_[k]);
+    lastImplicit_ = dUFormed_ = implicitConsumed_ = false;
+    if (onJ && condensed_) {
+      // Condensed (§5d): the correction stays on the active equations until read.
+      if (!lowRank_.solveOnActiveSetImplicit(R))
+        throw StepFailure("system " + solver_->name + ": the solution is not finite");
+      lastImplicit_ = true;
+      xValid_ = rnlValid_;
+      return;
+    }
     if (onJ) lowRank_.solveOnActiveSet(R, dU);
     else lowRank_.solve(R, dU);
     lastX_ = dU;
     xValid_ = rnlValid_;
   } else {
+    lastImplicit_ = false;
     factored_->solve(R, dU);
     // With every element linear, the factorised matrix is the tangent itself.
     xValid_ = lowRankEnabled_ && fullMatrixCurrent_ && assembler.allLinear();

@@ -205,6 +205,13 @@ bool Assembler::isSymmetric() const {
   return maxDiff <= 1e-10 * maxAbs;
 }
 
+bool Assembler::isExactlySymmetric() const {
+  const double* v = A_.valuePtr();
+  for (Eigen::Index k = 0; k < A_.nonZeros(); ++k)
+    if (v[k] != v[transposeIndex_[k]]) return false;
+  return true;
+}
+
 bool Assembler::computeAllLinear() const {
   for (const ElementItems& ei : elementItems_)
     if (!ei.element->isLinear()) return false;

@@ -35,17 +35,30 @@ double ConvergenceTest::norm(const Eigen::VectorXd& x) const {
 }
 
 double ConvergenceTest::measure(const Eigen::VectorXd& R, const Eigen::VectorXd& dU) const {
+  return measure(R, [&dU]() -> const Eigen::VectorXd& { return dU; });
+}
+
+double ConvergenceTest::measure(const Eigen::VectorXd& R, const Increment& dU) const {
   if (kind_ == Kind::NormUnbalance) return norm(R);
-  if (kind_ == Kind::NormDispIncr) return norm(dU);
-  return 0.5 * std::fabs(dU.dot(R));
+  if (kind_ == Kind::NormDispIncr) return norm(dU());
+  return 0.5 * std::fabs(dU().dot(R));
 }
 
 int ConvergenceTest::test(const Eigen::VectorXd& R, const Eigen::VectorXd& dU) {
+  return test(R, [&dU]() -> const Eigen::VectorXd& { return dU; });
+}
+
+int ConvergenceTest::test(const Eigen::VectorXd& R, const Increment& dU) {
   std::ostream& os = std::cerr;
   const double value = measure(R, dU);
   norms_.push_back(value);
 
-  const double nX = norm(dU), nR = norm(R);
+  // The other norm is printed only: formed only then (NormUnbalance need not see dU at all).
+  double nX = 0.0, nR = 0.0;
+  if (printFlag_ == 1 || printFlag_ == 2 || printFlag_ == 4 || printFlag_ == 6) {
+    nX = norm(dU());
+    nR = norm(R);
+  }
   auto line = [&](const char* what) {
     os << name() << "::test() - iteration: " << iter_ << " current " << what << ": " << value;
   };
@@ -61,7 +74,7 @@ int ConvergenceTest::test(const Eigen::VectorXd& R, const Eigen::VectorXd& dU) {
   } else if (printFlag_ == 4) {
     line(what);
     os << " (max: " << tol_ << ")\n\tNorm deltaX: " << nX << ", Norm R: " << nR << "\n";
-    os << "\tdeltaX: " << dU.transpose() << "\n\tdeltaR: " << R.transpose() << "\n";
+    os << "\tdeltaX: " << dU().transpose() << "\n\tdeltaR: " << R.transpose() << "\n";
   }
 
   if (value <= tol_) {

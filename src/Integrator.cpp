@@ -17,6 +17,7 @@ void Integrator::start(AnalysisModel& m) {
 }
 
 void Integrator::commit(AnalysisModel& m) {
+  m.syncNodes();  // condensed iterations leave nodes and vectors behind (docs/fe-core.md §5d)
   m.keepCommittedResidual();
   m.syncElementsForCommit();
   const auto t0 = std::chrono::steady_clock::now();
@@ -51,10 +52,7 @@ void LoadControl::newStep(AnalysisModel& m, double) {
   m.pushPredictor(false);
 }
 
-void LoadControl::update(AnalysisModel& m) {
-  m.U += m.dU;
-  m.pushCorrection(false, c1_, c2_, c3_);
-}
+void LoadControl::update(AnalysisModel& m) { m.applyCorrection(false, c1_, c2_, c3_); }
 
 Newmark::Newmark(double gamma, double beta, Predictor p) : gamma_(gamma), beta_(beta), predictor_(p) {
   if (beta <= 0.0) throw InputError("integrator Newmark: beta must be > 0 for the displacement form");
@@ -82,11 +80,6 @@ void Newmark::newStep(AnalysisModel& m, double dt) {
   m.pushPredictor(true);
 }
 
-void Newmark::update(AnalysisModel& m) {
-  m.U += m.dU;
-  m.V += c2_ * m.dU;
-  m.A += c3_ * m.dU;
-  m.pushCorrection(true, c1_, c2_, c3_);
-}
+void Newmark::update(AnalysisModel& m) { m.applyCorrection(true, c1_, c2_, c3_); }
 
 }  // namespace wrisees

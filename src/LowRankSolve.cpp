@@ -14,6 +14,8 @@ namespace wrisees {
 
 void LowRankSolve::build(Domain& d, const DofMap& map, const Assembler& all, const std::string& solverName) {
   neq_ = map.numEquations();
+  pendSlots_.clear();
+  lastM_ = 0;
   nonlinear_.clear();
   alwaysActive_.clear();
   maxM_ = 0;
@@ -111,6 +113,13 @@ void LowRankSolve::build(Domain& d, const DofMap& map, const Assembler& all, con
   lastUse_.assign(capacity, -1);
   eqSlot_.assign(neq_, -1);
   missing_.reserve(maxM_);
+  lastQ_.assign(maxM_, 0.0);
+  lastSlot_.assign(maxM_, -1);
+  lastM_ = 0;
+  pendCoef_.assign(capacity, 0.0);
+  pendListed_.assign(capacity, 0);
+  pendSlots_.clear();
+  pendSlots_.reserve(capacity);
 }
 
 void LowRankSolve::invalidate() {
@@ -119,6 +128,9 @@ void LowRankSolve::invalidate() {
 }
 
 void LowRankSolve::clearColumns() {
+  // Pending increments are in terms of the columns: add them before the columns go.
+  flushPending();
+  lastM_ = 0;
   std::fill(slotEq_.begin(), slotEq_.end(), -1);
   std::fill(eqSlot_.begin(), eqSlot_.end(), -1);
 }
@@ -210,6 +222,7 @@ void LowRankSolve::ensureColumns() {
       }
       if (lastUse_[q] < clock_ && (slot < 0 || lastUse_[q] < lastUse_[slot])) slot = q;
     }
+    if (pendListed_[slot]) flushPending();  // the column a pending increment needs
     if (slotEq_[slot] >= 0) eqSlot_[slotEq_[slot]] = -1;
     slotEq_[slot] = missing_[c];
     eqSlot_[missing_[c]] = slot;
@@ -431,6 +444,85 @@ void LowRankSolve::solveOnActiveSet(const Eigen::VectorXd& r, Eigen::VectorXd& x
   for (int a = 0; a < m_; ++a) x.noalias() += rJ[a] * Z_.col(eqSlot_[J_[a]]);
   xJ.noalias() = G * rJ;  // x_J
   blockProduct(xJ);
+}
+
+bool LowRankSolve::solveOnActiveSetImplicit(const Eigen::VectorXd& r) {
+  // As solveOnActiveSet, without forming x = Z (r_J − w).
+  auto rJ = yJ_.head(m_);
+  for (int a = 0; a < m_; ++a) rJ[a] = r[J_[a]];
+  auto G = G_.topLeftCorner(m_, m_);
+  auto xJ = xJ_.head(m_);
+  xJ.noalias() = G * rJ;
+  auto w = w_.head(m_);
+  capacitanceSolve(xJ, w);
+  rJ -= w;
+  lastM_ = m_;
+  bool finite = true;
+  for (int a = 0; a < m_; ++a) {
+    lastQ_[a] = rJ[a];
+    lastSlot_[a] = eqSlot_[J_[a]];
+    finite = finite && std::isfinite(rJ[a]);
+  }
+  xJ.noalias() = G * rJ;
+  blockProduct(xJ);
+  return finite && xJ.allFinite();
+}
+
+void LowRankSolve::expandLast(Eigen::VectorXd& x) const {
+  x.setZero(neq_);
+  for (int a = 0; a < lastM_; ++a)
+    if (lastQ_[a] != 0.0) x.noalias() += lastQ_[a] * Z_.col(lastSlot_[a]);
+}
+
+double LowRankSolve::lastAt(int eq) const {
+  double v = 0.0;
+  for (int a = 0; a < lastM_; ++a) v += lastQ_[a] * Z_(eq, lastSlot_[a]);
+  return v;
+}
+
+void LowRankSolve::addLastToPending(double cv, double ca) {
+  // One (cv, ca) for all pending columns: a change (a new step's Δt) adds the old ones first.
+  if (!pendSlots_.empty() && (cv != pendCv_ || ca != pendCa_)) flushPending();
+  pendCv_ = cv;
+  pendCa_ = ca;
+  for (int a = 0; a < lastM_; ++a) {
+    const int slot = lastSlot_[a];
+    if (lastQ_[a] == 0.0) continue;
+    if (!pendListed_[slot]) {
+      pendListed_[slot] = 1;
+      pendSlots_.push_back(slot);
+    }
+    pendCoef_[slot] += lastQ_[a];
+  }
+}
+
+double LowRankSolve::pendingAt(int eq) const {
+  double v = 0.0;
+  for (int slot : pendSlots_) v += pendCoef_[slot] * Z_(eq, slot);
+  return v;
+}
+
+void LowRankSolve::flushPending() {
+  if (pendSlots_.empty()) return;
+  for (int slot : pendSlots_) {
+    const double c = pendCoef_[slot];
+    pendCoef_[slot] = 0.0;
+    pendListed_[slot] = 0;
+    if (c == 0.0) continue;
+    const auto z = Z_.col(slot);
+    stU_->noalias() += c * z;
+    if (pendCv_ != 0.0 && stV_) stV_->noalias() += (pendCv_ * c) * z;
+    if (pendCa_ != 0.0 && stA_) stA_->noalias() += (pendCa_ * c) * z;
+  }
+  pendSlots_.clear();
+}
+
+void LowRankSolve::discardPending() {
+  for (int slot : pendSlots_) {
+    pendCoef_[slot] = 0.0;
+    pendListed_[slot] = 0;
+  }
+  pendSlots_.clear();
 }
 
 void LowRankSolve::addBlockProduct(Eigen::VectorXd& R, std::vector<int>& support) const {

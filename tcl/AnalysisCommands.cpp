@@ -53,7 +53,7 @@ void cmdNumberer(Session& s, Args& a) {
 void cmdSystem(Session& s, Args& a) {
   std::string name = a.str("system type");
   auto solver = makeLinearSolver(name);  // validates the name
-  bool fullFactor = false, wholeBlocks = false;
+  bool fullFactor = false, wholeBlocks = false, fullIterations = false;
   while (a.more()) {
     std::string opt = a.str("option");
     if (opt == "-fullFactor") {
@@ -64,14 +64,20 @@ void cmdSystem(Session& s, Args& a) {
       wholeBlocks = true;
       continue;
     }
+    if (opt == "-fullIterations") {
+      fullIterations = true;
+      continue;
+    }
     if (opt != "p" && opt != "piv" && opt != "-piv" && opt != "-lvalueFact" && opt != "-factLVALUE")
-      a.fail("unknown option '" + opt + "'; expected -fullFactor, -wholeBlocks, -lvalueFact f or -piv");
+      a.fail("unknown option '" + opt + "'; expected -fullFactor, -wholeBlocks, -fullIterations, -lvalueFact f or -piv");
     if (opt == "-lvalueFact" || opt == "-factLVALUE") a.number("fill factor");
   }
   s.systemName = name;
   s.systemFullFactor = fullFactor;
   s.systemWholeBlocks = wholeBlocks;
+  s.systemFullIterations = fullIterations;
   if (s.analysis) {
+    s.analysis->model().setCondensedIterations(!fullIterations);
     s.analysis->setSolver(std::move(solver));
     s.analysis->model().setLowRankEnabled(!fullFactor);
     s.analysis->model().setLowRankSubspaces(!wholeBlocks);
@@ -236,6 +242,7 @@ std::unique_ptr<Analysis> makeAnalysis(Session& s, bool transient, bool quiet) {
   an->setSolver(makeLinearSolver(s.systemName.empty() ? "ProfileSPD" : s.systemName));
   an->model().setLowRankEnabled(!s.systemFullFactor);
   an->model().setLowRankSubspaces(!s.systemWholeBlocks);
+  an->model().setCondensedIterations(!s.systemFullIterations);
   if (s.test) an->setTest(std::move(s.test));
   if (s.algorithm) an->setAlgorithm(std::move(s.algorithm));
   if (s.integrator) {
@@ -348,6 +355,7 @@ void cmdAnalysisStats(Session& s, Args& a) {
   put("capacitanceSize", lr.capacitanceSize);
   put("incrementalResiduals", s.analysis->model().incrementalResiduals());
   put("lazyCommits", s.analysis->model().lazyCommits());
+  put("condensedCorrections", s.analysis->model().condensedCorrections());
   put("matrixResiduals", s.analysis->model().matrixResiduals());
   put("subspaceBlocks", lr.subspaceBlocks);
   put("wholeBlocks", lr.wholeBlocks);

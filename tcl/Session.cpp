@@ -21,6 +21,7 @@ void Session::wipeAnalysis() {
   systemName.clear();
   systemFullFactor = false;
   systemWholeBlocks = false;
+  systemFullIterations = false;
   handler = HandlerOptions{};
   handlerGiven = false;
   numberer = NumbererType::RCM;

@@ -29,6 +29,7 @@ struct Session {
   std::string systemName;
   bool systemFullFactor = false;  ///< `system … -fullFactor`: no low-rank update
   bool systemWholeBlocks = false; ///< `system … -wholeBlocks`: low-rank blocks not reduced
+  bool systemFullIterations = false; ///< `system … -fullIterations`: no condensed iterations
   std::unique_ptr<ConvergenceTest> test;
   std::unique_ptr<Algorithm> algorithm;
   std::unique_ptr<Integrator> integrator;

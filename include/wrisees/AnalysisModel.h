@@ -53,6 +53,22 @@ class AnalysisModel {
   void pushCorrection(bool withRates, double c1, double c2, double c3);
   /// Bring every element up to the nodes' trial state (before a commit or a full residual).
   void syncElements();
+  /// The correction of the last solve. A condensed iteration (docs/fe-core.md §5d) holds it on
+  /// the active equations alone; this forms the whole vector (O(n·m)) when something reads it.
+  const Eigen::VectorXd& increment();
+  /// Apply the last correction as the integrator's update: U += dU, and with rates V += c2 dU,
+  /// A += c3 dU; then as pushCorrection. A condensed correction is kept pending (added to the
+  /// vectors at the step's end, §5d) and only the nonlinear elements' nodes see it.
+  void applyCorrection(bool withRates, double c1, double c2, double c3);
+  /// Add pending corrections to U, V, A and push the trial state to every node (before a
+  /// commit, or anything that reads all nodes).
+  void syncNodes();
+  /// Condensed iterations (default on; `system … -fullIterations` turns them off, for
+  /// comparison): the corrections after a step's first are kept on the active equations.
+  void setCondensedIterations(bool on) { condensed_ = on; }
+  bool condensedIterations() const { return condensed_; }
+  /// Corrections applied in condensed form (for the measurements).
+  long condensedCorrections() const { return condensedCorrections_; }
   /// Before the domain's commit: an all-linear model whose elements were not updated since
   /// the last exact correction leaves them so (they are brought up to date when read, through
   /// Domain::syncElements, or by the next full residual); everything else is synchronised.
@@ -74,6 +90,11 @@ class AnalysisModel {
   void invalidateElementSync() {
     syncValid_ = false;
     residualKept_ = false;
+    // The nodes were reverted and U, V, A are about to be: pending corrections are for a
+    // state that is gone.
+    lowRank_.discardPending();
+    nodesStale_ = false;
+    lastImplicit_ = false;
   }
   /// The step is being committed: keep R as the residual at the committed state when it is an
   /// accurate one, so that the next step's first residual can be formed from it
@@ -162,8 +183,21 @@ class AnalysisModel {
   // All-linear models: after an exact full solve R_new = R − A x (one sparse product), and the
   // elements are updated once before the commit instead of every iteration.
   bool fullMatrixCurrent_ = false;  ///< assembler.matrix() holds the factorised matrix
+  bool fullExactSymmetric_ = false; ///< ... and it is bitwise symmetric
   bool fullExact_ = false;          ///< the pending exact correction is a full-path one
   Eigen::VectorXd lastX_, rnl_;
+  // Condensed iterations (§5d): nodes behind U, V, A (pending parts included) until syncNodes.
+  bool condensed_ = true;
+  bool nodesStale_ = false, staleRates_ = false;
+  bool lastImplicit_ = false;      ///< the last solve left its correction implicit
+  bool dUFormed_ = false;          ///< ... and dU now holds it
+  bool implicitConsumed_ = false;  ///< ... and it was applied
+  long condensedCorrections_ = 0;
+  std::vector<Element*> nonlinearElements_;
+  std::vector<Node*> nodeScratch_;
+  /// Push the nonlinear elements' active nodes (pending parts included) and update those
+  /// elements; again for an element whose active nodes moved in its update.
+  void updateNonlinearFromState(bool withRates);
   // Incremental first residual: R at the last commit and the state and loads it was formed at.
   bool residualAtState_ = false;   ///< R was formed at the current U, V, A (no push since)
   bool residualKept_ = false;      ///< Rc_ etc. hold an accurate committed residual

@@ -40,6 +40,9 @@ class Assembler {
   const Eigen::SparseMatrix<double>& matrix() const { return A_; }
   /// True if the matrix values are symmetric to round-off.
   bool isSymmetric() const;
+  /// True if the matrix values are bitwise symmetric: A x may then be formed as Aᵀ x, whose
+  /// row-wise (gather) product is faster than the column-wise scatter of the stored CSC.
+  bool isExactlySymmetric() const;
   /// True if every element has constant K, C, M (no penalty state either); fixed at build.
   bool allLinear() const { return allLinear_; }
   int largestElementSize() const { return maxSize_; }

@@ -2,6 +2,7 @@
 // NormDispIncr, EnergyIncr (tol, maxIter, printFlag, normType, maxTol).
 #pragma once
 #include <Eigen/Dense>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -12,12 +13,19 @@ class ConvergenceTest {
   enum class Kind { NormUnbalance, NormDispIncr, EnergyIncr };
   ConvergenceTest(Kind k, double tol, int maxIter, int printFlag, double normType, double maxTol);
 
+  /// The correction, asked for only when the test reads it: a condensed Newton iteration
+  /// holds it on the active equations alone and forms the whole vector on demand
+  /// (docs/fe-core.md §5d).
+  using Increment = std::function<const Eigen::VectorXd&()>;
+
   void start();
   /// After an update: R is the new residual, dU the correction just applied.
   /// Returns the iteration count when converged, -1 to continue, -2 on failure.
   int test(const Eigen::VectorXd& R, const Eigen::VectorXd& dU);
+  int test(const Eigen::VectorXd& R, const Increment& dU);
   /// The test's measure for (R, dU) without recording or printing (line-search probe).
   double measure(const Eigen::VectorXd& R, const Eigen::VectorXd& dU) const;
+  double measure(const Eigen::VectorXd& R, const Increment& dU) const;
   int iterations() const { return iter_; }
   const std::vector<double>& norms() const { return norms_; }
   double lastNorm() const { return norms_.empty() ? 0.0 : norms_.back(); }

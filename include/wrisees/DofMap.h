@@ -5,6 +5,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "wrisees/Node.h"
+
 namespace wrisees {
 
 class Domain;
@@ -54,6 +56,11 @@ class DofMap {
   /// Node trial response from equation vectors (V, A may be null: left unchanged).
   void setNodeTrial(const Eigen::VectorXd& U, const Eigen::VectorXd* V,
                     const Eigen::VectorXd* A) const;
+  /// One node's trial response, each equation's values with `extra(eq)` added (U), times cv (V)
+  /// and ca (A): the part of a condensed iteration's state not yet in the vectors (§5d).
+  template <class Extra>
+  void setNodeTrial(Node& n, const Eigen::VectorXd& U, const Eigen::VectorXd* V, const Eigen::VectorXd* A,
+                    const Extra& extra, double cv, double ca) const;
   /// Equation vectors from the nodes' committed response.
   void gatherCommitted(Eigen::VectorXd& U, Eigen::VectorXd& V, Eigen::VectorXd& A) const;
   /// Expand an equation vector to the node DOFs of a node (no prescribed part).
@@ -71,5 +78,27 @@ class DofMap {
   std::vector<double> g_;
   std::vector<PenaltyRow> penalty_;
 };
+
+template <class Extra>
+void DofMap::setNodeTrial(Node& n, const Eigen::VectorXd& U, const Eigen::VectorXd* V,
+                          const Eigen::VectorXd* A, const Extra& extra, double cv, double ca) const {
+  const int base = nodeBase(n.tag());
+  for (int k = 0; k < n.ndf(); ++k) {
+    double u = 0.0, v = 0.0, a = 0.0;
+    for (const DofTerm* t = termsBegin(base + k); t != termsEnd(base + k); ++t) {
+      if (t->eq >= 0) {
+        const double e = extra(t->eq);
+        u += t->c * (U[t->eq] + e);
+        if (V) v += t->c * ((*V)[t->eq] + cv * e);
+        if (A) a += t->c * ((*A)[t->eq] + ca * e);
+      } else {
+        u += t->c * g_[-1 - t->eq];
+      }
+    }
+    n.trialDisp[k] = u;
+    if (V) n.trialVel[k] = v;
+    if (A) n.trialAccel[k] = a;
+  }
+}
 
 }  // namespace wrisees

@@ -53,6 +53,32 @@ class LowRankSolve {
   void solve(const Eigen::VectorXd& r, Eigen::VectorXd& x);
   /// The same for an r that is zero outside J (no triangular solves: y = Z r_J).
   void solveOnActiveSet(const Eigen::VectorXd& r, Eigen::VectorXd& x);
+  /// The same, leaving x implicit (docs/fe-core.md §5d): x = Σ_a q_a Z e_a over J, with x_J and
+  /// B x_J formed (what the shortcut residual needs) but not the n-vector. False when q is
+  /// not finite (a diverging iterate).
+  bool solveOnActiveSetImplicit(const Eigen::VectorXd& r);
+  /// The whole x of the last implicit solve.
+  void expandLast(Eigen::VectorXd& x) const;
+  /// The last implicit solve's x at equation eq.
+  double lastAt(int eq) const;
+  /// U += x, V += cv x, A += ca x for the last implicit solve, kept as coefficients of Z's
+  /// columns until flushPending (the vectors given to attachState; V, A when non-zero cv, ca).
+  void addLastToPending(double cv, double ca);
+  /// The pending part of U at equation eq (V's is pendingCv() times it, A's pendingCa()).
+  double pendingAt(int eq) const;
+  double pendingCv() const { return pendCv_; }
+  double pendingCa() const { return pendCa_; }
+  bool hasPending() const { return !pendSlots_.empty(); }
+  /// Add the pending increments into U, V, A (O(n) per pending column).
+  void flushPending();
+  /// Forget them (the state they were for was reverted).
+  void discardPending();
+  /// Where pending increments go: the analysis' equation vectors.
+  void attachState(Eigen::VectorXd* U, Eigen::VectorXd* V, Eigen::VectorXd* A) {
+    stU_ = U;
+    stV_ = V;
+    stA_ = A;
+  }
   /// True when equation eq is in the active set J of the last formation.
   bool inActiveSet(int eq) const { return pos_[eq] >= 0; }
   /// After a solve x = A⁻¹ r: R = r + (B x_J on J) − A x is what the residual's linear part
@@ -144,6 +170,17 @@ class LowRankSolve {
   void capacitanceSolve(const Eigen::Ref<const Eigen::VectorXd>& yJ, Eigen::Ref<Eigen::VectorXd> w);
   /// bx_ = B_true x_J.
   void blockProduct(const Eigen::Ref<const Eigen::VectorXd>& xJ);
+
+  // The last implicit solve: its coefficients and the Z slots they multiply.
+  std::vector<double> lastQ_;
+  std::vector<int> lastSlot_;
+  int lastM_ = 0;
+  // Pending increments: U += Σ pendCoef_[slot] Z(:, slot) (V, A with pendCv_, pendCa_).
+  std::vector<double> pendCoef_;
+  std::vector<char> pendListed_;
+  std::vector<int> pendSlots_;
+  double pendCv_ = 0.0, pendCa_ = 0.0;
+  Eigen::VectorXd *stU_ = nullptr, *stV_ = nullptr, *stA_ = nullptr;
 
   // Column cache of Z: slot k holds A_lin⁻¹ e_{slotEq_[k]}, least recently used evicted.
   Eigen::MatrixXd Z_;
