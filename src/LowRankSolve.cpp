@@ -118,6 +118,7 @@ void LowRankSolve::build(Domain& d, const DofMap& map, const Assembler& all, con
   lastM_ = 0;
   pendCoef_.assign(capacity, 0.0);
   pendListed_.assign(capacity, 0);
+  pendX_.resize(neq_);
   pendSlots_.clear();
   pendSlots_.reserve(capacity);
 }
@@ -504,16 +505,19 @@ double LowRankSolve::pendingAt(int eq) const {
 
 void LowRankSolve::flushPending() {
   if (pendSlots_.empty()) return;
+  // x = Σ c_s Z(:, s) first, then U, V, A: the columns are read once (at 28 spans they are
+  // 8 MB, far from the caches), not once per vector.
+  auto x = pendX_.head(neq_);
+  x.setZero();
   for (int slot : pendSlots_) {
     const double c = pendCoef_[slot];
     pendCoef_[slot] = 0.0;
     pendListed_[slot] = 0;
-    if (c == 0.0) continue;
-    const auto z = Z_.col(slot);
-    stU_->noalias() += c * z;
-    if (pendCv_ != 0.0 && stV_) stV_->noalias() += (pendCv_ * c) * z;
-    if (pendCa_ != 0.0 && stA_) stA_->noalias() += (pendCa_ * c) * z;
+    if (c != 0.0) x.noalias() += c * Z_.col(slot);
   }
+  *stU_ += x;
+  if (pendCv_ != 0.0 && stV_) stV_->noalias() += pendCv_ * x;
+  if (pendCa_ != 0.0 && stA_) stA_->noalias() += pendCa_ * x;
   pendSlots_.clear();
 }
 

@@ -178,6 +178,7 @@ class LowRankSolve {
   // Pending increments: U += Σ pendCoef_[slot] Z(:, slot) (V, A with pendCv_, pendCa_).
   std::vector<double> pendCoef_;
   std::vector<char> pendListed_;
+  Eigen::VectorXd pendX_;
   std::vector<int> pendSlots_;
   double pendCv_ = 0.0, pendCa_ = 0.0;
   Eigen::VectorXd *stU_ = nullptr, *stV_ = nullptr, *stA_ = nullptr;
