@@ -1,7 +1,9 @@
-# The wheelset example (examples/wheelset/wheelset.tcl, CTS) run twice in one go — with the
-# low-rank solve and with `system SparseGeneral -fullFactor` (a KLU refactorisation of all
-# equations per iteration) — printing both wall times, their ratio, the iteration counts and
-# the largest difference of the recorded histories.
+# The wheelset example (examples/wheelset/wheelset.tcl, CTS) run three times in one go — with
+# the low-rank solve and condensed iterations (the default), with the low-rank solve and
+# `-fullIterations` (every correction formed whole and pushed to every node, docs/fe-core.md
+# §5b without §5d), and with `system SparseGeneral -fullFactor` (a KLU refactorisation of all
+# equations per iteration) — printing the wall times, their ratios, the iteration counts and
+# the largest difference of the recorded histories from the full run.
 #
 #   wrisees bench/wheelset_low_rank_vs_full.tcl ?nSteps? ?outDir?
 set nSteps [expr {$argc > 0 ? [lindex $argv 0] : 3000}]
@@ -24,14 +26,18 @@ proc readRows {file} {
   return $rows
 }
 lassign [runExample $outDir/low_rank ""] wLow sLow iLow tLow outLow
+lassign [runExample $outDir/low_rank_full_iterations -fullIterations] wIt sIt iIt tIt outIt
 lassign [runExample $outDir/full -fullFactor] wFull sFull iFull tFull outFull
 puts stdout "| run | steps | iterations | transient wall time (s) | whole script (s) |"
 puts stdout "|---|---|---|---|---|"
-puts stdout "| low-rank update | $sLow | $iLow | $tLow | $wLow |"
+puts stdout "| low-rank update, condensed iterations (default) | $sLow | $iLow | $tLow | $wLow |"
+puts stdout "| low-rank update, full iterations (-fullIterations) | $sIt | $iIt | $tIt | $wIt |"
 puts stdout "| full refactorisation (-fullFactor) | $sFull | $iFull | $tFull | $wFull |"
-puts stdout "\ntransient time full / low-rank: [format %.1f [expr {$tFull / $tLow}]]; whole script: [format %.1f [expr {$wFull / $wLow}]]"
+puts stdout "\ntransient time full / low-rank: [format %.1f [expr {$tFull / $tLow}]]; full iterations / condensed: [format %.2f [expr {$tIt / $tLow}]]; whole script full / low-rank: [format %.1f [expr {$wFull / $wLow}]]"
 foreach line [split $outLow \n] { if {[string match "*time in element*" $line]} { puts stdout "low-rank breakdown: $line" } }
+foreach line [split $outIt \n] { if {[string match "*time in element*" $line]} { puts stdout "full-iterations breakdown: $line" } }
 foreach line [split $outFull \n] { if {[string match "*time in element*" $line]} { puts stdout "full breakdown: $line" } }
+puts stdout "\nlow-rank (condensed) against the full refactorisation:"
 puts stdout "\n| file | column | max abs value | max difference | relative |"
 puts stdout "|---|---|---|---|---|"
 foreach file {left_wheel_disp.out left_wheel_accel.out contact_left.out contact_right.out} {

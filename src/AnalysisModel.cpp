@@ -282,6 +282,15 @@ void AnalysisModel::syncNodes() {
   nodesStale_ = false;
 }
 
+bool AnalysisModel::syncAndCommitNodes() {
+  ScopeTimer timer(times.element);
+  lowRank_.flushPending();
+  if (!nodesStale_ || domain.version() != builtVersion) return false;
+  map.setNodeTrialAndCommit(U, staleRates_ ? &V : nullptr, staleRates_ ? &A : nullptr);
+  nodesStale_ = false;
+  return true;
+}
+
 void AnalysisModel::updateNonlinearFromState(bool withRates) {
   const bool pending = lowRank_.hasPending();
   const double cv = lowRank_.pendingCv(), ca = lowRank_.pendingCa();

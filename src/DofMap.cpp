@@ -275,6 +275,30 @@ void DofMap::setNodeTrial(const Eigen::VectorXd& U, const Eigen::VectorXd* V,
   }
 }
 
+void DofMap::setNodeTrialAndCommit(const Eigen::VectorXd& U, const Eigen::VectorXd* V,
+                                   const Eigen::VectorXd* A) const {
+  int f = 0;
+  for (Node* n : nodeList_) {
+    for (int k = 0; k < n->ndf(); ++k, ++f) {
+      double u = 0.0, v = 0.0, a = 0.0;
+      for (const DofTerm* t = termsBegin(f); t != termsEnd(f); ++t) {
+        if (t->eq >= 0) {
+          u += t->c * U[t->eq];
+          if (V) v += t->c * (*V)[t->eq];
+          if (A) a += t->c * (*A)[t->eq];
+        } else {
+          u += t->c * g_[-1 - t->eq];
+        }
+      }
+      n->trialDisp[k] = n->commitDisp[k] = u;
+      if (V) n->trialVel[k] = n->commitVel[k] = v;
+      else n->commitVel[k] = n->trialVel[k];
+      if (A) n->trialAccel[k] = n->commitAccel[k] = a;
+      else n->commitAccel[k] = n->trialAccel[k];
+    }
+  }
+}
+
 void DofMap::gatherCommitted(Eigen::VectorXd& U, Eigen::VectorXd& V, Eigen::VectorXd& A) const {
   U.setZero(neq_);
   V.setZero(neq_);

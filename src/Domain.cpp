@@ -186,9 +186,10 @@ void Domain::setLoadConst() {
   }
 }
 
-void Domain::commit() {
+void Domain::commit(bool nodesCommitted) {
   refreshLists();
-  for (Node* n : nodeList_) n->commit();
+  if (!nodesCommitted)
+    for (Node* n : nodeList_) n->commit();
   // Linear elements have no history (Element::isLinear): nothing of theirs to commit.
   for (Element* e : historyList_) e->commit();
   committedTime = time;

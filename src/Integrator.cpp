@@ -17,14 +17,17 @@ void Integrator::start(AnalysisModel& m) {
 }
 
 void Integrator::commit(AnalysisModel& m) {
-  m.syncNodes();  // condensed iterations leave nodes and vectors behind (docs/fe-core.md §5d)
+  // Condensed iterations leave nodes and vectors behind (docs/fe-core.md §5d): the vectors
+  // are completed first; the nodes are pushed and committed in one pass unless an element
+  // update needs them pushed before (then the domain commits them as usual).
   m.keepCommittedResidual();
   m.syncElementsForCommit();
+  const bool nodesCommitted = m.syncAndCommitNodes();
   const auto t0 = std::chrono::steady_clock::now();
   m.Uc = m.U;
   m.Vc = m.V;
   m.Ac = m.A;
-  m.domain.commit();
+  m.domain.commit(nodesCommitted);
   m.domain.record();
   m.times.commit += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }

@@ -1,11 +1,13 @@
 # Seven-span simply supported bridge of Gu et al. (2022), Section 3.1, Tables 1-2.
 #
-#   wrisees examples/bridge/seven_span.tcl ?nSteps? ?railElementLength? ?outDir? ?algorithm?
+#   wrisees examples/bridge/seven_span.tcl ?nSteps? ?railElementLength? ?outDir? ?algorithm? ?systemOptions?
 #
 # nSteps   transient steps (default: the whole crossing of the 4-axle load, ~12.4 s)
 # railElementLength   rail element length in m (default 0.6, the fastener spacing)
 # outDir   where recorder files go (default results/seven_span)
 # algorithm   Newton (default) or Linear
+# systemOptions   extra `system UmfPack` options of the transient analysis (e.g. -fullIterations,
+#                 -fullFactor: for timing comparisons; docs/commands.md)
 #
 # Reading of the paper's data (what each table value is taken to mean here):
 #  * Spans: 7 x 32.6 m = 228.2 m, simply supported; 6 piers 8 m high, fixed at the base;
@@ -41,6 +43,7 @@ set nSteps      [expr {$argc > 0 ? [lindex $argv 0] : -1}]
 set le0         [expr {$argc > 1 ? [lindex $argv 1] : 0.6}]
 set outDir      [expr {$argc > 2 ? [lindex $argv 2] : "results/seven_span"}]
 set algo        [expr {$argc > 3 ? [lindex $argv 3] : "Newton"}]
+set sysOpts     [expr {$argc > 4 ? [lindex $argv 4] : ""}]
 file mkdir $outDir
 
 source [file join [file dirname [info script]] seven_span_model.tcl]
@@ -89,7 +92,7 @@ recorder Node -file $outDir/midspan_uz.out -time -node {*}$midNodes -dof 3 disp
 wipeAnalysis
 constraints Transformation
 numberer RCM
-system UmfPack
+system UmfPack {*}$sysOpts
 test NormUnbalance 1.0e-2 10
 algorithm $algo
 integrator Newmark 0.5 0.25

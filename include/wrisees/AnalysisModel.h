@@ -63,6 +63,9 @@ class AnalysisModel {
   /// Add pending corrections to U, V, A and push the trial state to every node (before a
   /// commit, or anything that reads all nodes).
   void syncNodes();
+  /// At the commit: add pending corrections, then push and commit every node in one pass when
+  /// they were behind (true: the domain's commit must leave its nodes alone) — else false.
+  bool syncAndCommitNodes();
   /// Condensed iterations (default on; `system … -fullIterations` turns them off, for
   /// comparison): the corrections after a step's first are kept on the active equations.
   void setCondensedIterations(bool on) { condensed_ = on; }

@@ -56,6 +56,10 @@ class DofMap {
   /// Node trial response from equation vectors (V, A may be null: left unchanged).
   void setNodeTrial(const Eigen::VectorXd& U, const Eigen::VectorXd* V,
                     const Eigen::VectorXd* A) const;
+  /// The same, and commit every node in the same pass (trial and committed response equal;
+  /// V, A null: the trial rates are committed unchanged), what Node::commit then would do.
+  void setNodeTrialAndCommit(const Eigen::VectorXd& U, const Eigen::VectorXd* V,
+                             const Eigen::VectorXd* A) const;
   /// One node's trial response, each equation's values with `extra(eq)` added (U), times cv (V)
   /// and ca (A): the part of a condensed iteration's state not yet in the vectors (§5d).
   template <class Extra>

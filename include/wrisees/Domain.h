@@ -49,7 +49,9 @@ class Domain {
   /// Freeze all existing patterns at their current factor (`loadConst`).
   void setLoadConst();
 
-  void commit();
+  /// nodesCommitted: the analysis has just set and committed every node's response itself
+  /// (DofMap::setNodeTrialAndCommit); only elements and time are committed here.
+  void commit(bool nodesCommitted = false);
   void revertToLastCommit();
   void revertToStart();
   void record();
