@@ -475,12 +475,6 @@ void LowRankSolve::expandLast(Eigen::VectorXd& x) const {
     if (lastQ_[a] != 0.0) x.noalias() += lastQ_[a] * Z_.col(lastSlot_[a]);
 }
 
-double LowRankSolve::lastAt(int eq) const {
-  double v = 0.0;
-  for (int a = 0; a < lastM_; ++a) v += lastQ_[a] * Z_(eq, lastSlot_[a]);
-  return v;
-}
-
 void LowRankSolve::addLastToPending(double cv, double ca) {
   // One (cv, ca) for all pending columns: a change (a new step's Δt) adds the old ones first.
   if (!pendSlots_.empty() && (cv != pendCv_ || ca != pendCa_)) flushPending();

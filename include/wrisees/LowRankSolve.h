@@ -59,8 +59,6 @@ class LowRankSolve {
   bool solveOnActiveSetImplicit(const Eigen::VectorXd& r);
   /// The whole x of the last implicit solve.
   void expandLast(Eigen::VectorXd& x) const;
-  /// The last implicit solve's x at equation eq.
-  double lastAt(int eq) const;
   /// U += x, V += cv x, A += ca x for the last implicit solve, kept as coefficients of Z's
   /// columns until flushPending (the vectors given to attachState; V, A when non-zero cv, ca).
   void addLastToPending(double cv, double ca);
