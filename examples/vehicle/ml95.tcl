@@ -230,5 +230,15 @@ foreach e $ml95(wri) {
 }
 puts "ml95: steps redone with the CTS [dict get $st fallbackSteps] (abandoned iterations [dict get $st abandonedIterations]), BP tangent formations $bpN (all wheels), training [format %.1f $train] s"
 puts "ml95: at t = [getTime %.3f] s: wheelset 1 left wheel lateral [format %.4e [nodeDisp [expr {$ws1 + 1}] 2]] m, car body lateral [format %.4e [nodeDisp $ml95(car) 2]] m"
+# The run in machine-readable form, for the regression report (a Tcl dict).
+set fs [open $outDir/run_summary.tcl w]
+puts $fs [dict create tangent $tangent speed $speed steps $done requested $nSteps iterations $iters \
+    retries $retries substepped $substepped failedStep $failed wall $wall \
+    fallbackSteps [dict get $st fallbackSteps] abandonedIterations [dict get $st abandonedIterations] \
+    bpForms $bpN training $train elementSeconds [dict get $st elementSeconds] \
+    residualSeconds [dict get $st residualSeconds] tangentSeconds [dict get $st tangentSeconds] \
+    solveSeconds [dict get $st solveSeconds] commitSeconds [dict get $st commitSeconds] \
+    lowRankFormations [dict get $st lowRankFormations]]
+close $fs
 puts "ml95: time in element state [format %.2f [dict get $st elementSeconds]] s, residual [format %.2f [dict get $st residualSeconds]] s, tangent + factorisation [format %.2f [dict get $st tangentSeconds]] s, solves [format %.2f [dict get $st solveSeconds]] s, commit + recorders [format %.2f [dict get $st commitSeconds]] s; low-rank formations [dict get $st lowRankFormations] on [dict get $st lowRankEquations] equations (capacitance order [dict get $st capacitanceSize]), linear-part factorisations [dict get $st linearFactorizations]"
 if {$failed} { exit 2 }

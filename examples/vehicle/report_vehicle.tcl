@@ -29,26 +29,28 @@ proc atTimesOf {a b} {
   }
   return $r
 }
-# steps iterations perStep retried substepped wall failure fallbacks abandoned
-proc summary {log} {
-  set r {0 0 0 0 0 0 "no summary line" 0 0}
-  set txt [slurp $log]
-  if {[regexp {ml95 \([^)]*\): (\d+) steps, (\d+) iterations, ([\d.]+) per step, (\d+) steps retried with a line search, (\d+) sub-stepped, wall time ([\d.]+) s( -- step \d+ did not converge)?} $txt -> steps its per retr sub wall tail]} {
-    set r [list $steps $its $per $retr $sub $wall [string trim $tail " -"] 0 0]
+# steps iterations perStep retried substepped wall failure fallbacks abandoned exitStatus, from
+# the run's run_summary.tcl (written by ml95.tcl) and its exit status (compare_cts_bpts).
+proc summary {dir} {
+  set status [expr {[file exists $dir/exit_status] ? [string trim [slurp $dir/exit_status]] : "?"}]
+  if {![file exists $dir/run_summary.tcl]} {
+    return [list 0 0 0 0 0 0 "no run summary (exit status $status)" 0 0 $status]
   }
-  if {[regexp {steps redone with the CTS (\d+) \(abandoned iterations (\d+)\)} $txt -> fb ab]} {
-    lset r 7 $fb; lset r 8 $ab
-  }
-  return $r
+  set d [string trim [slurp $dir/run_summary.tcl]]
+  set steps [dict get $d steps]
+  set failure [expr {[dict get $d failedStep] ? "step [dict get $d failedStep] did not converge" : ""}]
+  return [list $steps [dict get $d iterations] [format %.2f [expr {double([dict get $d iterations]) / max(1, $steps)}]] \
+      [dict get $d retries] [dict get $d substepped] [format %.1f [dict get $d wall]] $failure \
+      [dict get $d fallbackSteps] [dict get $d abandonedIterations] $status]
 }
-foreach v $runs { set S($v) [summary $out/$v.log] }
+foreach v $runs { set S($v) [summary $out/$v] }
 
 set md [open $out/report.md w]
 puts $md "# CTS vs BPTS: the ML95 vehicle over the seven-span bridge at $speed m/s\n"
 puts $md "Produced by `examples/vehicle/compare_cts_bpts` ([clock format [clock seconds] -format %Y-%m-%d]); the model is `examples/vehicle/ml95.tcl` (assumptions in its header and docs/vehicle.md). Every step converges to 0.1 N; a BPTS step that 25 BP iterations do not converge is redone with the CTS (`-fallback 25`) and counted; a step Newton does not converge is retried with a line search, then in 2, 4, 8 sub-steps (counted), and a step none of them converges ends the run. Reused networks: `$wsnets.left|right` (virtual layout)."
 set head "| | [join [lmap v $runs {set label($v)}] { | }] |"
 puts $md "\n$head\n|---[string repeat |--- [llength $runs]]|"
-foreach {name idx} {"steps" 0 "Newton iterations (converged attempts)" 1 "iterations per step" 2 "steps redone with the CTS (fallback)" 7 "iterations of the abandoned BP attempts" 8 "steps retried with a line search" 3 "steps sub-stepped" 4 "wall time \[s\]" 5} {
+foreach {name idx} {"exit status" 9 "steps" 0 "Newton iterations (converged attempts)" 1 "iterations per step" 2 "steps redone with the CTS (fallback)" 7 "iterations of the abandoned BP attempts" 8 "steps retried with a line search" 3 "steps sub-stepped" 4 "wall time \[s\]" 5} {
   puts $md "| $name | [join [lmap v $runs {lindex $S($v) $idx}] { | }] |"
 }
 lassign $S(cts) cs - - - - cw
@@ -69,22 +71,19 @@ foreach pat {{ml95: static wheel loads[^\n]*} {ml95: sum of wheel loads[^\n]*} {
   if {[regexp $pat $txt line]} { puts $md "\n`[string range $line 6 end]` (CTS run)" }
 }
 
-# --- timing, when the CTS and the vehicle-trained BPTS were rerun back to back (timing_*.log) ---
-proc phases {log} {
-  set txt [slurp $log]
-  set r {}
-  if {[regexp {time in element state ([\d.]+) s, residual ([\d.]+) s, tangent \+ factorisation ([\d.]+) s, solves ([\d.]+) s, commit \+ recorders ([\d.]+) s} $txt -> e res tan sol com]} {
-    set r [list $e $res $tan $sol $com]
-  }
-  return $r
+# --- timing: the CTS and the vehicle-trained BPTS rerun back to back into $out/timing_cts and
+# $out/timing_bp_own (ml95.tcl run folders; by hand, with nothing else running) ---
+proc phases {dir} {
+  set d [string trim [slurp $dir/run_summary.tcl]]
+  return [lmap k {elementSeconds residualSeconds tangentSeconds solveSeconds commitSeconds} {format %.2f [dict get $d $k]}]
 }
-if {[file exists $out/timing_cts.log] && [file exists $out/timing_bp_own.log]} {
+if {[file exists $out/timing_cts/run_summary.tcl] && [file exists $out/timing_bp_own/run_summary.tcl]} {
   puts $md "\n## Run time, CTS and BPTS back to back\n"
   puts $md "The wall times above come from runs that shared the 2 cores with training and other runs. Rerun one after the other with nothing else running (`timing_cts`, `timing_bp_own`; same networks):\n"
   puts $md "| | steps | iterations per step | wall time \[s\] | element \[s\] | residual \[s\] | tangent + capacitance LU \[s\] | solves \[s\] | commit \[s\] | ms per iteration |\n|---|---|---|---|---|---|---|---|---|---|"
   foreach {v name} {timing_cts CTS timing_bp_own "BPTS, vehicle-trained"} {
-    lassign [summary $out/$v.log] st it per - - wall
-    lassign [phases $out/$v.log] e res tan sol com
+    lassign [summary $out/$v] st it per - - wall
+    lassign [phases $out/$v] e res tan sol com
     puts $md "| $name | $st | $per | $wall | $e | $res | $tan | $sol | $com | [expr {$it > 0 ? [format %.3f [expr {1000.0 * $wall / $it}]] : "-"}] |"
     set timing($v) [list $st $wall]
   }
