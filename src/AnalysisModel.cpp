@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 
 #include "wrisees/Domain.h"
@@ -285,7 +286,11 @@ void AnalysisModel::syncNodes() {
 bool AnalysisModel::syncAndCommitNodes() {
   ScopeTimer timer(times.element);
   lowRank_.flushPending();
-  if (!nodesStale_ || domain.version() != builtVersion) return false;
+  if (!nodesStale_) return false;
+  // Nodes are behind only between a predictor and its commit, inside one analyze step: the
+  // domain cannot have changed (its map would be stale); never commit them silently wrong.
+  if (domain.version() != builtVersion)
+    throw std::logic_error("analysis: the model changed during a step while its nodes were behind");
   map.setNodeTrialAndCommit(U, staleRates_ ? &V : nullptr, staleRates_ ? &A : nullptr);
   nodesStale_ = false;
   return true;
