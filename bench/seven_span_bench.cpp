@@ -1,6 +1,7 @@
 // Where the time of a seven-span bridge step goes: assembly of the tangent and of the
 // residual, numeric factorisation, solve, and whole Newmark steps (Linear and Newton).
 #include <benchmark/benchmark.h>
+#include <Eigen/CholmodSupport>
 #include <tcl.h>
 
 #include <cstdio>
@@ -92,6 +93,30 @@ void BM_SpMVRows(benchmark::State& st) {
   setCounters(st);
 }
 
+// The constant SPD matrix of a linear model is solved thousands of times: CHOLMOD's supernodal
+// factor (BLAS-2 per supernode) against its simplicial one (plain loops), one solve each.
+template <class Factor>
+void solveWith(benchmark::State& st) {
+  auto& m = model().am();
+  m.assembler.assembleMatrix(1.0, 2000.0, 4.0e6, wrisees::TangentKind::Current);
+  Factor f;
+  f.compute(m.assembler.matrix());
+  m.R.setOnes();
+  for (auto _ : st) {
+    m.dU = f.solve(m.R);
+    benchmark::DoNotOptimize(m.dU.data());
+  }
+}
+void BM_SolveCholmodSupernodal(benchmark::State& st) {
+  solveWith<Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower>>(st);
+}
+void BM_SolveCholmodSimplicialLLT(benchmark::State& st) {
+  solveWith<Eigen::CholmodSimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower>>(st);
+}
+void BM_SolveCholmodSimplicialLDLT(benchmark::State& st) {
+  solveWith<Eigen::CholmodSimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower>>(st);
+}
+
 void BM_UpdateElements(benchmark::State& st) {
   auto& m = model().am();
   for (auto _ : st) m.pushTrial(true);
@@ -115,6 +140,9 @@ BENCHMARK(BM_AssembleTangent)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AssembleResidual)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Factorize)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Solve)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SolveCholmodSupernodal)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SolveCholmodSimplicialLLT)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SolveCholmodSimplicialLDLT)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SpMVColumns)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SpMVRows)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_UpdateElements)->Unit(benchmark::kMillisecond);

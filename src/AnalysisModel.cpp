@@ -395,7 +395,7 @@ void AnalysisModel::formAndFactor(double c1, double c2, double c3, TangentKind k
 }
 
 bool AnalysisModel::factorConstantSPD(const Eigen::SparseMatrix<double>& A) {
-  if (!spd_) spd_ = makeLinearSolver("SparseSPD");
+  if (!spd_) spd_ = makeConstantSPDSolver();
   if (!spdAnalyzed_) {
     spd_->analyzePattern(A);
     spdAnalyzed_ = true;

@@ -4,6 +4,7 @@
 #include <Eigen/Dense>
 #include <Eigen/UmfPackSupport>
 #include <limits>
+#include <stdexcept>
 
 #include "wrisees/Error.h"
 
@@ -28,14 +29,36 @@ class UmfPackLUWithInfo : public Eigen::UmfPackLU<Eigen::SparseMatrix<double>> {
   }
 };
 
-/// CHOLMOD's own rcond estimate of the factor (Eigen does not expose it).
-class CholmodLLTWithInfo : public Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> {
+/// CHOLMOD's own rcond estimate of the factor (Eigen does not expose it), and a solve that
+/// reuses CHOLMOD's workspaces (cholmod_solve2) instead of allocating a result per call.
+template <class Base>
+class CholmodLLTWithInfo : public Base {
  public:
+  CholmodLLTWithInfo() = default;
+  CholmodLLTWithInfo(const CholmodLLTWithInfo&) = delete;
+  CholmodLLTWithInfo& operator=(const CholmodLLTWithInfo&) = delete;
+  ~CholmodLLTWithInfo() {
+    for (cholmod_dense** d : {&x_, &y_, &e_})
+      if (*d) cholmod_free_dense(d, &this->cholmod());
+  }
   double rcond() const {
     auto& self = const_cast<CholmodLLTWithInfo&>(*this);
     return this->m_cholmodFactor ? cholmod_rcond(this->m_cholmodFactor, &self.cholmod()) : 1.0;
   }
+  /// x = A⁻¹ b with the current factor (one column).
+  void solveInto(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+    cholmod_dense B = Eigen::viewAsCholmod(const_cast<Eigen::VectorXd&>(b));
+    if (!cholmod_solve2(CHOLMOD_A, this->m_cholmodFactor, &B, nullptr, &x_, nullptr, &y_, &e_,
+                        &this->cholmod()))
+      throw std::runtime_error("CHOLMOD: the solve failed (out of memory)");
+    x = Eigen::Map<const Eigen::VectorXd>(static_cast<const double*>(x_->x), b.size());
+  }
+
+ private:
+  cholmod_dense *x_ = nullptr, *y_ = nullptr, *e_ = nullptr;
 };
+using SupernodalLLT = Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower>;
+using SimplicialLLT = Eigen::CholmodSimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower>;
 
 /// UMFPACK sparse LU: general (nonsymmetric) matrices.
 class UmfpackSolver : public LinearSolver {
@@ -57,7 +80,12 @@ class UmfpackSolver : public LinearSolver {
   UmfPackLUWithInfo lu_;
 };
 
-/// CHOLMOD supernodal Cholesky: symmetric positive definite matrices (lower triangle).
+/// CHOLMOD Cholesky: symmetric positive definite matrices (lower triangle). Supernodal for the
+/// `system` names; simplicial for a constant matrix solved thousands of times
+/// (makeConstantSPDSolver): these matrices are narrow-banded with small supernodes, whose
+/// per-supernode BLAS-2 calls made the supernodal solve 1.7× slower (bench_seven_span
+/// BM_SolveCholmod*: 380 against 220 µs on the seven-span matrix; docs/fe-core.md §6).
+template <class Factor>
 class CholmodSolver : public LinearSolver {
  public:
   // Failures are reported by the caller (an error, or another solver for the low-rank split's
@@ -68,14 +96,14 @@ class CholmodSolver : public LinearSolver {
     llt_.factorize(A);
     return llt_.info() == Eigen::Success;
   }
-  void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override { x = llt_.solve(b); }
+  void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override { llt_.solveInto(b, x); }
   void solveInPlace(Eigen::Ref<Eigen::MatrixXd> X) override { X = llt_.solve(Eigen::MatrixXd(X)); }
   bool requiresSymmetric() const override { return true; }
   double rcondEstimate() const override { return llt_.rcond(); }
-  void solveTransposed(const Eigen::VectorXd& b, Eigen::VectorXd& x) override { x = llt_.solve(b); }
+  void solveTransposed(const Eigen::VectorXd& b, Eigen::VectorXd& x) override { llt_.solveInto(b, x); }
 
  private:
-  CholmodLLTWithInfo llt_;
+  CholmodLLTWithInfo<Factor> llt_;
 };
 
 /// KLU sparse LU (SuiteSparse): symbolic analysis once, then klu_refactor with the kept
@@ -203,6 +231,12 @@ double LinearSolver::conditionEstimate(const Eigen::SparseMatrix<double>& A) {
   return normA * est;
 }
 
+std::unique_ptr<LinearSolver> makeConstantSPDSolver() {
+  auto s = std::make_unique<CholmodSolver<SimplicialLLT>>();
+  s->name = "SparseSPD";
+  return s;
+}
+
 std::unique_ptr<LinearSolver> makeLinearSolver(const std::string& name) {
   std::unique_ptr<LinearSolver> s;
   if (name == "UmfPack" || name == "Umfpack" || name == "BandGeneral" || name == "BandGEN" ||
@@ -211,7 +245,7 @@ std::unique_ptr<LinearSolver> makeLinearSolver(const std::string& name) {
   else if (name == "SparseGeneral" || name == "SuperLU" || name == "SparseGEN" || name == "KLU")
     s = std::make_unique<KluSolver>();
   else if (name == "ProfileSPD" || name == "BandSPD" || name == "SparseSPD" || name == "SparseSYM")
-    s = std::make_unique<CholmodSolver>();
+    s = std::make_unique<CholmodSolver<SupernodalLLT>>();
   else if (name == "FullGeneral" || name == "FullGEN")
     s = std::make_unique<DenseSolver>();
   else

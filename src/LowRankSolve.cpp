@@ -67,7 +67,7 @@ void LowRankSolve::build(Domain& d, const DofMap& map, const Assembler& all, con
 
   linear_.build(d, map, AssemblyPart::LinearOnly);
   general_ = makeLinearSolver(solverName);
-  if (!general_->requiresSymmetric()) spd_ = makeLinearSolver("SparseSPD");
+  if (!general_->requiresSymmetric()) spd_ = makeConstantSPDSolver();
   int maxSize = 0, maxTerms = 0, maxGroup = 1, sumCols = 0;
   for (const NonlinearElement& ne : nonlinear_) {
     maxSize = std::max(maxSize, ne.size);

@@ -36,5 +36,9 @@ class LinearSolver {
 
 /// `system` name -> solver; throws InputError for unknown names.
 std::unique_ptr<LinearSolver> makeLinearSolver(const std::string& name);
+/// CHOLMOD for a constant SPD matrix factorised once and solved many times (a linear model's
+/// effective matrix, the low-rank split's linear part): simplicial, whose solves are faster
+/// here than the supernodal factor the `system` names get (docs/fe-core.md §6).
+std::unique_ptr<LinearSolver> makeConstantSPDSolver();
 
 }  // namespace wrisees
