@@ -143,16 +143,7 @@ void AnalysisModel::pushPredictor(bool withRates) {
   loadsAssembled_ = false;  // the integrator applied this step's loads just before
   if (committedResidualUsable() && sameBits(U, Ur_)) {
     ScopeTimer timer(times.element);
-    if (condensed_) {
-      // Only the nonlinear elements read nodes before the commit (§5d).
-      nodesStale_ = true;
-      staleRates_ = withRates;
-      if (!assembler.allLinear()) updateNonlinearFromState(withRates);
-    } else {
-      map.setNodeTrial(U, withRates ? &V : nullptr, withRates ? &A : nullptr);
-      nodesStale_ = false;
-      if (!assembler.allLinear()) lowRank_.updateNonlinearElements();
-    }
+    pushForShortcut(withRates, !assembler.allLinear());
     linearStale_ = true;
     fullExact_ = assembler.allLinear();
     syncValid_ = false;
@@ -259,19 +250,24 @@ void AnalysisModel::pushCorrection(bool withRates, double c1, double c2, double 
   ScopeTimer timer(times.element);
   residualAtState_ = false;
   fullExact_ = !lowRankActive_;
-  if (condensed_) {
-    nodesStale_ = true;
-    staleRates_ = withRates;
-    if (!fullExact_) updateNonlinearFromState(withRates);
-  } else {
-    map.setNodeTrial(U, withRates ? &V : nullptr, withRates ? &A : nullptr);
-    nodesStale_ = false;
-    if (!fullExact_) lowRank_.updateNonlinearElements();
-  }
+  pushForShortcut(withRates, !fullExact_);
   linearStale_ = true;
   syncValid_ = false;
   xValid_ = false;
   correctionExact_ = true;
+}
+
+void AnalysisModel::pushForShortcut(bool withRates, bool updateNonlinear) {
+  if (condensed_) {
+    // Only the nonlinear elements read nodes before the commit (§5d).
+    nodesStale_ = true;
+    staleRates_ = withRates;
+    if (updateNonlinear) updateNonlinearFromState(withRates);
+  } else {
+    map.setNodeTrial(U, withRates ? &V : nullptr, withRates ? &A : nullptr);
+    nodesStale_ = false;
+    if (updateNonlinear) lowRank_.updateNonlinearElements();
+  }
 }
 
 void AnalysisModel::syncNodes() {
@@ -338,9 +334,7 @@ void AnalysisModel::applyCorrection(bool withRates, double c1, double c2, double
     lowRank_.addLastToPending(withRates ? c2 : 0.0, withRates ? c3 : 0.0);
     residualAtState_ = false;
     fullExact_ = false;
-    nodesStale_ = true;
-    staleRates_ = withRates;
-    updateNonlinearFromState(withRates);
+    pushForShortcut(withRates, true);  // condensed_ holds: the solve left it implicit
     linearStale_ = true;
     syncValid_ = false;
     xValid_ = false;

@@ -258,16 +258,8 @@ void DofMap::setNodeTrial(const Eigen::VectorXd& U, const Eigen::VectorXd* V,
   int f = 0;
   for (Node* n : nodeList_) {
     for (int k = 0; k < n->ndf(); ++k, ++f) {
-      double u = 0.0, v = 0.0, a = 0.0;
-      for (const DofTerm* t = termsBegin(f); t != termsEnd(f); ++t) {
-        if (t->eq >= 0) {
-          u += t->c * U[t->eq];
-          if (V) v += t->c * (*V)[t->eq];
-          if (A) a += t->c * (*A)[t->eq];
-        } else {
-          u += t->c * g_[-1 - t->eq];
-        }
-      }
+      double u, v, a;
+      dofValues(f, U, V, A, NoExtra{}, 0.0, 0.0, u, v, a);
       n->trialDisp[k] = u;
       if (V) n->trialVel[k] = v;
       if (A) n->trialAccel[k] = a;
@@ -280,21 +272,11 @@ void DofMap::setNodeTrialAndCommit(const Eigen::VectorXd& U, const Eigen::Vector
   int f = 0;
   for (Node* n : nodeList_) {
     for (int k = 0; k < n->ndf(); ++k, ++f) {
-      double u = 0.0, v = 0.0, a = 0.0;
-      for (const DofTerm* t = termsBegin(f); t != termsEnd(f); ++t) {
-        if (t->eq >= 0) {
-          u += t->c * U[t->eq];
-          if (V) v += t->c * (*V)[t->eq];
-          if (A) a += t->c * (*A)[t->eq];
-        } else {
-          u += t->c * g_[-1 - t->eq];
-        }
-      }
+      double u, v, a;
+      dofValues(f, U, V, A, NoExtra{}, 0.0, 0.0, u, v, a);
       n->trialDisp[k] = n->commitDisp[k] = u;
-      if (V) n->trialVel[k] = n->commitVel[k] = v;
-      else n->commitVel[k] = n->trialVel[k];
-      if (A) n->trialAccel[k] = n->commitAccel[k] = a;
-      else n->commitAccel[k] = n->trialAccel[k];
+      n->commitVel[k] = V ? (n->trialVel[k] = v) : n->trialVel[k];
+      n->commitAccel[k] = A ? (n->trialAccel[k] = a) : n->trialAccel[k];
     }
   }
 }

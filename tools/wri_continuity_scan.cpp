@@ -250,10 +250,18 @@ int main(int argc, char** argv) {
     const int n = argc > 2 ? std::atoi(argv[2]) : 1000;
     const unsigned seed = argc > 3 ? static_cast<unsigned>(std::atoi(argv[3])) : 1u;
     if (n < 1) {
-      std::fprintf(stderr, "usage: wri_continuity_scan paths [nPaths >= 1] [seed] [csv file]\n");
+      std::fprintf(stderr, "usage: wri_continuity_scan paths [nPaths >= 1] [seed] [csv file or -] [yawMax mrad >= 0]\n");
       return 2;
     }
-    if (argc > 5) gYawMax = std::atof(argv[5]) * 1e-3;
+    if (argc > 5) {
+      char* end = nullptr;
+      const double mrad = std::strtod(argv[5], &end);
+      if (end == argv[5] || *end != '\0' || !(mrad >= 0.0) || !std::isfinite(mrad)) {
+        std::fprintf(stderr, "wri_continuity_scan paths: yawMax must be a number of mrad >= 0, got '%s'\n", argv[5]);
+        return 2;
+      }
+      gYawMax = mrad * 1e-3;
+    }
     const bool csv = argc > 4 && std::string(argv[4]) != "-";
     return paths(n, seed, csv ? argv[4] : nullptr);
   }

@@ -222,11 +222,13 @@ struct WheelPoint {
 };
 /// The common part of both forms: given the point at theta* fixed (l0, z0, the rail there and
 /// the theta-derivatives Lt, Zt of its coordinates), theta* with its AD step, the point moved
-/// with it, the overlap at theta* fixed and the rail at the moved point. Returns theta* - value.
+/// with it, the overlap at theta* fixed and the rail at the moved point; slope0, the rail's
+/// slope at the fixed point (for the overlap's s-derivative). Returns theta* - value.
 template <class T>
 T followTheta(WheelPoint<T>& w, const Profile::Value& hv, const T& l0, const T& z0, const T& Lt, const T& Zt,
-              const Envelope& ev) {
+              const Envelope& ev, T& slope0) {
   const Jet<T> h0 = jetOf(hv, l0);
+  slope0 = h0.f1;
   const T gt = h0.f1 * Lt - Zt;
   w.theta = ev.theta - (gt - valueOf(gt)) / ev.gtt;
   const T dth = w.theta - ev.theta;  // value 0: only its derivatives matter
@@ -256,9 +258,10 @@ WheelPoint<T> wheelPointAt(const ContactSetup& s, const Pose<T>& p, const S& sw,
   }
   w.onRail = true;
   const Profile::Value hv = s.rail->eval(valueOf(l0));
-  const T dth = followTheta(w, hv, l0, z0, T(p.M.row(1).dot(bt)), T(p.M.row(2).dot(bt)), ev);
+  T slope0;
+  const T dth = followTheta(w, hv, l0, z0, T(p.M.row(1).dot(bt)), T(p.M.row(2).dot(bt)), ev, slope0);
   w.x = x0 + valueOf(p.M.row(0).dot(bt)) * dth;
-  w.gs = (hv.f1 + hv.f2 * (l0 - valueOf(l0))) * p.M.row(1).dot(bs) - p.M.row(2).dot(bs) + ev.gst * dth;
+  w.gs = slope0 * p.M.row(1).dot(bs) - p.M.row(2).dot(bs) + ev.gst * dth;
   return w;
 }
 
@@ -284,10 +287,11 @@ WheelPoint<T> wheelPointFixed(const ContactSetup& s, const Pose<T>& p, double sw
   }
   w.onRail = true;
   const Profile::Value hv = s.rail->eval(valueOf(l0));
-  const T dth = followTheta(w, hv, l0, z0, row(1, bt), row(2, bt), ev);
+  T slope0;
+  const T dth = followTheta(w, hv, l0, z0, row(1, bt), row(2, bt), ev, slope0);
   if (withSlope) {
     const double bs[3] = {-F.f1 * sn, 1.0, -F.f1 * c};
-    w.gs = (hv.f1 + hv.f2 * (l0 - valueOf(l0))) * row(1, bs) - row(2, bs) + ev.gst * dth;
+    w.gs = slope0 * row(1, bs) - row(2, bs) + ev.gst * dth;
   } else {
     w.gs = T(0.0);
   }

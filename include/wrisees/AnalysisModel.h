@@ -198,6 +198,10 @@ class AnalysisModel {
   long condensedCorrections_ = 0;
   std::vector<Element*> nonlinearElements_;
   std::vector<Node*> nodeScratch_;
+  /// The node push of the shortcut paths (a kept predictor, an exact correction): with
+  /// condensed iterations only the nonlinear elements' nodes, else every node; then those
+  /// elements are updated when updateNonlinear.
+  void pushForShortcut(bool withRates, bool updateNonlinear);
   /// Push the nonlinear elements' active nodes (pending parts included) and update those
   /// elements; again for an element whose active nodes moved in its update.
   void updateNonlinearFromState(bool withRates);

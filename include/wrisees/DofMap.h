@@ -2,6 +2,7 @@
 // of equations (Plain, Transformation) or keeps all DOFs free (Penalty). docs/fe-core.md §2.
 #pragma once
 #include <Eigen/Dense>
+#include <type_traits>
 #include <unordered_map>
 #include <vector>
 
@@ -71,6 +72,16 @@ class DofMap {
   void expandToNode(const Eigen::VectorXd& x, const Node& n, Eigen::VectorXd& out) const;
 
  private:
+  /// No pending part (the whole-model pushes): the plain sums, no added zeros.
+  struct NoExtra {
+    double operator()(int) const { return 0.0; }
+  };
+  /// Node DOF `flat`'s displacement, velocity and acceleration from the equation vectors (V, A
+  /// null: v, a untouched), each equation's values with extra(eq), cv·extra, ca·extra added.
+  template <class Extra>
+  void dofValues(int flat, const Eigen::VectorXd& U, const Eigen::VectorXd* V, const Eigen::VectorXd* A,
+                 const Extra& extra, double cv, double ca, double& u, double& v, double& a) const;
+
   int neq_ = 0;
   std::vector<Node*> nodeList_;
   std::unordered_map<int, int> nodeBase_;
@@ -84,21 +95,32 @@ class DofMap {
 };
 
 template <class Extra>
+void DofMap::dofValues(int flat, const Eigen::VectorXd& U, const Eigen::VectorXd* V, const Eigen::VectorXd* A,
+                       const Extra& extra, double cv, double ca, double& u, double& v, double& a) const {
+  u = v = a = 0.0;
+  for (const DofTerm* t = termsBegin(flat); t != termsEnd(flat); ++t) {
+    if (t->eq < 0) {
+      u += t->c * g_[-1 - t->eq];
+    } else if constexpr (std::is_same_v<Extra, NoExtra>) {
+      u += t->c * U[t->eq];
+      if (V) v += t->c * (*V)[t->eq];
+      if (A) a += t->c * (*A)[t->eq];
+    } else {
+      const double e = extra(t->eq);
+      u += t->c * (U[t->eq] + e);
+      if (V) v += t->c * ((*V)[t->eq] + cv * e);
+      if (A) a += t->c * ((*A)[t->eq] + ca * e);
+    }
+  }
+}
+
+template <class Extra>
 void DofMap::setNodeTrial(Node& n, const Eigen::VectorXd& U, const Eigen::VectorXd* V,
                           const Eigen::VectorXd* A, const Extra& extra, double cv, double ca) const {
   const int base = nodeBase(n.tag());
   for (int k = 0; k < n.ndf(); ++k) {
-    double u = 0.0, v = 0.0, a = 0.0;
-    for (const DofTerm* t = termsBegin(base + k); t != termsEnd(base + k); ++t) {
-      if (t->eq >= 0) {
-        const double e = extra(t->eq);
-        u += t->c * (U[t->eq] + e);
-        if (V) v += t->c * ((*V)[t->eq] + cv * e);
-        if (A) a += t->c * ((*A)[t->eq] + ca * e);
-      } else {
-        u += t->c * g_[-1 - t->eq];
-      }
-    }
+    double u, v, a;
+    dofValues(base + k, U, V, A, extra, cv, ca, u, v, a);
     n.trialDisp[k] = u;
     if (V) n.trialVel[k] = v;
     if (A) n.trialAccel[k] = a;

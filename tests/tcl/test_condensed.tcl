@@ -3,28 +3,8 @@
 # every node pushed each iteration) for every algorithm and test kind, across a change of dt,
 # after a failed step (its pending corrections must be dropped, not added later), for an
 # all-linear model (nodes pushed once per step) and for the wheelset's two WRI elements.
-source testlib.tcl
+source testlib.tcl  ;# also beamWithColumn, compareHistories
 
-# 40 linear beam elements and one P-Delta column under mid-span (the state-dependent element);
-# withColumn 2 adds a strongly nonlinear damper (F = C |v|^1.5) at node 31.
-proc beamWithColumn {withColumn} {
-  wipe
-  model BasicBuilder -ndm 2 -ndf 3
-  for {set i 0} {$i <= 40} {incr i} { node [expr {$i + 1}] [expr {$i * 0.5}] 0.0 -mass 50 50 0 }
-  fix 1 1 1 0; fix 41 0 1 0
-  node 100 10.0 -4.0; fix 100 1 1 1
-  geomTransf Linear 1; geomTransf PDelta 2
-  for {set i 1} {$i <= 40} {incr i} {
-    element elasticBeamColumn $i $i [expr {$i + 1}] 0.02 2e11 4e-4 1
-  }
-  if {$withColumn} { element elasticBeamColumn 200 100 21 0.004 2e11 2e-6 2 }
-  if {$withColumn == 2} {
-    node 101 15.0 0.0; fix 101 1 1 1
-    uniaxialMaterial Viscous 7 1e5 1.5
-    element zeroLength 300 101 31 -mat 7 -dir 2
-  }
-  rayleigh 0.1 0 0.0002 0
-}
 proc run {algo testKind sysOpts {dts 0.002} {withColumn 1} {failAt -1}} {
   beamWithColumn $withColumn
   timeSeries Path 1 -dt 0.01 -values {0 1 0.5 -1 0 0.3 0 1}
@@ -54,20 +34,12 @@ proc run {algo testKind sysOpts {dts 0.002} {withColumn 1} {failAt -1}} {
   }
   return [list $h [analysisStats]]
 }
-proc compareHistories {what h ref} {
-  set scale 0.0
-  foreach v $ref { set scale [expr {max($scale, abs($v))}] }
-  assertTrue "$what moves" {$scale > 1e-5}
-  set worst 0.0
-  foreach a $h b $ref { set worst [expr {max($worst, abs($a - $b))}] }
-  assertTrue "$what: same history as -fullIterations (max diff $worst of $scale)" {$worst <= 1e-9 * $scale}
-}
 
 foreach algo {Newton ModifiedNewton KrylovNewton NewtonLineSearch} {
   foreach testKind {NormUnbalance NormDispIncr EnergyIncr} {
     lassign [run $algo $testKind -fullIterations] ref refStats
     lassign [run $algo $testKind ""] h st
-    compareHistories "$algo/$testKind" $h $ref
+    compareHistories "$algo/$testKind" $h $ref -fullIterations
     assertTrue "$algo/$testKind: same iterations ([dict get $st iterations] vs [dict get $refStats iterations])" \
         {[dict get $st iterations] == [dict get $refStats iterations]}
     assertTrue "$algo/$testKind: -fullIterations condenses nothing" {[dict get $refStats condensedCorrections] == 0}
@@ -83,17 +55,17 @@ foreach algo {Newton ModifiedNewton KrylovNewton NewtonLineSearch} {
 # columns the pending corrections need (they are added first).
 lassign [run Newton NormUnbalance -fullIterations {0.002 0.0018}] ref refStats
 lassign [run Newton NormUnbalance "" {0.002 0.0018}] h st
-compareHistories "Newton, changing dt" $h $ref
+compareHistories "Newton, changing dt" $h $ref -fullIterations
 assertTrue "changing dt: corrections condensed" {[dict get $st condensedCorrections] >= 30}
 # A failed step in the middle.
 lassign [run Newton NormUnbalance -fullIterations 0.002 2 25] ref refStats
 lassign [run Newton NormUnbalance "" 0.002 2 25] h st
-compareHistories "Newton, nonlinear damper, a failed step at 25" $h $ref
+compareHistories "Newton, nonlinear damper, a failed step at 25" $h $ref -fullIterations
 assertTrue "nonlinear damper: corrections condensed" {[dict get $st condensedCorrections] >= 30}
 # All-linear: no condensed correction, but the nodes are pushed once per step.
 lassign [run Newton NormUnbalance -fullIterations 0.002 0] ref refStats
 lassign [run Newton NormUnbalance "" 0.002 0] h st
-compareHistories "all-linear" $h $ref
+compareHistories "all-linear" $h $ref -fullIterations
 assertTrue "all-linear: nothing to condense" {[dict get $st condensedCorrections] == 0}
 
 # The wheelset example (two WRI elements on the seven-span bridge): recorded histories and

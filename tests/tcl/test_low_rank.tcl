@@ -5,20 +5,6 @@
 # split); and the counters that show which path ran.
 source testlib.tcl
 
-# 40 linear beam elements on 41 nodes (123 equations) and one P-Delta column under mid-span.
-proc beamWithColumn {} {
-  wipe
-  model BasicBuilder -ndm 2 -ndf 3
-  for {set i 0} {$i <= 40} {incr i} { node [expr {$i + 1}] [expr {$i * 0.5}] 0.0 -mass 50 50 0 }
-  fix 1 1 1 0; fix 41 0 1 0
-  node 100 10.0 -4.0; fix 100 1 1 1
-  geomTransf Linear 1; geomTransf PDelta 2
-  for {set i 1} {$i <= 40} {incr i} {
-    element elasticBeamColumn $i $i [expr {$i + 1}] 0.02 2e11 4e-4 1
-  }
-  element elasticBeamColumn 200 100 21 0.004 2e11 2e-6 2
-  rayleigh 0.1 0 0.0002 0
-}
 proc transient {algo system {sysOpts ""} {dts 0.002}} {
   beamWithColumn
   timeSeries Path 1 -dt 0.01 -values {0 1 0.5 -1 0 0.3 0 1}
@@ -34,19 +20,11 @@ proc transient {algo system {sysOpts ""} {dts 0.002}} {
   }
   return [list $h [analysisStats]]
 }
-proc compareHistories {what h ref} {
-  set scale 0.0
-  foreach v $ref { set scale [expr {max($scale, abs($v))}] }
-  assertTrue "$what moves" {$scale > 1e-5}
-  set worst 0.0
-  foreach a $h b $ref { set worst [expr {max($worst, abs($a - $b))}] }
-  assertTrue "$what equals the full factorisation (max diff $worst of $scale)" {$worst <= 1e-9 * $scale}
-}
 
 foreach algo {Newton ModifiedNewton KrylovNewton NewtonLineSearch {Newton -initialThenCurrent}} {
   lassign [transient $algo UmfPack -fullFactor] ref refStats
   lassign [transient $algo UmfPack] h st
-  compareHistories "$algo" $h $ref
+  compareHistories "$algo" $h $ref "the full factorisation"
   assertTrue "$algo: the full run used no low-rank formation" {[dict get $refStats lowRankFormations] == 0}
   assertTrue "$algo: the low-rank run formed through the update" {[dict get $st lowRankFormations] > 0}
   assertTrue "$algo: one linear factorisation for the whole run" {[dict get $st linearFactorizations] == 1}
@@ -58,14 +36,14 @@ foreach algo {Newton ModifiedNewton KrylovNewton NewtonLineSearch {Newton -initi
 foreach algo {{Newton -factorOnce} ModifiedNewton} {
   lassign [transient $algo UmfPack -fullFactor {0.002 0.0018}] ref refStats
   lassign [transient $algo UmfPack "" {0.002 0.0018}] h st
-  compareHistories "$algo, changing dt" $h $ref
+  compareHistories "$algo, changing dt" $h $ref "the full factorisation"
 }
 # The same with the other solver kinds (ProfileSPD: the P-Delta block is symmetric).
 lassign [transient Newton UmfPack -fullFactor] ref refStats
 assertTrue "full run refactorises every iteration" {[dict get $refStats factorizations] == [dict get $refStats iterations]}
 foreach system {SparseGeneral ProfileSPD FullGeneral BandGeneral} {
   lassign [transient Newton $system] h st
-  compareHistories "Newton/$system" $h $ref
+  compareHistories "Newton/$system" $h $ref "the full factorisation"
   assertTrue "$system: no full factorisation" {[dict get $st factorizations] == 0}
 }
 
@@ -98,7 +76,7 @@ proc incremental {withColumn sysOpts} {
 foreach withColumn {1 0} what {"P-Delta column (low-rank)" "all-linear"} {
   lassign [incremental $withColumn -fullFactor] ref refStats
   lassign [incremental $withColumn ""] h st
-  compareHistories "incremental first residual, $what" $h $ref
+  compareHistories "incremental first residual, $what" $h $ref "the full factorisation"
   # With the column a wrong first residual would still converge (the accepted residual is
   # assembled), in more iterations: they must be the same. (All-linear, -fullFactor assembles
   # the residual after each exact solve, whose round-off sometimes costs a second iteration
@@ -149,13 +127,13 @@ proc lazy {sysOpts tag withRecorder} {
 }
 lassign [lazy -fullFactor full 0] ref refStats
 lassign [lazy "" lazy 0] out st
-compareHistories "element forces and reactions read after lazy commits" $out $ref
+compareHistories "element forces and reactions read after lazy commits" $out $ref "the full factorisation"
 lazy -fullFactor full 1
 lazy "" lazy 1
 set recFull [readRows $::outDir/lazy_full.out]
 set recLazy [readRows $::outDir/lazy_lazy.out]
 assertTrue "element recorder: 55 rows each" {[llength $recFull] == 55 && [llength $recLazy] == 55}
-compareHistories "element recorder after lazy commits" [concat {*}$recLazy] [concat {*}$recFull]
+compareHistories "element recorder after lazy commits" [concat {*}$recLazy] [concat {*}$recFull] "the full factorisation"
 assertTrue "commits left the elements for later ([dict get $st lazyCommits] of 50)" {[dict get $st lazyCommits] >= 40}
 assertTrue "-fullFactor: no lazy commit" {[dict get $refStats lazyCommits] == 0}
 

@@ -44,6 +44,37 @@ proc columnDiff {a b c {scaleFrom a}} {
   return [list $worst $scale]
 }
 
+# The models of the low-rank and condensed-iteration tests (docs/fe-core.md §5b, §5d):
+# 40 linear beam elements on 41 nodes (123 equations) and one P-Delta column under mid-span
+# (the state-dependent element; withColumn 0: none); withColumn 2 adds a strongly nonlinear damper (F = C |v|^1.5) at node 31.
+proc beamWithColumn {{withColumn 1}} {
+  wipe
+  model BasicBuilder -ndm 2 -ndf 3
+  for {set i 0} {$i <= 40} {incr i} { node [expr {$i + 1}] [expr {$i * 0.5}] 0.0 -mass 50 50 0 }
+  fix 1 1 1 0; fix 41 0 1 0
+  node 100 10.0 -4.0; fix 100 1 1 1
+  geomTransf Linear 1; geomTransf PDelta 2
+  for {set i 1} {$i <= 40} {incr i} {
+    element elasticBeamColumn $i $i [expr {$i + 1}] 0.02 2e11 4e-4 1
+  }
+  if {$withColumn} { element elasticBeamColumn 200 100 21 0.004 2e11 2e-6 2 }
+  if {$withColumn == 2} {
+    node 101 15.0 0.0; fix 101 1 1 1
+    uniaxialMaterial Viscous 7 1e5 1.5
+    element zeroLength 300 101 31 -mat 7 -dir 2
+  }
+  rayleigh 0.1 0 0.0002 0
+}
+# Two flat histories (lists of numbers) equal to 1e-9 of the reference's largest value.
+proc compareHistories {what h ref reference} {
+  set scale 0.0
+  foreach v $ref { set scale [expr {max($scale, abs($v))}] }
+  assertTrue "$what moves" {$scale > 1e-5}
+  set worst 0.0
+  foreach a $h b $ref { set worst [expr {max($worst, abs($a - $b))}] }
+  assertTrue "$what: same history as $reference (max diff $worst of $scale)" {$worst <= 1e-9 * $scale}
+}
+
 # Independent Hertz for a cylinder r0 on a circular crown R (exact elliptic integrals by the
 # arithmetic-geometric mean, written here apart from the kernel): A = 1/(2 r0), B = 1/(2 R),
 # q = A/B, e^2 from q = (1-m)(K-E)/(E-(1-m)K). Returns a dict with A, B, Es = E/(2(1-nu^2)),
