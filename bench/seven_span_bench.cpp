@@ -2,6 +2,7 @@
 // residual, numeric factorisation, solve, and whole Newmark steps (Linear and Newton).
 #include <benchmark/benchmark.h>
 #include <Eigen/CholmodSupport>
+#include <Eigen/Dense>
 #include <tcl.h>
 
 #include <cstdio>
@@ -117,6 +118,20 @@ void BM_SolveCholmodSimplicialLDLT(benchmark::State& st) {
   solveWith<Eigen::CholmodSimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower>>(st);
 }
 
+// The capacitance matrix's dense LU of the low-rank solve (docs/fe-core.md §5b), k = 12 per
+// WRI element: 24 / 48 / 96 / 192 for 1 / 2 / 4 / 8 wheelsets. Its O(k³) is what grows faster
+// than the number of wheels (docs/results/low-rank-solve.md).
+void BM_CapacitanceLU(benchmark::State& st) {
+  const int k = static_cast<int>(st.range(0));
+  Eigen::MatrixXd cap = Eigen::MatrixXd::Random(k, k);
+  cap.diagonal().array() += k;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu(k);
+  for (auto _ : st) {
+    lu.compute(cap);
+    benchmark::DoNotOptimize(lu.matrixLU().data());
+  }
+}
+
 void BM_UpdateElements(benchmark::State& st) {
   auto& m = model().am();
   for (auto _ : st) m.pushTrial(true);
@@ -145,6 +160,7 @@ BENCHMARK(BM_SolveCholmodSimplicialLLT)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SolveCholmodSimplicialLDLT)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SpMVColumns)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SpMVRows)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CapacitanceLU)->Arg(24)->Arg(48)->Arg(96)->Arg(192)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_UpdateElements)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StepLinear)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StepNewton)->Unit(benchmark::kMillisecond);

@@ -68,15 +68,11 @@ void LowRankSolve::build(Domain& d, const DofMap& map, const Assembler& all, con
   linear_.build(d, map, AssemblyPart::LinearOnly);
   general_ = makeLinearSolver(solverName);
   if (!general_->requiresSymmetric()) spd_ = makeConstantSPDSolver();
-  int maxSize = 0, maxTerms = 0, maxGroup = 1, sumCols = 0;
+  int maxSize = 0, sumCols = 0;
   for (const NonlinearElement& ne : nonlinear_) {
     maxSize = std::max(maxSize, ne.size);
     int cols = ne.size;
-    for (std::size_t seg = 0; seg < ne.segments.size(); ++seg) {
-      maxTerms = std::max(maxTerms, static_cast<int>(ne.segments[seg]->size()));
-      cols = std::max(cols, static_cast<int>(ne.groups[seg].size()));
-      for (const auto& g : ne.groups[seg]) maxGroup = std::max(maxGroup, static_cast<int>(g.size()));
-    }
+    for (const auto& groups : ne.groups) cols = std::max(cols, static_cast<int>(groups.size()));
     sumCols += cols;
   }
   // k: at most every block whole (a column per equation, or its size on a subspace) plus one
@@ -100,10 +96,31 @@ void LowRankSolve::build(Domain& d, const DofMap& map, const Assembler& all, con
   bx_.resize(maxM_);
   t_.resize(maxK_);
   s_.resize(maxK_);
-  const std::size_t entries = static_cast<std::size_t>(maxK_) * std::max(maxTerms, 1) * maxGroup;
-  for (auto* v : {&uStart_, &vStart_}) v->assign(maxK_ + 1, 0);
-  for (auto* v : {&uRow_, &vRow_}) v->assign(entries, 0);
-  for (auto* v : {&uVal_, &vVal_}) v->assign(entries, 0.0);
+  // Each block: at most its element's distinct equations (the groups) as positions, and a
+  // dense groups × columns factor pair (columns: its size on a subspace, the groups whole).
+  std::size_t posRoom = alwaysActive_.size(), valRoom = alwaysActive_.size() * alwaysActive_.size();
+  int maxGroups = std::max(1, static_cast<int>(alwaysActive_.size()));
+  for (const NonlinearElement& ne : nonlinear_) {
+    int g = 0;
+    for (const auto& groups : ne.groups) g = std::max(g, static_cast<int>(groups.size()));
+    posRoom += g;
+    valRoom += static_cast<std::size_t>(g) * std::max(g, ne.size);
+    maxGroups = std::max(maxGroups, g);
+  }
+  blocks_.reserve(nonlinear_.size() + 1);
+  blkPos_.assign(posRoom, 0);
+  blkU_.assign(valRoom, 0.0);
+  blkV_.assign(valRoom, 0.0);
+  gathered_.resize(maxM_, maxGroups);
+  rowsT_.resize(maxGroups, maxK_);
+  smallIn_.resize(std::max(maxGroups, maxK_));
+  prevJ_.assign(maxM_, -1);
+  oldJ_.assign(maxM_, -1);
+  prevM_ = 0;
+  gValid_ = false;
+  pendJ_.setZero(maxM_);
+  pendJValid_ = true;
+  lastXJ_.resize(maxM_);
   shiftPos_.reserve(alwaysActive_.size());
   work_.resize(neq_, maxM_);
   // Room for the active set and the previous one (the next rail nodes are a few columns each).
@@ -132,6 +149,7 @@ void LowRankSolve::clearColumns() {
   // Pending increments are in terms of the columns: add them before the columns go.
   flushPending();
   lastM_ = 0;
+  gValid_ = false;
   std::fill(slotEq_.begin(), slotEq_.end(), -1);
   std::fill(eqSlot_.begin(), eqSlot_.end(), -1);
 }
@@ -235,6 +253,8 @@ void LowRankSolve::ensureColumns() {
 bool LowRankSolve::formAndFactor(double c1, double c2, double c3, TangentKind kind) {
   if (!applicable_ || !factorLinear(c1, c2, c3)) return false;
 
+  const int oldM = m_;
+  std::copy(J_.begin(), J_.begin() + m_, oldJ_.begin());
   for (int a = 0; a < m_; ++a) pos_[J_[a]] = -1;
   m_ = 0;
   for (const NonlinearElement& ne : nonlinear_) {
@@ -247,16 +267,27 @@ bool LowRankSolve::formAndFactor(double c1, double c2, double c3, TangentKind ki
     }
   }
   stats_.activeEquations = m_;
+  // The pending values on J follow J: where a position now holds another equation (a wheel
+  // crossing a rail node) they are taken from the columns.
+  bool same = m_ == oldM;
+  for (int a = 0; a < m_; ++a) {
+    if (a < oldM && J_[a] == oldJ_[a]) continue;
+    same = false;
+    if (pendJValid_ && !pendSlots_.empty()) pendJ_[a] = pendingFromColumns(J_[a]);
+  }
+  if (!same) ++jGeneration_;
   // A symmetric solver must not meet a nonsymmetric A: the block sum is assembled to check.
   const bool checkSymmetry = general_->requiresSymmetric();
   auto B = B_.topLeftCorner(m_, m_);
   if (checkSymmetry) B.setZero();
 
-  // B = Ũ Ṽᵀ, block by block. An element whose tangent has its rows (or columns) in a
-  // subspace of dimension kc gives kc columns: W = (W Q) Qᵀ (or Q (Qᵀ W)); otherwise the block
-  // is taken whole, W = W Iᵀ.
+  // B = Σ blocks P_b U_b V_bᵀ P_bᵀ (P_b: the block's positions in J). An element whose tangent
+  // has its rows (or columns) in a subspace of dimension kc gives kc columns: W = (W Q) Qᵀ (or
+  // Q (Qᵀ W)); otherwise the block is taken whole, W = W Iᵀ.
   k_ = 0;
-  uStart_[0] = vStart_[0] = 0;
+  blocks_.clear();
+  posUsed_ = 0;
+  valUsed_ = 0;
   for (const NonlinearElement& ne : nonlinear_) {
     const int n = ne.size;
     Eigen::Map<Eigen::MatrixXd> W(elem_.data(), n, n);
@@ -300,91 +331,123 @@ bool LowRankSolve::formAndFactor(double c1, double c2, double c3, TangentKind ki
   }
   if (checkSymmetry && (B - B.transpose()).cwiseAbs().maxCoeff() > 1e-10 * B.cwiseAbs().maxCoeff()) return false;
   shiftPos_.clear();
-  if (shift_ != 0.0)
-    for (int eq : alwaysActive_) {
-      // −δ e eᵀ: Ũ column −δ e, Ṽ column e.
-      const int p = pos_[eq];
-      shiftPos_.push_back(p);
-      const int cu = uStart_[k_], cv = vStart_[k_];
-      uRow_[cu] = p;
-      uVal_[cu] = -shift_;
-      vRow_[cv] = p;
-      vVal_[cv] = 1.0;
-      ++k_;
-      uStart_[k_] = cu + 1;
-      vStart_[k_] = cv + 1;
-    }
+  if (shift_ != 0.0) {
+    // −δ Σ e eᵀ over the shifted equations: one block, U = −δ I, V = I.
+    for (int eq : alwaysActive_) shiftPos_.push_back(pos_[eq]);
+    const int ns = static_cast<int>(shiftPos_.size());
+    FactorBlock& blk = newBlock(ns, ns, true);
+    std::copy(shiftPos_.begin(), shiftPos_.end(), blkPos_.begin() + blk.posOff);
+    blockU(blk).setIdentity();
+    blockU(blk) *= -shift_;
+    blockV(blk).setIdentity();
+  }
   stats_.capacitanceSize = k_;
   ensureColumns();
-  auto G = G_.topLeftCorner(m_, m_);
-  for (int b = 0; b < m_; ++b) {
-    const int slot = eqSlot_[J_[b]];
-    for (int a = 0; a < m_; ++a) G(a, b) = Z_(J_[a], slot);
-  }
-  if (k_ > 0) {
-    // T = G Ũ, then cap = I + Ṽᵀ T: O(m·nnz(Ũ) + k·nnz(Ṽ)), not the O(m³) of a dense product.
-    auto T = T_.topLeftCorner(m_, k_);
-    for (int c = 0; c < k_; ++c) {
-      auto Tc = T.col(c);
-      Tc.setZero();
-      for (int e = uStart_[c]; e < uStart_[c + 1]; ++e) Tc.noalias() += uVal_[e] * G.col(uRow_[e]);
-    }
-    auto cap = cap_.topLeftCorner(k_, k_);
-    for (int c = 0; c < k_; ++c) {
-      const double* Tc = &T(0, c);
-      for (int r = 0; r < k_; ++r) {
-        double sum = r == c ? 1.0 : 0.0;
-        for (int e = vStart_[r]; e < vStart_[r + 1]; ++e) sum += vVal_[e] * Tc[vRow_[e]];
-        cap(r, c) = sum;
-      }
-    }
-    lu_.compute(cap);
-    if (!(lu_.rcond() > 10 * std::numeric_limits<double>::epsilon())) return false;
-  }
+  gatherActiveSet();
+  if (k_ > 0 && !factorCapacitance()) return false;
   ++stats_.formations;
   return true;
 }
 
+bool LowRankSolve::factorCapacitance() {
+  // T = G Ũ block by block (G's columns at the block's positions times U_b), then
+  // cap = I + Ṽᵀ T (V_bᵀ times T's rows at the block's positions): dense products of
+  // m × |b| × kc_b and kc_b × |b| × k, O(m·k·|b|) as the sparse form, at matrix-product speed.
+  auto G = G_.topLeftCorner(m_, m_);
+  auto T = T_.topLeftCorner(m_, k_);
+  for (const FactorBlock& blk : blocks_) {
+    auto GS = gathered_.topLeftCorner(m_, blk.nS);
+    const int* p = &blkPos_[blk.posOff];
+    for (int c = 0; c < blk.nS; ++c) GS.col(c) = G.col(p[c]);
+    T.middleCols(blk.col0, blk.kc).noalias() = GS * blockU(blk);
+  }
+  auto cap = cap_.topLeftCorner(k_, k_);
+  for (const FactorBlock& blk : blocks_) {
+    auto TS = rowsT_.topLeftCorner(blk.nS, k_);
+    const int* p = &blkPos_[blk.posOff];
+    for (int r = 0; r < blk.nS; ++r) TS.row(r) = T.row(p[r]);
+    if (blk.vIdentity) cap.middleRows(blk.col0, blk.kc) = TS;
+    else cap.middleRows(blk.col0, blk.kc).noalias() = blockV(blk).transpose() * TS;
+  }
+  cap.diagonal().array() += 1.0;
+  lu_.compute(cap);
+  return lu_.rcond() > 10 * std::numeric_limits<double>::epsilon();
+}
+
+void LowRankSolve::gatherActiveSet() {
+  // G is kept from the last formation at the positions whose equation did not change (the columns of those equations are the same: same factorisation,
+  // never evicted while in J); a wheel crossing a rail node changes a few positions.
+  auto G = G_.topLeftCorner(m_, m_);
+  changed_.clear();
+  const bool whole = !gValid_ || m_ != prevM_;
+  if (whole)
+    for (int a = 0; a < m_; ++a) changed_.push_back(a);
+  else
+    for (int a = 0; a < m_; ++a)
+      if (J_[a] != prevJ_[a]) changed_.push_back(a);
+  if (whole) {
+    for (int b = 0; b < m_; ++b) {
+      const int slot = eqSlot_[J_[b]];
+      for (int a = 0; a < m_; ++a) G(a, b) = Z_(J_[a], slot);
+    }
+  } else {
+    for (int a : changed_) {
+      const int slot = eqSlot_[J_[a]];
+      for (int b = 0; b < m_; ++b) G(b, a) = Z_(J_[b], slot);
+      const int eq = J_[a];
+      for (int b = 0; b < m_; ++b) G(a, b) = Z_(eq, eqSlot_[J_[b]]);
+    }
+  }
+  std::copy(J_.begin(), J_.begin() + m_, prevJ_.begin());
+  prevM_ = m_;
+  gValid_ = true;
+}
+
+LowRankSolve::FactorBlock& LowRankSolve::newBlock(int nS, int kc, bool vIdentity) {
+  FactorBlock blk{k_, kc, nS, posUsed_, valUsed_, vIdentity};
+  posUsed_ += nS;
+  valUsed_ += static_cast<std::size_t>(nS) * kc;
+  k_ += kc;
+  blocks_.push_back(blk);
+  return blocks_.back();
+}
+
 void LowRankSolve::appendFactors(const NonlinearElement& ne, const Eigen::Ref<const Eigen::MatrixXd>& L,
                                  const Eigen::Ref<const Eigen::MatrixXd>& R) {
+  // Row g of U_b (V_b): Σ over the terms of the g-th equation of c · L (R) at the term's DOF.
   const std::vector<Term>& terms = ne.active();
-  for (int c = 0; c < L.cols(); ++c) {
-    int cu = uStart_[k_], cv = vStart_[k_];
-    for (const Term& t : terms) {
-      if (const double v = t.c * L(t.local, c); v != 0.0) {
-        uRow_[cu] = pos_[t.eq];
-        uVal_[cu++] = v;
-      }
-      if (const double v = t.c * R(t.local, c); v != 0.0) {
-        vRow_[cv] = pos_[t.eq];
-        vVal_[cv++] = v;
-      }
+  const auto& groups = ne.activeGroups();
+  const int nS = static_cast<int>(groups.size());
+  FactorBlock& blk = newBlock(nS, static_cast<int>(L.cols()), false);
+  auto U = blockU(blk);
+  auto V = blockV(blk);
+  U.setZero();
+  V.setZero();
+  for (int g = 0; g < nS; ++g) {
+    blkPos_[blk.posOff + g] = pos_[terms[groups[g].front()].eq];
+    for (int i : groups[g]) {
+      U.row(g) += terms[i].c * L.row(terms[i].local);
+      V.row(g) += terms[i].c * R.row(terms[i].local);
     }
-    ++k_;
-    uStart_[k_] = cu;
-    vStart_[k_] = cv;
   }
 }
 
 void LowRankSolve::appendWhole(const NonlinearElement& ne, const Eigen::Ref<const Eigen::MatrixXd>& W) {
-  // Column p of the block in J: Σ over the terms b of equation p and all terms a of
-  // a.c b.c W(a.local, b.local) at pos(a.eq).
+  // The block in J's coordinates, U_b(ga, gb) = Σ a.c b.c W(a.local, b.local) over the terms
+  // of equations ga and gb; V_b = I.
   const std::vector<Term>& terms = ne.active();
-  for (const std::vector<int>& group : ne.activeGroups()) {
-    int cu = uStart_[k_], cv = vStart_[k_];
-    for (int ib : group) {
-      const Term& b = terms[ib];
-      for (const Term& a : terms)
-        if (const double v = a.c * b.c * W(a.local, b.local); v != 0.0) {
-          uRow_[cu] = pos_[a.eq];
-          uVal_[cu++] = v;
-        }
-    }
-    vRow_[cv] = pos_[terms[group.front()].eq];
-    vVal_[cv++] = 1.0;
-    ++k_;
-    uStart_[k_] = cu;
-    vStart_[k_] = cv;
+  const auto& groups = ne.activeGroups();
+  const int nS = static_cast<int>(groups.size());
+  FactorBlock& blk = newBlock(nS, nS, true);
+  auto U = blockU(blk);
+  U.setZero();
+  blockV(blk).setIdentity();
+  for (int ga = 0; ga < nS; ++ga) {
+    blkPos_[blk.posOff + ga] = pos_[terms[groups[ga].front()].eq];
+    for (int gb = 0; gb < nS; ++gb)
+      for (int ia : groups[ga])
+        for (int ib : groups[gb])
+          U(ga, gb) += terms[ia].c * terms[ib].c * W(terms[ia].local, terms[ib].local);
   }
 }
 
@@ -392,25 +455,33 @@ void LowRankSolve::capacitanceSolve(const Eigen::Ref<const Eigen::VectorXd>& yJ,
   w.setZero();
   if (k_ == 0) return;
   auto t = t_.head(k_);
-  for (int r = 0; r < k_; ++r) {
-    double sum = 0.0;
-    for (int e = vStart_[r]; e < vStart_[r + 1]; ++e) sum += vVal_[e] * yJ[vRow_[e]];
-    t[r] = sum;
+  for (const FactorBlock& blk : blocks_) {
+    auto in = smallIn_.head(blk.nS);
+    const int* p = &blkPos_[blk.posOff];
+    for (int r = 0; r < blk.nS; ++r) in[r] = yJ[p[r]];
+    t.segment(blk.col0, blk.kc).noalias() = blockV(blk).transpose() * in;
   }
   auto s = s_.head(k_);
   s = lu_.solve(t);
-  for (int c = 0; c < k_; ++c)
-    for (int e = uStart_[c]; e < uStart_[c + 1]; ++e) w[uRow_[e]] += uVal_[e] * s[c];
+  for (const FactorBlock& blk : blocks_) {
+    auto out = smallIn_.head(blk.nS);
+    out.noalias() = blockU(blk) * s.segment(blk.col0, blk.kc);
+    const int* p = &blkPos_[blk.posOff];
+    for (int r = 0; r < blk.nS; ++r) w[p[r]] += out[r];
+  }
 }
 
 void LowRankSolve::blockProduct(const Eigen::Ref<const Eigen::VectorXd>& xJ) {
   auto bx = bx_.head(m_);
   bx.setZero();
-  for (int c = 0; c < k_; ++c) {
-    double sum = 0.0;
-    for (int e = vStart_[c]; e < vStart_[c + 1]; ++e) sum += vVal_[e] * xJ[vRow_[e]];
-    if (sum != 0.0)
-      for (int e = uStart_[c]; e < uStart_[c + 1]; ++e) bx[uRow_[e]] += uVal_[e] * sum;
+  for (const FactorBlock& blk : blocks_) {
+    auto in = smallIn_.head(blk.nS);
+    const int* p = &blkPos_[blk.posOff];
+    for (int r = 0; r < blk.nS; ++r) in[r] = xJ[p[r]];
+    auto tv = t_.head(blk.kc);
+    tv.noalias() = blockV(blk).transpose() * in;
+    in.noalias() = blockU(blk) * tv;
+    for (int r = 0; r < blk.nS; ++r) bx[p[r]] += in[r];
   }
   // B_true = B + δ on the shifted equations.
   for (int a : shiftPos_) bx[a] += shift_ * xJ[a];
@@ -422,8 +493,18 @@ void LowRankSolve::solve(const Eigen::VectorXd& r, Eigen::VectorXd& x) {
   for (int a = 0; a < m_; ++a) yJ[a] = x[J_[a]];
   auto w = w_.head(m_);
   capacitanceSolve(yJ, w);
-  for (int a = 0; a < m_; ++a)
-    if (w[a] != 0.0) x.noalias() -= w[a] * Z_.col(eqSlot_[J_[a]]);
+  if (m_ > kColumnsPerSolve) {
+    // x = A_lin⁻¹ (r − E_J w): one more solve instead of reading m columns of n.
+    auto rhs = pendX_.head(neq_);
+    rhs = r;
+    for (int a = 0; a < m_; ++a) rhs[J_[a]] -= w[a];
+    linSolver_->solveInPlace(rhs);
+    x = rhs;
+    ++stats_.combinationSolves;
+  } else {
+    for (int a = 0; a < m_; ++a)
+      if (w[a] != 0.0) x.noalias() -= w[a] * Z_.col(eqSlot_[J_[a]]);
+  }
   // x_J = y_J − G w, kept for addBlockProduct.
   auto xJ = xJ_.head(m_);
   xJ = yJ;
@@ -465,6 +546,8 @@ bool LowRankSolve::solveOnActiveSetImplicit(const Eigen::VectorXd& r) {
     finite = finite && std::isfinite(rJ[a]);
   }
   xJ.noalias() = G * rJ;
+  lastXJ_.head(m_) = xJ;
+  lastGeneration_ = jGeneration_;
   blockProduct(xJ);
   return finite && xJ.allFinite();
 }
@@ -489,9 +572,18 @@ void LowRankSolve::addLastToPending(double cv, double ca) {
     }
     pendCoef_[slot] += lastQ_[a];
   }
+  // Z q on J is the x_J the solve formed (docs/fe-core.md §5d), while J is the same.
+  if (pendJValid_ && lastGeneration_ == jGeneration_ && lastM_ == m_) pendJ_.head(m_) += lastXJ_.head(m_);
+  else pendJValid_ = false;
 }
 
 double LowRankSolve::pendingAt(int eq) const {
+  if (pendJValid_)
+    if (const int p = pos_[eq]; p >= 0) return pendJ_[p];
+  return pendingFromColumns(eq);
+}
+
+double LowRankSolve::pendingFromColumns(int eq) const {
   double v = 0.0;
   for (int slot : pendSlots_) v += pendCoef_[slot] * Z_(eq, slot);
   return v;
@@ -501,18 +593,28 @@ void LowRankSolve::flushPending() {
   if (pendSlots_.empty()) return;
   // x = Σ c_s Z(:, s) first, then U, V, A: the columns are read once (at 28 spans they are
   // 8 MB, far from the caches), not once per vector.
+  // Beyond kColumnsPerSolve columns, x = A_lin⁻¹ Σ c_s e_{eq(s)} by one solve costs less than
+  // reading them.
   auto x = pendX_.head(neq_);
   x.setZero();
+  const bool bySolve = static_cast<int>(pendSlots_.size()) > kColumnsPerSolve;
   for (int slot : pendSlots_) {
     const double c = pendCoef_[slot];
     pendCoef_[slot] = 0.0;
     pendListed_[slot] = 0;
-    if (c != 0.0) x.noalias() += c * Z_.col(slot);
+    if (c == 0.0) continue;
+    if (bySolve) x[slotEq_[slot]] += c;
+    else x.noalias() += c * Z_.col(slot);
+  }
+  if (bySolve) {
+    linSolver_->solveInPlace(x);
+    ++stats_.combinationSolves;
   }
   *stU_ += x;
   if (pendCv_ != 0.0 && stV_) stV_->noalias() += pendCv_ * x;
   if (pendCa_ != 0.0 && stA_) stA_->noalias() += pendCa_ * x;
   pendSlots_.clear();
+  resetPendingOnJ();
 }
 
 void LowRankSolve::discardPending() {
@@ -521,6 +623,12 @@ void LowRankSolve::discardPending() {
     pendListed_[slot] = 0;
   }
   pendSlots_.clear();
+  resetPendingOnJ();
+}
+
+void LowRankSolve::resetPendingOnJ() {
+  pendJ_.setZero();
+  pendJValid_ = true;
 }
 
 void LowRankSolve::addBlockProduct(Eigen::VectorXd& R, std::vector<int>& support) const {

@@ -353,6 +353,7 @@ void cmdAnalysisStats(Session& s, Args& a) {
   put("columnSolves", lr.columnSolves);
   put("lowRankEquations", lr.activeEquations);
   put("capacitanceSize", lr.capacitanceSize);
+  put("combinationSolves", lr.combinationSolves);
   put("incrementalResiduals", s.analysis->model().incrementalResiduals());
   put("lazyCommits", s.analysis->model().lazyCommits());
   put("condensedCorrections", s.analysis->model().condensedCorrections());

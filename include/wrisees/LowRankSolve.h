@@ -25,6 +25,7 @@ struct LowRankStats {
   long wholeBlocks = 0;           ///< element blocks taken whole (no exact subspace)
   long shiftedFactorizations = 0; ///< of which with the diagonal shift (singular linear part)
   double linearCondition = 0.0;   ///< 1-norm condition estimate of the last linear part
+  long combinationSolves = 0;     ///< column combinations formed by a solve (kColumnsPerSolve)
 };
 
 /// docs/fe-core.md §5b. With J the equations the nonlinear elements' active segments touch
@@ -101,6 +102,9 @@ class LowRankSolve {
   /// (max-norm; the CTS does to round-off, ~1e-16).
   static constexpr double kSubspaceTolerance = 1e-12;
 
+  /// Beyond this many columns, a combination of Z's columns (the first solve of a step, the
+  /// pending increments) is formed by one more solve with A_lin instead of reading them.
+  static constexpr int kColumnsPerSolve = 48;
   /// Largest m this method takes on (beyond it the dense m×m work outgrows a refactorisation).
   static constexpr int kMaxEquations = 600;
   /// Below this reciprocal condition estimate the linear part counts as singular.
@@ -153,19 +157,43 @@ class LowRankSolve {
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   Eigen::VectorXd yJ_, xJ_, w_, t_, s_, bx_;  ///< bx_: B_true x_J of the last solve
   std::vector<int> shiftPos_;         ///< positions in J of the shifted equations
-  // Ũ and Ṽ by column (k columns, each entry a position in J and a value).
-  std::vector<int> uStart_, uRow_, vStart_, vRow_;
-  std::vector<double> uVal_, vVal_;
+  // Ũ and Ṽ by block: columns col0 .. col0 + kc of both are zero outside the block's nS
+  // positions in J, where they are the dense nS × kc matrices U_b, V_b.
+  struct FactorBlock {
+    int col0, kc, nS, posOff;
+    std::size_t valOff;
+    bool vIdentity;  ///< V_b = I (a block taken whole)
+  };
+  std::vector<FactorBlock> blocks_;
+  std::vector<int> blkPos_;
+  std::vector<double> blkU_, blkV_;
+  int posUsed_ = 0;
+  std::size_t valUsed_ = 0;
+  Eigen::MatrixXd gathered_, rowsT_;  ///< G's columns / T's rows at a block's positions
+  Eigen::VectorXd smallIn_;
+  FactorBlock& newBlock(int nS, int kc, bool vIdentity);
+  Eigen::Map<Eigen::MatrixXd> blockU(const FactorBlock& b) { return {blkU_.data() + b.valOff, b.nS, b.kc}; }
+  Eigen::Map<Eigen::MatrixXd> blockV(const FactorBlock& b) { return {blkV_.data() + b.valOff, b.nS, b.kc}; }
+  Eigen::Map<const Eigen::MatrixXd> blockU(const FactorBlock& b) const { return {blkU_.data() + b.valOff, b.nS, b.kc}; }
+  Eigen::Map<const Eigen::MatrixXd> blockV(const FactorBlock& b) const { return {blkV_.data() + b.valOff, b.nS, b.kc}; }
   int k_ = 0, maxK_ = 0;
   bool useSubspaces_ = true;
   std::vector<Element*> linearElements_;
-  /// Append the columns of an element block W = L Rᵀ (L, R: size × kc, local DOFs) to Ũ, Ṽ.
+  /// Append an element block W = L Rᵀ (L, R: size × kc, local DOFs) as a block of Ũ, Ṽ.
   void appendFactors(const NonlinearElement& ne, const Eigen::Ref<const Eigen::MatrixXd>& L,
                      const Eigen::Ref<const Eigen::MatrixXd>& R);
-  /// Append an element block whole: one Ṽ column e_p per equation p it touches.
+  /// Append an element block whole: its matrix on its equations, V_b = I.
   void appendWhole(const NonlinearElement& ne, const Eigen::Ref<const Eigen::MatrixXd>& W);
+  /// G = Z[J, :], gathered again where J changed.
+  void gatherActiveSet();
+  std::vector<int> prevJ_, oldJ_, changed_;  ///< J of G; J before this formation
+  int prevM_ = 0;
+  bool gValid_ = false;
+  long jGeneration_ = 0;  ///< counts the formations that changed J
   /// w = Ũ (I + Ṽᵀ G Ũ)⁻¹ Ṽᵀ y_J (m-vector).
   void capacitanceSolve(const Eigen::Ref<const Eigen::VectorXd>& yJ, Eigen::Ref<Eigen::VectorXd> w);
+  /// Form and factorise the capacitance matrix of the current formation; false when singular.
+  bool factorCapacitance();
   /// bx_ = B_true x_J.
   void blockProduct(const Eigen::Ref<const Eigen::VectorXd>& xJ);
 
@@ -173,6 +201,13 @@ class LowRankSolve {
   std::vector<double> lastQ_;
   std::vector<int> lastSlot_;
   int lastM_ = 0;
+  Eigen::VectorXd lastXJ_;  ///< its x_J = G q
+  long lastGeneration_ = -1;
+  // The pending part of U on J (Σ of the solves' x_J while J is unchanged; docs/fe-core.md §5d).
+  Eigen::VectorXd pendJ_;
+  bool pendJValid_ = true;
+  double pendingFromColumns(int eq) const;
+  void resetPendingOnJ();
   // Pending increments: U += Σ pendCoef_[slot] Z(:, slot) (V, A with pendCv_, pendCa_).
   std::vector<double> pendCoef_;
   std::vector<char> pendListed_;

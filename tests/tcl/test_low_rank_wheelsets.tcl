@@ -1,0 +1,83 @@
+# Three wheelsets (six WRI elements, m = 108 active equations, capacitance order 72) rolling
+# over a two-span bridge: the low-rank solve with condensed iterations gives the same
+# histories and Newton iteration counts as a full refactorisation per iteration
+# (`system … -fullFactor`) and as `-fullIterations`. This is the case the one-wheelset tests do
+# not reach: more than 48 active equations, so the step's first correction and the pending
+# corrections are formed by a solve with the linear part instead of from the cached columns,
+# and the wheels cross rail nodes, so the active set (and the gathered G = Z[J, :]) changes
+# in place (docs/fe-core.md §5b, §5d).
+source testlib.tcl
+source [file join [pwd] .. .. examples bridge seven_span_model.tcl]
+
+proc addWheelset {k x0} {
+  global zRail leftRail rightRail
+  set r0 0.43; set yw 0.7523; set g 9.81
+  set zw [expr {$zRail + $r0 - 0.0936e-3 - 2.0e-5}]
+  set c [expr {100 + 10 * $k}]
+  node $c $x0 0.0 $zw -mass 117.6 117.6 117.6 0.0 61.6 0.0
+  node [expr {$c + 1}] $x0 $yw $zw -mass 407.7 407.7 407.7 0.0 0.0 0.0
+  node [expr {$c + 2}] $x0 [expr {-$yw}] $zw -mass 407.7 407.7 407.7 0.0 0.0 0.0
+  element elasticBeamColumn [expr {90001 + 100 * $k}] $c [expr {$c + 1}] 0.0314 2.06e11 7.9e10 1.57e-4 7.85e-5 7.85e-5 90
+  element elasticBeamColumn [expr {90002 + 100 * $k}] $c [expr {$c + 2}] 0.0314 2.06e11 7.9e10 1.57e-4 7.85e-5 7.85e-5 90
+  foreach side {left right} n [list [expr {$c + 1}] [expr {$c + 2}]] rail [list $leftRail $rightRail] off {11 12} {
+    element WRI [expr {90000 + 100 * $k + $off}] $n -rail {*}$rail -v 20.0 -side $side -r0 $r0 -E 2.06e11 \
+        -nu 0.296 -mu 0.3 -creep polach -tangent CTS
+  }
+  fix $c 1 0 0 0 0 0
+  load $c 0 0 [expr {-117.6 * $g}] 0 0 0
+  load [expr {$c + 1}] 0 0 [expr {-407.7 * $g}] 0 0 0
+  load [expr {$c + 2}] 0 0 [expr {-407.7 * $g}] 0 0 0
+}
+
+# Returns {history stats}: per step the axle centres' vertical and lateral displacements and
+# the left wheels' vertical ones.
+proc run {sysOpts nSteps} {
+  buildSevenSpan 0.6 2
+  geomTransf Linear 90 0 0 1
+  timeSeries Linear 1
+  pattern Plain 1 1 { foreach k {0 1 2} { addWheelset $k [expr {3.0 + 2.5 * $k}] } }
+  # A small lateral kick on the first axle so that the lateral DOFs move too.
+  pattern Plain 2 1 {
+    foreach k {0 1 2} { set c [expr {100 + 10 * $k}]; sp $c 5 0.0; sp $c 6 0.0 }
+    sp 100 2 1.0e-3
+  }
+  constraints Transformation; numberer RCM; system UmfPack {*}$sysOpts
+  test NormUnbalance 0.1 30; algorithm Newton; integrator LoadControl 0.1
+  analysis Static
+  if {[analyze 10] != 0} { error "static stage failed ($sysOpts)" }
+  loadConst -time 0.0
+  remove loadPattern 2
+  wipeAnalysis
+  constraints Transformation; numberer RCM; system SparseGeneral {*}$sysOpts
+  test NormUnbalance 0.1 20; algorithm Newton; integrator Newmark 0.5 0.25
+  analysis Transient
+  set h {}
+  for {set i 0} {$i < $nSteps} {incr i} {
+    if {[analyze 1 0.001] != 0} { error "step [expr {$i + 1}] failed ($sysOpts)" }
+    foreach k {0 1 2} {
+      set c [expr {100 + 10 * $k}]
+      lappend h [nodeDisp $c 2] [nodeDisp $c 3] [nodeDisp [expr {$c + 1}] 3]
+    }
+  }
+  return [list $h [analysisStats]]
+}
+
+set nSteps 150
+lassign [run "" $nSteps] h st
+lassign [run -fullFactor $nSteps] ref refSt
+lassign [run -fullIterations $nSteps] refI refISt
+compareHistories "three wheelsets" $h $ref -fullFactor
+compareHistories "three wheelsets" $h $refI -fullIterations
+foreach s [list $refSt $refISt] label {-fullFactor -fullIterations} {
+  assertTrue "same Newton iterations as $label ([dict get $st iterations] vs [dict get $s iterations])" \
+      {[dict get $st iterations] == [dict get $s iterations]}
+}
+assertTrue "m = 108 active equations ([dict get $st lowRankEquations])" {[dict get $st lowRankEquations] == 108}
+assertTrue "capacitance order 72 ([dict get $st capacitanceSize])" {[dict get $st capacitanceSize] == 72}
+assertTrue "column combinations formed by solves ([dict get $st combinationSolves])" {[dict get $st combinationSolves] >= $nSteps}
+assertTrue "condensed corrections taken ([dict get $st condensedCorrections])" {[dict get $st condensedCorrections] > $nSteps}
+# 150 steps of 20 mm over 0.6 m rail elements: the wheels cross rail nodes, whose columns are
+# solved beyond the first active set's 108 (the statistics are those of the transient analysis).
+assertTrue "columns solved as the wheels move ([dict get $st columnSolves])" {[dict get $st columnSolves] > 108}
+assertTrue "-fullFactor used no low-rank formation" {[dict get $refSt lowRankFormations] == 0}
+done
