@@ -9,6 +9,11 @@
 
 namespace wri {
 
+namespace {
+// -loss relative: sample norms below this fraction of the median weigh as if at it.
+constexpr double kRelativeLossFloor = 0.1;
+}  // namespace
+
 const char* const kReportedNames[3] = {"dRw1/du1", "dRr2/du2", "dRr4/du16"};
 const int kReportedIndex[3] = {0 * 18 + 0, 108 + 1 * 18 + 1, 108 + 3 * 18 + 15};
 
@@ -125,6 +130,28 @@ void buildTrainingSet(const std::vector<Sample>& samples, int inputs, Eigen::Mat
   }
 }
 
+void relativeLossWeights(const Eigen::MatrixXd& Y, Eigen::VectorXd& wK, Eigen::VectorXd& wC) {
+  // w_i = (median norm / norm_i)^2 of the sample's K block (K groups) or C block (C groups),
+  // the norm floored at kRelativeLossFloor of the median so that no few light samples (near
+  // lift-off) dominate the loss: a floor of 1e-3 gave them weights up to 1e6 and broke the C
+  // blocks (docs/wri-element.md §BPTS).
+  const int n = static_cast<int>(Y.rows()), half = static_cast<int>(Y.cols()) / 2;
+  wK.resize(n);
+  wC.resize(n);
+  for (int h = 0; h < 2; ++h) {
+    Eigen::VectorXd& w = h ? wC : wK;
+    for (int i = 0; i < n; ++i) w[i] = Y.row(i).segment(half * h, half).norm();
+    if (n == 0) continue;
+    std::vector<double> sorted(w.data(), w.data() + n);
+    std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
+    const double med = std::max(sorted[n / 2], 1e-300);
+    for (int i = 0; i < n; ++i) {
+      const double r = med / std::max(w[i], kRelativeLossFloor * med);
+      w[i] = r * r;
+    }
+  }
+}
+
 BPNetwork trainFromSamples(const std::vector<Sample>& samples, int inputs,
                            const BPNetwork::TrainOptions& o, TrainingSummary* summary) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -140,20 +167,8 @@ BPNetwork trainFromSamples(const std::vector<Sample>& samples, int inputs,
   std::vector<BPNetwork::GroupReport> rep;
   std::vector<Eigen::VectorXd> weights;
   if (o.relativeLoss) {
-    // w_i = (median norm / norm_i)^2 of the sample's K block (K groups) or C block (C groups),
-    // the norm floored at 1e-3 of the median so that lift-off-like samples stay bounded.
-    Eigen::VectorXd wK(n), wC(n);
-    for (int h = 0; h < 2; ++h) {
-      Eigen::VectorXd& w = h ? wC : wK;
-      for (int i = 0; i < n; ++i) w[i] = Y.row(i).segment(half * h, half).norm();
-      std::vector<double> sorted(w.data(), w.data() + n);
-      std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
-      const double med = std::max(sorted[n / 2], 1e-300);
-      for (int i = 0; i < n; ++i) {
-        const double r = med / std::max(w[i], 1e-3 * med);
-        w[i] = r * r;
-      }
-    }
+    Eigen::VectorXd wK, wC;
+    relativeLossWeights(Y, wK, wC);
     for (int g = 0; g < oo.groups; ++g) weights.push_back(g < o.groups ? wK : wC);
   }
   BPNetwork net = BPNetwork::train(X, Y, oo, &rep, o.relativeLoss ? &weights : nullptr);

@@ -67,6 +67,10 @@ struct TrainingSummary {
 extern const char* const kReportedNames[3];
 extern const int kReportedIndex[3];
 
+/// Per-sample weights of `-loss relative` for Y's K half (wK) and C half (wC):
+/// (median norm / norm)², each norm floored at 0.1 of the median (weights ≤ 100).
+void relativeLossWeights(const Eigen::MatrixXd& Y, Eigen::VectorXd& wK, Eigen::VectorXd& wC);
+
 /// Train with `o.groups` groups for the K outputs (216 nodal, 144 virtual) and the same
 /// split for the C outputs. Throws std::runtime_error on bad data.
 BPNetwork trainFromSamples(const std::vector<Sample>& samples, int inputs,

@@ -124,3 +124,23 @@ TEST(BPTraining, VirtualLayoutRecoversTheRailColumnsOfTheCTS) {
     ++b;
   }
 }
+
+TEST(BPTraining, RelativeLossWeightsAreBoundedByTheFloor) {
+  // Five samples: three at the median norm, one 10x heavier, one near lift-off (1e-6 of the
+  // median): weights 1, 1, 1, 0.01 and — floored at 0.1 of the median — 100, not 1e12.
+  const int half = 4;
+  Eigen::MatrixXd Y = Eigen::MatrixXd::Zero(5, 2 * half);
+  const double kNorm[5] = {2.0, 2.0, 2.0, 20.0, 2e-6}, cNorm[5] = {3.0, 30.0, 3.0, 3.0, 3.0};
+  for (int i = 0; i < 5; ++i) {
+    Y(i, 0) = kNorm[i];
+    Y(i, half + 1) = -cNorm[i];
+  }
+  Eigen::VectorXd wK, wC;
+  wri::relativeLossWeights(Y, wK, wC);
+  ASSERT_EQ(wK.size(), 5);
+  EXPECT_NEAR(wK[0], 1.0, 1e-15);
+  EXPECT_NEAR(wK[3], 0.01, 1e-15);
+  EXPECT_NEAR(wK[4], 100.0, 1e-12);
+  EXPECT_NEAR(wC[1], 0.01, 1e-15);  // the C half has its own median
+  EXPECT_NEAR(wC[4], 1.0, 1e-15);
+}
