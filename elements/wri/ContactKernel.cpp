@@ -694,25 +694,43 @@ ContactResult ContactKernel::evaluate(const SegmentGeometry& g, const Vec18& u, 
     ContactResult out;
     out.peaks = known ? *known : search(g, u);
     const OverlapPeaks& peaks = out.peaks;
+    // Directions q = [u_w; u_r; v_w; v_r] (Scalar.h). The rail nodes are seeded with
+    // du_rail/dq_r = S⁺ = Sᵀ(S Sᵀ)⁻¹, so that u_r = S(xi) u_rail moves by e_k along q_r,k
+    // (S S⁺ = I) while the wheel's directions keep u_rail fixed and carry the xi-dependence of
+    // S(xi) themselves. The rail enters the contact only through u_r, so ∂R/∂u_rail =
+    // (∂R/∂q_r) S: exact, with 24 directions instead of 36.
+    const Eigen::Matrix<double, 6, 12> S = shapeMatrix(g, u);
+    const Eigen::Matrix<double, 12, 6> Sp = S.transpose() * (S * S.transpose()).inverse();
     Eigen::Matrix<AD, 18, 1> ua, va, R;
     Eigen::Matrix<AD, 6, 1> Rw, Rr;
-    for (int i = 0; i < 18; ++i) {
-      ua[i] = AD(u[i], 36, i);
-      va[i] = AD(v[i], 36, 18 + i);
+    for (int i = 0; i < 6; ++i) {
+      ua[i] = AD(u[i], kDirections, i);
+      va[i] = AD(v[i], kDirections, 12 + i);
+    }
+    for (int j = 0; j < 12; ++j) {
+      Deriv du = Deriv::Zero(), dv = Deriv::Zero();
+      du.segment<6>(6) = Sp.row(j).transpose();
+      dv.segment<6>(18) = Sp.row(j).transpose();
+      ua[6 + j] = AD(u[6 + j], du);
+      va[6 + j] = AD(v[6 + j], dv);
     }
     core<AD>(g, ua, va, peaks, out, R, Rw, Rr);
+    // Row of ∂/∂[u; v] (1 × 18 each) from the 24 directional derivatives.
+    auto rows = [&S](const Deriv& d, auto&& du, auto&& dv) {
+      du.template head<6>() = d.segment<6>(0).transpose();
+      du.template tail<12>() = d.segment<6>(6).transpose() * S;
+      dv.template head<6>() = d.segment<6>(12).transpose();
+      dv.template tail<12>() = d.segment<6>(18).transpose() * S;
+    };
     for (int i = 0; i < 18; ++i) {
       out.R[i] = R[i].value();
-      t.K.row(i) = R[i].derivatives().head<18>().transpose();
-      t.C.row(i) = R[i].derivatives().tail<18>().transpose();
+      rows(R[i].derivatives(), t.K.row(i), t.C.row(i));
     }
     for (int i = 0; i < 6; ++i) {
       out.Rw[i] = Rw[i].value();
       out.Rr[i] = Rr[i].value();
-      t.dRw_du.row(i) = Rw[i].derivatives().head<18>().transpose();
-      t.dRw_dv.row(i) = Rw[i].derivatives().tail<18>().transpose();
-      t.dRr_du.row(i) = Rr[i].derivatives().head<18>().transpose();
-      t.dRr_dv.row(i) = Rr[i].derivatives().tail<18>().transpose();
+      rows(Rw[i].derivatives(), t.dRw_du.row(i), t.dRw_dv.row(i));
+      rows(Rr[i].derivatives(), t.dRr_du.row(i), t.dRr_dv.row(i));
     }
     return out;
   }

@@ -1,5 +1,6 @@
 // The scalar types of the kernel: double for the resisting force and a forward-mode
-// dual number (Eigen AutoDiff, 36 directions = 18 displacements + 18 velocities) for CTS.
+// dual number (Eigen AutoDiff) for the CTS, on 24 directions: the wheel's 6 displacements, the
+// virtual rail node's 6 (u_r = S(xi) u_rail), and their rates (docs/contact-theory.md §6).
 #pragma once
 #include <Eigen/Dense>
 #include <unsupported/Eigen/AutoDiff>
@@ -7,7 +8,10 @@
 namespace wri {
 
 constexpr int kDofs = 18;
-using Deriv = Eigen::Matrix<double, 2 * kDofs, 1>;
+/// The rail nodes' 12 displacements enter the contact only through u_r, so the CTS needs 12
+/// displacement directions, not 18 (and as many rates): a third less AD work.
+constexpr int kDirections = 24;
+using Deriv = Eigen::Matrix<double, kDirections, 1>;
 using AD = Eigen::AutoDiffScalar<Deriv>;
 
 inline double valueOf(double x) { return x; }
