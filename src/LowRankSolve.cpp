@@ -114,9 +114,8 @@ void LowRankSolve::build(Domain& d, const DofMap& map, const Assembler& all, con
   gathered_.resize(maxM_, maxGroups);
   rowsT_.resize(maxGroups, maxK_);
   smallIn_.resize(std::max(maxGroups, maxK_));
-  prevJ_.assign(maxM_, -1);
   oldJ_.assign(maxM_, -1);
-  prevM_ = 0;
+  changed_.reserve(maxM_);
   gValid_ = false;
   pendJ_.setZero(maxM_);
   pendJValid_ = true;
@@ -136,6 +135,7 @@ void LowRankSolve::build(Domain& d, const DofMap& map, const Assembler& all, con
   pendCoef_.assign(capacity, 0.0);
   pendListed_.assign(capacity, 0);
   pendX_.resize(neq_);
+  pendSolved_.resize(neq_);
   pendSlots_.clear();
   pendSlots_.reserve(capacity);
 }
@@ -267,15 +267,14 @@ bool LowRankSolve::formAndFactor(double c1, double c2, double c3, TangentKind ki
     }
   }
   stats_.activeEquations = m_;
-  // The pending values on J follow J: where a position now holds another equation (a wheel
-  // crossing a rail node) they are taken from the columns.
-  bool same = m_ == oldM;
-  for (int a = 0; a < m_; ++a) {
-    if (a < oldM && J_[a] == oldJ_[a]) continue;
-    same = false;
-    if (pendJValid_ && !pendSlots_.empty()) pendJ_[a] = pendingFromColumns(J_[a]);
-  }
-  if (!same) ++jGeneration_;
+  // Positions that now hold another equation (a wheel crossing a rail node): the pending
+  // values there are taken from the columns, G is gathered again there (§5e).
+  changed_.clear();
+  for (int a = 0; a < m_; ++a)
+    if (a >= oldM || J_[a] != oldJ_[a]) changed_.push_back(a);
+  if (!changed_.empty() || m_ != oldM) ++jGeneration_;
+  if (pendJValid_ && !pendSlots_.empty())
+    for (int a : changed_) pendJ_[a] = pendingFromColumns(J_[a]);
   // A symmetric solver must not meet a nonsymmetric A: the block sum is assembled to check.
   const bool checkSymmetry = general_->requiresSymmetric();
   auto B = B_.topLeftCorner(m_, m_);
@@ -329,7 +328,10 @@ bool LowRankSolve::formAndFactor(double c1, double c2, double c3, TangentKind ki
       ++stats_.wholeBlocks;
     }
   }
-  if (checkSymmetry && (B - B.transpose()).cwiseAbs().maxCoeff() > 1e-10 * B.cwiseAbs().maxCoeff()) return false;
+  if (checkSymmetry && (B - B.transpose()).cwiseAbs().maxCoeff() > 1e-10 * B.cwiseAbs().maxCoeff()) {
+    gValid_ = false;  // J changed without G following
+    return false;
+  }
   shiftPos_.clear();
   if (shift_ != 0.0) {
     // −δ Σ e eᵀ over the shifted equations: one block, U = −δ I, V = I.
@@ -375,31 +377,24 @@ bool LowRankSolve::factorCapacitance() {
 }
 
 void LowRankSolve::gatherActiveSet() {
-  // G is kept from the last formation at the positions whose equation did not change (the columns of those equations are the same: same factorisation,
-  // never evicted while in J); a wheel crossing a rail node changes a few positions.
+  // G(a, b) depends only on J's equations at a and b (their columns stay the same: same
+  // factorisation, never evicted while in J), so only the changed positions' rows and columns
+  // are gathered again; all of G after the columns were cleared or a formation gave up.
   auto G = G_.topLeftCorner(m_, m_);
-  changed_.clear();
-  const bool whole = !gValid_ || m_ != prevM_;
-  if (whole)
-    for (int a = 0; a < m_; ++a) changed_.push_back(a);
-  else
-    for (int a = 0; a < m_; ++a)
-      if (J_[a] != prevJ_[a]) changed_.push_back(a);
-  if (whole) {
+  if (!gValid_) {
     for (int b = 0; b < m_; ++b) {
       const int slot = eqSlot_[J_[b]];
       for (int a = 0; a < m_; ++a) G(a, b) = Z_(J_[a], slot);
     }
   } else {
     for (int a : changed_) {
-      const int slot = eqSlot_[J_[a]];
-      for (int b = 0; b < m_; ++b) G(b, a) = Z_(J_[b], slot);
-      const int eq = J_[a];
-      for (int b = 0; b < m_; ++b) G(a, b) = Z_(eq, eqSlot_[J_[b]]);
+      const int eq = J_[a], slot = eqSlot_[eq];
+      for (int b = 0; b < m_; ++b) {
+        G(b, a) = Z_(J_[b], slot);
+        G(a, b) = Z_(eq, eqSlot_[J_[b]]);
+      }
     }
   }
-  std::copy(J_.begin(), J_.begin() + m_, prevJ_.begin());
-  prevM_ = m_;
   gValid_ = true;
 }
 
@@ -495,11 +490,9 @@ void LowRankSolve::solve(const Eigen::VectorXd& r, Eigen::VectorXd& x) {
   capacitanceSolve(yJ, w);
   if (m_ > kColumnsPerSolve) {
     // x = A_lin⁻¹ (r − E_J w): one more solve instead of reading m columns of n.
-    auto rhs = pendX_.head(neq_);
-    rhs = r;
-    for (int a = 0; a < m_; ++a) rhs[J_[a]] -= w[a];
-    linSolver_->solveInPlace(rhs);
-    x = rhs;
+    pendX_ = r;
+    for (int a = 0; a < m_; ++a) pendX_[J_[a]] -= w[a];
+    linSolver_->solve(pendX_, x);
     ++stats_.combinationSolves;
   } else {
     for (int a = 0; a < m_; ++a)
@@ -595,7 +588,7 @@ void LowRankSolve::flushPending() {
   // 8 MB, far from the caches), not once per vector.
   // Beyond kColumnsPerSolve columns, x = A_lin⁻¹ Σ c_s e_{eq(s)} by one solve costs less than
   // reading them.
-  auto x = pendX_.head(neq_);
+  Eigen::VectorXd& x = pendX_;
   x.setZero();
   const bool bySolve = static_cast<int>(pendSlots_.size()) > kColumnsPerSolve;
   for (int slot : pendSlots_) {
@@ -607,12 +600,13 @@ void LowRankSolve::flushPending() {
     else x.noalias() += c * Z_.col(slot);
   }
   if (bySolve) {
-    linSolver_->solveInPlace(x);
+    linSolver_->solve(pendX_, pendSolved_);
     ++stats_.combinationSolves;
   }
-  *stU_ += x;
-  if (pendCv_ != 0.0 && stV_) stV_->noalias() += pendCv_ * x;
-  if (pendCa_ != 0.0 && stA_) stA_->noalias() += pendCa_ * x;
+  const Eigen::VectorXd& inc = bySolve ? pendSolved_ : x;
+  *stU_ += inc;
+  if (pendCv_ != 0.0 && stV_) stV_->noalias() += pendCv_ * inc;
+  if (pendCa_ != 0.0 && stA_) stA_->noalias() += pendCa_ * inc;
   pendSlots_.clear();
   resetPendingOnJ();
 }

@@ -186,9 +186,8 @@ class LowRankSolve {
   void appendWhole(const NonlinearElement& ne, const Eigen::Ref<const Eigen::MatrixXd>& W);
   /// G = Z[J, :], gathered again where J changed.
   void gatherActiveSet();
-  std::vector<int> prevJ_, oldJ_, changed_;  ///< J of G; J before this formation
-  int prevM_ = 0;
-  bool gValid_ = false;
+  std::vector<int> oldJ_, changed_;  ///< J before this formation; positions changed since
+  bool gValid_ = false;              ///< G holds the last formation's J
   long jGeneration_ = 0;  ///< counts the formations that changed J
   /// w = Ũ (I + Ṽᵀ G Ũ)⁻¹ Ṽᵀ y_J (m-vector).
   void capacitanceSolve(const Eigen::Ref<const Eigen::VectorXd>& yJ, Eigen::Ref<Eigen::VectorXd> w);
@@ -211,7 +210,7 @@ class LowRankSolve {
   // Pending increments: U += Σ pendCoef_[slot] Z(:, slot) (V, A with pendCv_, pendCa_).
   std::vector<double> pendCoef_;
   std::vector<char> pendListed_;
-  Eigen::VectorXd pendX_;
+  Eigen::VectorXd pendX_, pendSolved_;
   std::vector<int> pendSlots_;
   double pendCv_ = 0.0, pendCa_ = 0.0;
   Eigen::VectorXd *stU_ = nullptr, *stV_ = nullptr, *stA_ = nullptr;
