@@ -128,7 +128,10 @@ int WRIContact::locate(double time, double ux) {
 void WRIContact::evaluate(const wri::Vec18& u, const wri::Vec18& v) {
   u_ = u;
   v_ = v;
-  result_ = kernel_->evaluate(geom_, u_, v_);
+  // -damping exact: the creep damping comes with the force at little extra cost (the BP
+  // tangent of this state uses it; static stages have no creep, so it is zero there).
+  if (opt_.exactDamping) result_ = kernel_->evaluate(geom_, u_, v_, damping_);
+  else result_ = kernel_->evaluate(geom_, u_, v_);
   if (!result_.R.allFinite()) throw StepFailure(who() + ": non-finite contact force (diverging iteration)");
   R_ = result_.R;
   tangentValid_ = false;
@@ -144,6 +147,12 @@ void WRIContact::bpTangent() {
   const wri::Mat6x12 S = kernel_->shapeMatrix(geom_, u_);
   wri::predictTangentBlocks(*bp_, u_, v_, result_.xi, S, bpWork_, tan_.dRw_du, tan_.dRr_du, tan_.dRw_dv,
                             tan_.dRr_dv);
+  if (opt_.exactDamping) {  // [A_w | A_r S] of the kernel's damping (docs/contact-theory.md §4.1)
+    tan_.dRw_dv.leftCols<6>() = damping_.dRw.leftCols<6>();
+    tan_.dRw_dv.rightCols<12>().noalias() = damping_.dRw.rightCols<6>() * S;
+    tan_.dRr_dv.leftCols<6>() = damping_.dRr.leftCols<6>();
+    tan_.dRr_dv.rightCols<12>().noalias() = damping_.dRr.rightCols<6>() * S;
+  }
   K_.topRows(6) = tan_.dRw_du;
   K_.bottomRows(12).noalias() = S.transpose() * tan_.dRr_du;
   C_.topRows(6) = tan_.dRw_dv;

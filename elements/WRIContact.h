@@ -107,6 +107,7 @@ class WRIContact {
   wri::Vec18 u_, v_;
   wri::ContactResult result_;
   wri::ContactTangent tan_;
+  wri::DampingBlocks damping_;  ///< -damping exact: the kernel's damping at the last update's state
   bool tangentValid_ = false;
   Eigen::MatrixXd R_, K_, C_;  // R_ is 18x1
 };

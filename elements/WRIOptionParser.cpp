@@ -128,7 +128,7 @@ WRISpec parseWRI(OptionWords& a) {
   bool haveV = false, haveSide = false;
   std::string wheelKind = "S1002", railKind = "UIC60", wheelFile, railFile, units, wheelDatum, railDatum;
   double tanGamma = 0, railRadius = 0;
-  bool flipY = false, haveTrainAfter = false, haveFallback = false;
+  bool flipY = false, haveTrainAfter = false, haveFallback = false, haveDamping = false;
   std::string bpPath;
   while (a.more()) {
     const std::string f = a.str("option");
@@ -240,6 +240,11 @@ WRISpec parseWRI(OptionWords& a) {
                  std::to_string(o.fallbackIter));
       }
       haveFallback = true;
+    } else if (f == "-damping") {
+      const std::string v = a.str("-damping (network or exact)");
+      if (v == "exact") o.exactDamping = true;
+      else if (v != "network") a.fail("-damping: expected network or exact, got '" + v + "'");
+      haveDamping = true;
     } else if (f == "-perturbStep") {
       o.perturbStep = a.number("-perturbStep");
       if (!(o.perturbStep > 0)) a.fail("-perturbStep must be > 0");
@@ -277,15 +282,24 @@ WRISpec parseWRI(OptionWords& a) {
   // replace the tangent asked for.
   if (haveReference && !o.usesNetwork())
     a.fail("-reference is used with -tangent BP or -tangent auto (the tangent their fallback uses)");
+  if (haveDamping && !o.usesNetwork())
+    a.fail("-damping is used with -tangent BP or -tangent auto (the CTS and perturbation tangents are exact)");
   if (o.tangent == WRITangent::BP) {
     if (bpPath.empty()) a.fail("-tangent BP needs -bp networkFile");
     try {
       o.bp = std::make_shared<wri::BPNetwork>(wri::BPNetwork::load(bpPath));
+      wri::layoutOf(*o.bp);
     } catch (const std::exception& e) {
       a.fail(std::string("-bp: ") + e.what());
     }
+    // A stiffness-only network (-outputs K) would leave the damping at zero: a tangent that
+    // is wrong by the whole creep damping, so Newton would crawl or fail.
+    if (o.bp->outputs() != wri::layoutOutputs(wri::layoutOf(*o.bp)) && !o.exactDamping)
+      a.fail("-bp: the network " + bpPath + " predicts the stiffness only (trained with -outputs K); add -damping exact");
   } else if (o.tangent == WRITangent::Auto) {
     if (!haveTrainAfter) a.fail("-tangent auto needs -trainAfter nSteps");
+    if (o.exactDamping) o.train.stiffnessOnly = true;  // the network need not learn what is exact
+    else if (o.train.stiffnessOnly) a.fail("-train: -outputs K needs -damping exact");
     o.bpOut = bpPath;  // where the trained network is written (optional)
     if (!haveFallback) o.fallbackIter = 0;  // redo failed BP steps with the reference tangent
   } else {

@@ -40,6 +40,9 @@ struct WRIOptions {
   bool seatOnRail = true;
   std::string recordFile;      ///< BPTS samples at every tangent evaluation (empty: off)
   std::shared_ptr<const wri::BPNetwork> bp;  ///< -tangent BP: the network (-bp file)
+  /// -damping exact (BP / auto): the damping blocks come from the kernel's creep-law derivative
+  /// (exact, docs/contact-theory.md §4.1), the network gives the stiffness only.
+  bool exactDamping = false;
   /// Train-then-switch (-tangent auto): record in memory with the reference tangent for
   /// `trainAfter` transient steps, train, then continue with the BPTS.
   int trainAfter = 0;

@@ -52,8 +52,9 @@ void cmdWriTrain(Session&, Args& a) {
   Tcl_ListObjAppendElement(ip, res, Tcl_NewStringObj("mape", -1));
   Tcl_ListObjAppendElement(ip, res, mapeList);
   Tcl_Obj* blockList = Tcl_NewListObj(0, nullptr);
+  // K median, 95th percentile, then C's (left out for a stiffness-only network, -outputs K).
   for (double v : {sum.blockErrK[0], sum.blockErrK[1], sum.blockErrC[0], sum.blockErrC[1]})
-    Tcl_ListObjAppendElement(ip, blockList, Tcl_NewDoubleObj(v));
+    if (!std::isnan(v)) Tcl_ListObjAppendElement(ip, blockList, Tcl_NewDoubleObj(v));
   Tcl_ListObjAppendElement(ip, res, Tcl_NewStringObj("blockError", -1));
   Tcl_ListObjAppendElement(ip, res, blockList);
   Tcl_ListObjAppendElement(ip, res, Tcl_NewStringObj("seconds", -1));

@@ -45,6 +45,9 @@ class BPNetwork {
     /// do not squeeze the bulk into a sliver of the range (the tails map beyond ±1; the output
     /// layer is linear). docs/wri-element.md §BPTS, measured there.
     double outputQuantile = 0.0;
+    /// Train the stiffness blocks only (`-outputs K`): for -damping exact, where the element
+    /// takes the damping from the kernel (docs/wri-element.md §BPTS). Used by trainFromSamples.
+    bool stiffnessOnly = false;
   };
   struct GroupReport {
     double trainMSE, validationMSE;

@@ -171,6 +171,11 @@ BPNetwork trainFromSamples(const std::vector<Sample>& samples, int inputs,
     relativeLossWeights(Y, wK, wC);
     for (int g = 0; g < oo.groups; ++g) weights.push_back(g < o.groups ? wK : wC);
   }
+  if (o.stiffnessOnly) {  // the K half only (-outputs K)
+    Y.conservativeResize(Eigen::NoChange, half);
+    oo.groups = o.groups;
+    if (o.relativeLoss) weights.resize(o.groups);
+  }
   BPNetwork net = BPNetwork::train(X, Y, oo, &rep, o.relativeLoss ? &weights : nullptr);
   if (!summary) return net;
   TrainingSummary& s = *summary;
@@ -182,10 +187,11 @@ BPNetwork trainFromSamples(const std::vector<Sample>& samples, int inputs,
   s.groups = rep;
   s.mseK[0] = s.mseC[0] = 1e300;
   for (std::size_t g = 0; g < rep.size(); ++g) {
-    double* m = g < rep.size() / 2 ? s.mseK : s.mseC;
+    double* m = static_cast<int>(g) < o.groups ? s.mseK : s.mseC;
     m[0] = std::min(m[0], rep[g].validationMSE);
     m[1] = std::max(m[1], rep[g].validationMSE);
   }
+  if (o.stiffnessOnly) s.mseC[0] = s.mseC[1] = 0.0;
   measureNetwork(net, samples, s);
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return net;
@@ -242,6 +248,11 @@ TrainRequest parseTrainRequest(const std::vector<std::string>& words, bool needF
       inputsGiven = true;
     }
     else if (f == "-threads") o.threads = toInteger(f, value(f));
+    else if (f == "-outputs") {
+      const std::string v = value(f);
+      if (v == "K") o.stiffnessOnly = true;
+      else if (v != "KC") throw std::invalid_argument("-outputs: expected KC (stiffness and damping) or K, got '" + v + "'");
+    }
     else if (f == "-layout") {
       const std::string v = value(f);
       if (v == "virtual") layoutVirtual = true;
@@ -291,6 +302,7 @@ void measureNetwork(const BPNetwork& net, const std::vector<Sample>& samples, Tr
   BPWorkspace w;
   Mat6x18 pw, pr, cw, cr;
   Mat6x12 S = Mat6x12::Zero();
+  const bool withC = net.outputs() == layoutOutputs(layout);
   for (int i = 0; i < n; ++i) {
     const Sample& x = samples[i];
     if (layout == NetworkLayout::Virtual) {
@@ -301,7 +313,7 @@ void measureNetwork(const BPNetwork& net, const std::vector<Sample>& samples, Tr
     const double nk = std::sqrt(x.dRw_du.squaredNorm() + x.dRr_du.squaredNorm());
     const double nc = std::sqrt(x.dRw_dv.squaredNorm() + x.dRr_dv.squaredNorm());
     errK[i] = nk > 0 ? std::sqrt((pw - x.dRw_du).squaredNorm() + (pr - x.dRr_du).squaredNorm()) / nk : 0.0;
-    errC[i] = nc > 0 ? std::sqrt((cw - x.dRw_dv).squaredNorm() + (cr - x.dRr_dv).squaredNorm()) / nc : 0.0;
+    errC[i] = !withC ? std::nan("") : nc > 0 ? std::sqrt((cw - x.dRw_dv).squaredNorm() + (cr - x.dRr_dv).squaredNorm()) / nc : 0.0;
     // MAPE (Eq. 10): true values near zero (below 1e-6 of the component's largest magnitude)
     // are left out and counted, since |Y - Y'|/|Y| is unbounded there.
     for (int c = 0; c < 3; ++c) {
@@ -321,24 +333,31 @@ void measureNetwork(const BPNetwork& net, const std::vector<Sample>& samples, Tr
     q[1] = v[std::min(v.size() - 1, static_cast<std::size_t>(0.95 * v.size()))];
   };
   quantiles(errK, s.blockErrK);
-  quantiles(errC, s.blockErrC);
+  if (withC) quantiles(errC, s.blockErrC);
+  else s.blockErrC[0] = s.blockErrC[1] = std::nan("");  // not predicted (-outputs K)
 }
 
 std::string summaryText(const TrainingSummary& s) {
   std::string out;
   char line[256];
+  const int groupsC = static_cast<int>(s.groups.size()) - s.groupsK;
   std::snprintf(line, sizeof line, "wriTrain: %d samples, %d inputs (%s layout), %d hidden, %d groups (K) + %d (C), %.1f s\n",
-                s.samples, s.inputs, s.inputs == kVirtualInputs ? "virtual" : "nodal", s.hidden, s.groupsK, s.groupsK, s.seconds);
+                s.samples, s.inputs, s.inputs == kVirtualInputs ? "virtual" : "nodal", s.hidden, s.groupsK, groupsC, s.seconds);
   out += line;
   for (std::size_t g = 0; g < s.groups.size(); ++g) {
     std::snprintf(line, sizeof line, "  group %2zu (%s): MSE train %.3e validation %.3e, %d iterations\n", g,
-                  g < s.groups.size() / 2 ? "K" : "C", s.groups[g].trainMSE, s.groups[g].validationMSE,
+                  static_cast<int>(g) < s.groupsK ? "K" : "C", s.groups[g].trainMSE, s.groups[g].validationMSE,
                   s.groups[g].epochs);
     out += line;
   }
-  std::snprintf(line, sizeof line,
-                "  relative error of the tangent blocks: K median %.3e, 95%% %.3e; C median %.3e, 95%% %.3e\n",
-                s.blockErrK[0], s.blockErrK[1], s.blockErrC[0], s.blockErrC[1]);
+  if (std::isnan(s.blockErrC[0]))
+    std::snprintf(line, sizeof line,
+                  "  relative error of the tangent blocks: K median %.3e, 95%% %.3e; C not predicted (-outputs K)\n",
+                  s.blockErrK[0], s.blockErrK[1]);
+  else
+    std::snprintf(line, sizeof line,
+                  "  relative error of the tangent blocks: K median %.3e, 95%% %.3e; C median %.3e, 95%% %.3e\n",
+                  s.blockErrK[0], s.blockErrK[1], s.blockErrC[0], s.blockErrC[1]);
   out += line;
   for (int c = 0; c < 3; ++c) {
     std::snprintf(line, sizeof line, "  MAPE %-10s %.4f %% (%d samples, %d near-zero left out)\n", kReportedNames[c],

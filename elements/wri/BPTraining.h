@@ -10,7 +10,6 @@
 
 namespace wri {
 
-using Mat6x12 = Eigen::Matrix<double, 6, 12>;
 
 /// What the network maps (docs/wri-element.md §BPTS):
 /// * nodal (the paper's, §3.2): inputs [u; v] of the wheel and the two rail nodes (36), or

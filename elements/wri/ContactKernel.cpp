@@ -517,7 +517,7 @@ template <class T>
 void ContactKernel::core(const SegmentGeometry& g, const Eigen::Matrix<T, 18, 1>& u,
                          const Eigen::Matrix<T, 18, 1>& v, const OverlapPeaks& peaks,
                          ContactResult& out, Eigen::Matrix<T, 18, 1>& R, Eigen::Matrix<T, 6, 1>& Rw,
-                         Eigen::Matrix<T, 6, 1>& Rr) const {
+                         Eigen::Matrix<T, 6, 1>& Rr, DampingBlocks* damping) const {
   using std::cos;
   using std::sin;
   using std::sqrt;
@@ -629,6 +629,25 @@ void ContactKernel::core(const SegmentGeometry& g, const Eigen::Matrix<T, 18, 1>
       spin = (ww - wr).dot(nv) / s_.V;
       const KalkerCoefficients<T> kc = kalker_.at(nf.a, nf.b);
       cf = creepForces(s_.creep, kc, nf.N, nf.a, nf.b, G_, s_.mu, s_.polach2005, s_.V, xix, xiy, spin);
+      if constexpr (std::is_same_v<T, double>) {
+        if (damping) {
+          const PatchFrame fr{P, Cw, Or, t1, t2, nv, axle};
+          PatchCreep pc;
+          pc.law = s_.creep;
+          pc.kc = kc;
+          pc.N = nf.N;
+          pc.a = nf.a;
+          pc.b = nf.b;
+          pc.G = G_;
+          pc.mu = s_.mu;
+          pc.polach2005 = s_.polach2005;
+          pc.V = s_.V;
+          pc.xix = xix;
+          pc.xiy = xiy;
+          pc.spin = spin;
+          addPatchDamping(fr, pc, damping->dRw, damping->dRr);
+        }
+      }
     }
     const V3<T> Fw = nf.N * nv + cf.Fx * t1 + cf.Fy * t2;
     const V3<T> Mp = cf.Mz * nv;
@@ -681,6 +700,20 @@ ContactResult ContactKernel::evaluate(const SegmentGeometry& g, const Vec18& u, 
   Vec18 R;
   Vec6 Rw, Rr;
   core<double>(g, u, v, out.peaks, out, R, Rw, Rr);
+  out.R = R;
+  out.Rw = Rw;
+  out.Rr = Rr;
+  return out;
+}
+
+ContactResult ContactKernel::evaluate(const SegmentGeometry& g, const Vec18& u, const Vec18& v,
+                                      DampingBlocks& damping) const {
+  ContactResult out;
+  out.peaks = search(g, u);
+  Vec18 R;
+  Vec6 Rw, Rr;
+  damping = DampingBlocks();
+  core<double>(g, u, v, out.peaks, out, R, Rw, Rr, &damping);
   out.R = R;
   out.Rw = Rw;
   out.Rr = Rr;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "Creep.h"
+#include "CreepDamping.h"
 #include "NormalLaw.h"
 #include "OverlapPeaks.h"
 #include "Profile.h"
@@ -83,6 +84,12 @@ struct ContactTangent {
   Mat6x18 dRw_dv = Mat6x18::Zero(), dRr_dv = Mat6x18::Zero();
 };
 
+/// The damping tangent alone, ∂R_w/∂q and ∂R_r/∂q with q = [v_w; v_r] (wheel node and virtual
+/// rail node): what the BPTS's exact-damping mode takes from the kernel (docs/contact-theory.md §4.1).
+struct DampingBlocks {
+  Mat6x12 dRw = Mat6x12::Zero(), dRr = Mat6x12::Zero();
+};
+
 /// Rail-node DOFs (2 x 6) -> virtual rail node DOFs (6) at local coordinate xi of a segment
 /// of length L: ux, theta_x linear; v, w cubic Hermite with theta_z = dv/dx, theta_y = -dw/dx
 /// (docs/contact-theory.md §2). Templated for the AD tangent.
@@ -115,6 +122,9 @@ class ContactKernel {
 
   /// Resisting force only.
   ContactResult evaluate(const SegmentGeometry& g, const Vec18& u, const Vec18& v) const;
+  /// Resisting force and the exact damping tangent (creep forces' rate derivative, §4.1), at
+  /// about the cost of the resisting force.
+  ContactResult evaluate(const SegmentGeometry& g, const Vec18& u, const Vec18& v, DampingBlocks& damping) const;
   /// Resisting force and tangents by the chosen mode. h: perturbation step (0: default).
   /// known: the peaks of an evaluation at this very state (the CTS then skips the search).
   ContactResult evaluate(const SegmentGeometry& g, const Vec18& u, const Vec18& v, TangentMode mode,
@@ -138,7 +148,7 @@ class ContactKernel {
   void core(const SegmentGeometry& g, const Eigen::Matrix<T, 18, 1>& u,
             const Eigen::Matrix<T, 18, 1>& v, const OverlapPeaks& peaks, ContactResult& out,
             Eigen::Matrix<T, 18, 1>& R, Eigen::Matrix<T, 6, 1>& Rw,
-            Eigen::Matrix<T, 6, 1>& Rr) const;
+            Eigen::Matrix<T, 6, 1>& Rr, DampingBlocks* damping = nullptr) const;
 
   ContactSetup s_;
   std::vector<Profile::Value> gridF_;  ///< wheel profile at the search grid

@@ -15,6 +15,9 @@ using Deriv = Eigen::Matrix<double, kDirections, 1>;
 using AD = Eigen::AutoDiffScalar<Deriv>;
 
 inline double valueOf(double x) { return x; }
-inline double valueOf(const AD& x) { return x.value(); }
+template <class D>
+inline double valueOf(const Eigen::AutoDiffScalar<D>& x) {
+  return x.value();
+}
 
 }  // namespace wri

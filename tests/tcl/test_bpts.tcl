@@ -26,6 +26,7 @@ proc maxDiff {a b} {
 }
 set rec $::outDir/bpts_samples
 lassign [run CTS 400 "-record $rec.%TAG%"] hC itC
+set dampCTS [eleResponse 11 damping]
 set net $::outDir/bpts_net.txt
 set t0 [clock milliseconds]
 set res [wriTrain -samples $rec.11 $rec.12 -out $net -hidden 20 -groups 12 -maxEpochs 400 -seed 7]
@@ -53,6 +54,28 @@ set st [eleResponse 11 bpStats]
 puts "BP run: max |y_BP - y_CTS| = $dB m, iterations CTS $itC, BP $itB, bpStats $st"
 assertTrue "BP history equals the CTS history" {$dB < 1e-8}
 assertTrue "most steps driven by the BP tangent" {[lindex $st 0] < 40}
+# Exact damping (-damping exact): a stiffness-only network (-outputs K) with the damping from
+# the kernel's creep-law derivative (docs/contact-theory.md §4.1).
+set netK $::outDir/bpts_net_k.txt
+set resK [wriTrain -samples $rec.11 $rec.12 -out $netK -hidden 20 -groups 12 -maxEpochs 400 -seed 7 -layout virtual -outputs K]
+set f [open $netK]; gets $f; set sizes [gets $f]; close $f
+assertTrue "stiffness-only network: 144 outputs, 12 groups" {$sizes eq "inputs 24 outputs 144 hidden 20 groups 12"}
+assertTrue "stiffness-only network: only the K block error" {[llength [dict get $resK blockError]] == 2}
+expectError "stiffness-only network without -damping exact" {build BP "-bp $netK"} "*predicts the stiffness only*add -damping exact*"
+expectError "-damping with the CTS" {build CTS "-damping exact"} "*-damping is used with -tangent BP or -tangent auto*"
+expectError "bad -damping" {build BP "-bp $net -damping exactly"} "*-damping: expected network or exact, got 'exactly'*"
+lassign [run BP 400 "-bp $netK -damping exact -fallback 10"] hK itK
+set st [eleResponse 11 bpStats]
+puts "BP run, exact damping: max |y_BP - y_CTS| = [maxDiff $hC $hK] m, iterations CTS $itC, BP $itK, bpStats $st"
+assertTrue "exact damping: BP history equals the CTS history" {[maxDiff $hC $hK] < 1e-8}
+assertTrue "exact damping: most steps driven by the BP tangent" {[lindex $st 0] < 40}
+# Both runs end their last step at iterates within the 1e-3 N tolerance of the same state, so
+# the damping the BP element used there is the CTS's to ~1e-6 (a network's would be % off).
+set dampK [eleResponse 11 damping]
+set num 0.0; set den 0.0
+foreach a $dampK b $dampCTS { set num [expr {$num + ($a - $b) ** 2}]; set den [expr {$den + $b ** 2}] }
+puts "exact damping vs the CTS's at the last step: relative [expr {sqrt($num / $den)}]"
+assertTrue "exact damping is the CTS's damping" {$den > 0 && sqrt($num / $den) < 1e-4}
 # Train-then-switch: CTS for 150 steps, train in the run, then the BPTS.
 lassign [run auto 400 "-trainAfter 150 -train {-hidden 8 -maxEpochs 150 -seed 7} -bp $::outDir/auto_net.%TAG%"] hA itA
 set st [eleResponse 11 bpStats]

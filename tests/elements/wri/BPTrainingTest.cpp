@@ -43,6 +43,9 @@ TEST(BPTraining, RejectsBadOptionsWithTheirNames) {
   EXPECT_EQ(message({"-hidden"}, false), "-hidden: missing value");
   EXPECT_EQ(message({"-bogus"}, false), "unknown option '-bogus'");
   EXPECT_EQ(message({"-hidden", "5"}, false), "no error");
+  EXPECT_EQ(message({"-outputs", "C"}, false), "-outputs: expected KC (stiffness and damping) or K, got 'C'");
+  EXPECT_TRUE(parseTrainRequest({"-outputs", "K"}, false).options.stiffnessOnly);
+  EXPECT_FALSE(parseTrainRequest({"-outputs", "KC"}, false).options.stiffnessOnly);
 }
 
 TEST(BPTraining, TrainingSetRowsAreInputsAndTheFourTangentBlocks) {
