@@ -1,6 +1,6 @@
 // Cost of one WRI kernel call: R alone, R + CTS (forward-mode AD), R + central and forward
 // perturbation tangents, R + BP-network tangent (BPTS, paper Eq. 4 with the 432-output
-// network of the wheelset example), on a tread and a flange state (S1002 / UIC60 1:40, Polach).
+// network of the wheelset example; and with -damping exact), on a tread and a flange state (S1002 / UIC60 1:40, Polach).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -121,6 +121,47 @@ void BM_BP(benchmark::State& st, Case& (*c)()) {
     benchmark::DoNotOptimize(C.data());
   }
 }
+/// -damping exact: R with the kernel's damping (docs/contact-theory.md §4.1) and a
+/// stiffness-only virtual network (144 outputs, 12 groups), as the element does.
+void BM_BPExactDamping(benchmark::State& st, Case& (*c)()) {
+  Case& cs = c();
+  std::mt19937 rng(1);
+  std::normal_distribution<double> N(0, 1);
+  Eigen::MatrixXd X(40, kVirtualInputs), Y(40, 144);
+  for (int i = 0; i < X.size(); ++i) X.data()[i] = N(rng);
+  for (int i = 0; i < Y.size(); ++i) Y.data()[i] = N(rng);
+  BPNetwork::TrainOptions o;
+  o.hidden = 20;
+  o.groups = 12;
+  o.maxEpochs = 0;
+  o.threads = 1;
+  const BPNetwork net = BPNetwork::train(X, Y, o);
+  BPWorkspace w;
+  DampingBlocks d;
+  Mat6x18 a, b, e, f;
+  Eigen::Matrix<double, 18, 18> K, C;
+  for (auto _ : st) {
+    ContactResult r = cs.k.evaluate(cs.g, cs.u, cs.v, d);
+    const Eigen::Matrix<double, 6, 12> S = cs.k.shapeMatrix(cs.g, cs.u);
+    predictTangentBlocks(net, cs.u, cs.v, r.xi, S, w, a, b, e, f);
+    e.leftCols<6>() = d.dRw.leftCols<6>();
+    e.rightCols<12>().noalias() = d.dRw.rightCols<6>() * S;
+    f.leftCols<6>() = d.dRr.leftCols<6>();
+    f.rightCols<12>().noalias() = d.dRr.rightCols<6>() * S;
+    K.topRows<6>() = a;
+    K.bottomRows<12>().noalias() = S.transpose() * b;
+    C.topRows<6>() = e;
+    C.bottomRows<12>().noalias() = S.transpose() * f;
+    benchmark::DoNotOptimize(K.data());
+    benchmark::DoNotOptimize(C.data());
+  }
+}
+/// R with the exact damping alone (what -damping exact adds to every residual evaluation).
+void BM_RDamping(benchmark::State& st, Case& (*c)()) {
+  Case& cs = c();
+  DampingBlocks d;
+  for (auto _ : st) benchmark::DoNotOptimize(cs.k.evaluate(cs.g, cs.u, cs.v, d));
+}
 /// The network alone.
 void BM_Network(benchmark::State& st) {
   const int inputs = static_cast<int>(st.range(0));
@@ -137,6 +178,10 @@ void BM_Network(benchmark::State& st) {
 BENCHMARK(BM_Network)->Arg(36)->Arg(37)->Arg(24)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_BP, tread, tread)->Arg(36)->Arg(24)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_BP, flange, flange)->Arg(36)->Arg(24)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_BPExactDamping, tread, tread)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_BPExactDamping, flange, flange)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_RDamping, tread, tread)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_RDamping, flange, flange)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_R, tread, tread)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_CTS, tread, tread)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Central, tread, tread)->Unit(benchmark::kMicrosecond);

@@ -275,6 +275,14 @@ bool LowRankSolve::formAndFactor(double c1, double c2, double c3, TangentKind ki
   if (!changed_.empty() || m_ != oldM) ++jGeneration_;
   if (pendJValid_ && !pendSlots_.empty())
     for (int a : changed_) pendJ_[a] = pendingFromColumns(J_[a]);
+  // G follows J only in gatherActiveSet below, and the next formation regathers only the
+  // positions that differ from this J: if anything between here and there gives up — an
+  // element's tangent throwing (a BP tangent abandoned for the fallback, a diverging state)
+  // or the symmetry check — G must be gathered whole next time, or positions whose equation
+  // changed here and not again there would keep the old equation's values (a wrong Woodbury
+  // solve: Newton directions off, seen as a CTS redo that no longer converged).
+  const bool gWasValid = gValid_;
+  gValid_ = false;
   // A symmetric solver must not meet a nonsymmetric A: the block sum is assembled to check.
   const bool checkSymmetry = general_->requiresSymmetric();
   auto B = B_.topLeftCorner(m_, m_);
@@ -328,10 +336,8 @@ bool LowRankSolve::formAndFactor(double c1, double c2, double c3, TangentKind ki
       ++stats_.wholeBlocks;
     }
   }
-  if (checkSymmetry && (B - B.transpose()).cwiseAbs().maxCoeff() > 1e-10 * B.cwiseAbs().maxCoeff()) {
-    gValid_ = false;  // J changed without G following
-    return false;
-  }
+  if (checkSymmetry && (B - B.transpose()).cwiseAbs().maxCoeff() > 1e-10 * B.cwiseAbs().maxCoeff())
+    return false;  // J changed without G following (gValid_ stays false)
   shiftPos_.clear();
   if (shift_ != 0.0) {
     // −δ Σ e eᵀ over the shifted equations: one block, U = −δ I, V = I.
@@ -345,6 +351,7 @@ bool LowRankSolve::formAndFactor(double c1, double c2, double c3, TangentKind ki
   }
   stats_.capacitanceSize = k_;
   ensureColumns();
+  gValid_ = gWasValid;
   gatherActiveSet();
   if (k_ > 0 && !factorCapacitance()) return false;
   ++stats_.formations;

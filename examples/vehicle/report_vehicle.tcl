@@ -6,9 +6,11 @@ set out [lindex $argv 0]
 set speed [lindex $argv 1]
 set wsnets [lindex $argv 2]
 set runs {cts bp_reuse bp_own}
+if {[file isdirectory $out/bp_exact]} { lappend runs bp_exact }
 set label(cts) "CTS"
 set label(bp_reuse) "BPTS, wheelset networks reused"
 set label(bp_own) "BPTS, vehicle-trained networks"
+set label(bp_exact) "BPTS, vehicle-trained stiffness, exact damping"
 # the paper's wall times (§3.4; CTS / BPTS, run length not stated)
 set paper(30) {11508 8264}
 set paper(50) {16528 13004}
@@ -62,8 +64,9 @@ foreach v [lrange $runs 1 end] {
 puts $md "$row |"
 if {[info exists paper($speed)]} {
   lassign $paper($speed) pc pb
-  puts $md "| paper: wall time \[s\] (CTS, BPTS) | $pc | $pb | |"
-  puts $md "| paper: BPTS / CTS | 1 | [format %.3f [expr {double($pb) / $pc}]] | |"
+  set pad [string repeat " |" [expr {[llength $runs] - 2}]]
+  puts $md "| paper: wall time \[s\] (CTS, BPTS) | $pc | $pb |$pad"
+  puts $md "| paper: BPTS / CTS | 1 | [format %.3f [expr {double($pb) / $pc}]] |$pad"
 }
 foreach v $runs { if {[lindex $S($v) 6] ne ""} { puts $md "\n$label($v): [lindex $S($v) 6]." } }
 set txt [slurp $out/cts.log]
@@ -78,20 +81,19 @@ proc phases {dir} {
   return [lmap k {elementSeconds residualSeconds tangentSeconds solveSeconds commitSeconds} {format %.2f [dict get $d $k]}]
 }
 if {[file exists $out/timing_cts/run_summary.tcl] && [file exists $out/timing_bp_own/run_summary.tcl]} {
+  set timed {timing_cts CTS timing_bp_own "BPTS, vehicle-trained"}
+  if {[file exists $out/timing_bp_exact/run_summary.tcl]} { lappend timed timing_bp_exact "BPTS, stiffness networks + exact damping" }
   puts $md "\n## Run time, CTS and BPTS back to back\n"
-  puts $md "The wall times above come from runs that shared the 2 cores with training and other runs. Rerun one after the other with nothing else running (`timing_cts`, `timing_bp_own`; same networks):\n"
-  puts $md "| | steps | iterations per step | wall time \[s\] | element \[s\] | residual \[s\] | tangent + capacitance LU \[s\] | solves \[s\] | commit \[s\] | ms per iteration |\n|---|---|---|---|---|---|---|---|---|---|"
-  foreach {v name} {timing_cts CTS timing_bp_own "BPTS, vehicle-trained"} {
+  puts $md "The wall times above come from runs that shared the 2 cores with training and other runs. Rerun one after the other with nothing else running ([join [lmap {v n} $timed {set v "`$v`"}] {, }]; same networks):\n"
+  puts $md "| | steps | iterations per step | wall time \[s\] | element \[s\] | residual \[s\] | tangent + capacitance LU \[s\] | solves \[s\] | commit \[s\] | ms per iteration | wall time per step / CTS |\n|---|---|---|---|---|---|---|---|---|---|---|"
+  lassign [summary $out/timing_cts] s1 - - - - w1
+  foreach {v name} $timed {
     lassign [summary $out/$v] st it per - - wall
     lassign [phases $out/$v] e res tan sol com
-    puts $md "| $name | $st | $per | $wall | $e | $res | $tan | $sol | $com | [expr {$it > 0 ? [format %.3f [expr {1000.0 * $wall / $it}]] : "-"}] |"
-    set timing($v) [list $st $wall]
+    set ratio [expr {$s1 > 0 && $st > 0 ? [format %.3f [expr {($wall / $st) / ($w1 / $s1)}]] : "-"}]
+    puts $md "| $name | $st | $per | $wall | $e | $res | $tan | $sol | $com | [expr {$it > 0 ? [format %.3f [expr {1000.0 * $wall / $it}]] : "-"}] | $ratio |"
   }
-  lassign $timing(timing_cts) s1 w1
-  lassign $timing(timing_bp_own) s2 w2
-  if {$s1 > 0 && $s2 > 0} {
-    puts $md "\nBPTS / CTS wall time per step: **[format %.3f [expr {($w2 / $s2) / ($w1 / $s1)}]]** (the paper: [expr {[info exists paper($speed)] ? [format %.3f [expr {double([lindex $paper($speed) 1]) / [lindex $paper($speed) 0]}]] : "-"}])."
-  }
+  puts $md "\nThe paper's BPTS / CTS: [expr {[info exists paper($speed)] ? [format %.3f [expr {double([lindex $paper($speed) 1]) / [lindex $paper($speed) 0]}]] : "-"}]."
 }
 
 # --- histories ---
@@ -185,15 +187,19 @@ foreach t {0.500 1.500 2.500} {
 # --- training ---
 if {[file exists $out/training.own.txt]} {
   puts $md "\n## Training on the vehicle's samples\n"
-  puts $md "Block error = ‖K̂ − K‖/‖K‖ of the stacked 12×18 \[∂R_w/∂u; ∂R_r/∂u\] (C likewise), median / 95th percentile; MAPE of Eq. (10) with true values below 1e-6 of the component's maximum left out.\n"
-  puts $md "| side | samples | train time \[s\] | MAPE dRw1/du1, dRr2/du2, dRr4/du16 | block error K | block error C |\n|---|---|---|---|---|---|"
-  set f [open $out/training.own.txt]
-  while {[gets $f line] >= 0} {
-    lassign $line side r
-    lassign [dict get $r blockError] k50 k95 c50 c95
-    puts $md "| $side | [dict get $r samples] | [format %.0f [dict get $r seconds]] | [join [lmap m [dict get $r mape] {format %.3g%% $m}] {, }] | [format %.3f $k50] / [format %.3f $k95] | [format %.3f $c50] / [format %.3f $c95] |"
+  puts $md "Block error = ‖K̂ − K‖/‖K‖ of the stacked 12×18 \[∂R_w/∂u; ∂R_r/∂u\] (C likewise), median / 95th percentile; MAPE of Eq. (10) with true values below 1e-6 of the component's maximum left out. The stiffness-only networks (`-outputs K`) have no C: the exact damping is the kernel's.\n"
+  puts $md "| networks | side | samples | train time \[s\] | MAPE dRw1/du1, dRr2/du2, dRr4/du16 | block error K | block error C |\n|---|---|---|---|---|---|---|"
+  foreach {variant name} {own "stiffness and damping" exact "stiffness only"} {
+    if {![file exists $out/training.$variant.txt]} { continue }
+    set f [open $out/training.$variant.txt]
+    while {[gets $f line] >= 0} {
+      lassign $line side r
+      lassign [dict get $r blockError] k50 k95 c50 c95
+      set cErr [expr {$c50 eq "" ? "exact" : "[format %.3f $c50] / [format %.3f $c95]"}]
+      puts $md "| $name | $side | [dict get $r samples] | [format %.0f [dict get $r seconds]] | [join [lmap m [dict get $r mape] {format %.3g%% $m}] {, }] | [format %.3f $k50] / [format %.3f $k95] | $cErr |"
+    }
+    close $f
   }
-  close $f
 }
 
 # --- plots ---

@@ -38,7 +38,7 @@ proc summary {dir} {
 }
 proc readFile {path} { set f [open $path]; set t [read $f]; close $f; return $t }
 proc label {v} {
-  return [dict get {nodal "BPTS nodal (paper, 36 inputs)" nodal37 "BPTS nodal, 37 inputs" robust "BPTS nodal, 2 % quantile output scaling" virtual "BPTS virtual layout" auto "auto (train in the run)"} $v]
+  return [dict get {nodal "BPTS nodal (paper, 36 inputs)" nodal37 "BPTS nodal, 37 inputs" robust "BPTS nodal, 2 % quantile output scaling" virtual "BPTS virtual layout" exact "BPTS stiffness only, exact damping" auto "auto (train in the run)"} $v]
 }
 set md [open $out/report.md w]
 puts $md "# CTS vs BPTS: single wheelset over the seven-span bridge\n"
@@ -85,10 +85,14 @@ foreach v $variants {
   set f [open $out/training.$v.txt]
   while {[gets $f line] >= 0} {
     lassign $line side r
-    set mse [dict get $r mse]; set h [expr {[llength $mse] / 2}]
-    set kmse [lrange $mse 0 [expr {$h - 1}]]; set cmse [lrange $mse $h end]
+    set mse [dict get $r mse]
     lassign [dict get $r blockError] k50 k95 c50 c95
-    puts $md "| [label $v] | $side | [dict get $r samples] | [format %.0f [dict get $r seconds]] | [format %.2e [tcl::mathfunc::min {*}$kmse]]…[format %.2e [tcl::mathfunc::max {*}$kmse]] | [format %.2e [tcl::mathfunc::min {*}$cmse]]…[format %.2e [tcl::mathfunc::max {*}$cmse]] | [join [lmap m [dict get $r mape] {format %.3g%% $m}] {, }] | [format %.3f $k50] / [format %.3f $k95] | [format %.3f $c50] / [format %.3f $c95] |"
+    # A stiffness-only network (-outputs K) has K groups only and no C error: its damping is exact.
+    set h [expr {$c50 eq "" ? [llength $mse] : [llength $mse] / 2}]
+    set kmse [lrange $mse 0 [expr {$h - 1}]]; set cmse [lrange $mse $h end]
+    set cm [expr {[llength $cmse] ? "[format %.2e [tcl::mathfunc::min {*}$cmse]]…[format %.2e [tcl::mathfunc::max {*}$cmse]]" : "-"}]
+    set ce [expr {$c50 eq "" ? "exact" : "[format %.3f $c50] / [format %.3f $c95]"}]
+    puts $md "| [label $v] | $side | [dict get $r samples] | [format %.0f [dict get $r seconds]] | [format %.2e [tcl::mathfunc::min {*}$kmse]]…[format %.2e [tcl::mathfunc::max {*}$kmse]] | $cm | [join [lmap m [dict get $r mape] {format %.3g%% $m}] {, }] | [format %.3f $k50] / [format %.3f $k95] | $ce |"
   }
   close $f
 }

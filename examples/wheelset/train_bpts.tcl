@@ -2,7 +2,10 @@
 #   wrisees train_bpts.tcl outDir maxEpochs variant
 # variant: nodal (the paper's 36 inputs), nodal37 (with the local coordinate xi), virtual
 # (the virtual-rail-node layout, docs/wri-element.md §BPTS), or robust (nodal with the outputs
-# scaled by their 2 % quantiles instead of min-max).
+# scaled by their 2 % quantiles instead of min-max), or exact (the virtual layout's stiffness
+# only, -outputs K, for -damping exact; trained for all maxEpochs, -targetMSE 0, since the
+# paper's stop at a normalised MSE of 1e-3 ends the flange-heavy left wheel's groups after
+# 20-700 iterations).
 set out [lindex $argv 0]
 set epochs [expr {$argc > 1 ? [lindex $argv 1] : 300}]
 set variant [expr {$argc > 2 ? [lindex $argv 2] : "nodal"}]
@@ -11,7 +14,8 @@ switch -- $variant {
   robust { set opts {-inputs 36 -outputQuantile 0.02} }
   nodal37 { set opts {-inputs 37} }
   virtual { set opts {-layout virtual} }
-  default { error "train_bpts.tcl: variant must be nodal, nodal37, virtual or robust, got '$variant'" }
+  exact { set opts {-layout virtual -outputs K -targetMSE 0} }
+  default { error "train_bpts.tcl: variant must be nodal, nodal37, virtual, robust or exact, got '$variant'" }
 }
 set fh [open $out/training.$variant.txt w]
 foreach side {left right} {
