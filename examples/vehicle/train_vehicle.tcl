@@ -2,13 +2,14 @@
 # for examples/vehicle/compare_cts_bpts.
 #   wrisees train_vehicle.tcl outDir ?maxEpochs=500? ?variant=own?
 # variant own: stiffness and damping (the paper's), written to net.own.left|right;
-#         exact: stiffness only (-outputs K), for -damping exact, written to net.exact.left|right.
+#         exact: stiffness only (-outputs K), for -damping exact, trained for all maxEpochs
+#         (-targetMSE 0), written to net.exact.left|right.
 set out [lindex $argv 0]
 set epochs [expr {$argc > 1 ? [lindex $argv 1] : 500}]
 set variant [expr {$argc > 2 ? [lindex $argv 2] : "own"}]
 switch -- $variant {
   own { set opts {} }
-  exact { set opts {-outputs K} }
+  exact { set opts {-outputs K -targetMSE 0} }
   default { error "train_vehicle.tcl: variant must be own or exact, got '$variant'" }
 }
 set fh [open $out/training.$variant.txt w]
