@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Install the Debian packages wrisees needs, build into build/ and run the main job: the
 # CTS/BPTS regression of the paper (examples/wheelset/compare_cts_bpts; arguments are passed
-# on: nSteps outDir maxEpochs variants; about 30 min for the default 3000 steps on 2 cores, mostly BP training).
+# on: nSteps outDir maxEpochs variants; 30-40 min for the default 3000 steps on 2 cores, mostly BP training).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
