@@ -63,6 +63,7 @@ assertTrue "stiffness-only network: 144 outputs, 12 groups" {$sizes eq "inputs 2
 assertTrue "stiffness-only network: only the K block error" {[llength [dict get $resK blockError]] == 2}
 expectError "stiffness-only network without -damping exact" {build BP "-bp $netK"} "*predicts the stiffness only*add -damping exact*"
 expectError "-damping with the CTS" {build CTS "-damping exact"} "*-damping is used with -tangent BP or -tangent auto*"
+expectError "auto: -outputs K without -damping exact" {build auto "-trainAfter 5 -train {-outputs K}"} "*-train: -outputs K needs -damping exact*"
 expectError "bad -damping" {build BP "-bp $net -damping exactly"} "*-damping: expected network or exact, got 'exactly'*"
 lassign [run BP 400 "-bp $netK -damping exact -fallback 10"] hK itK
 set st [eleResponse 11 bpStats]
