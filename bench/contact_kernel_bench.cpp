@@ -87,15 +87,17 @@ void BM_Forward(benchmark::State& st, Case& (*c)()) {
 
 /// The wheelset example's networks (20 hidden, 24 groups; nodal: 36/37 inputs, 432 outputs;
 /// virtual: 24 inputs, 288 outputs); the weights do not change the cost, so zero epochs.
-BPNetwork makeNetwork(int inputs) {
+/// stiffnessOnly: the -outputs K network of -damping exact (virtual: 144 outputs, 12 groups).
+BPNetwork makeNetwork(int inputs, bool stiffnessOnly = false) {
   std::mt19937 rng(1);
   std::normal_distribution<double> N(0, 1);
-  Eigen::MatrixXd X(40, inputs), Y(40, inputs == kVirtualInputs ? 288 : 432);
+  const int outputs = (inputs == kVirtualInputs ? 288 : 432) / (stiffnessOnly ? 2 : 1);
+  Eigen::MatrixXd X(40, inputs), Y(40, outputs);
   for (int i = 0; i < X.size(); ++i) X.data()[i] = N(rng);
   for (int i = 0; i < Y.size(); ++i) Y.data()[i] = N(rng);
   BPNetwork::TrainOptions o;
   o.hidden = 20;
-  o.groups = 24;
+  o.groups = stiffnessOnly ? 12 : 24;
   o.maxEpochs = 0;
   o.threads = 1;
   return BPNetwork::train(X, Y, o);
@@ -103,16 +105,21 @@ BPNetwork makeNetwork(int inputs) {
 
 /// What the element does per iteration in BP mode: R from the kernel, the network's blocks
 /// (predictTangentBlocks, as the element), the rail-node rows through the shape functions.
-void BM_BP(benchmark::State& st, Case& (*c)()) {
-  Case& cs = c();
-  const BPNetwork net = makeNetwork(static_cast<int>(st.range(0)));
+/// exactDamping: R with the kernel's damping (docs/contact-theory.md §4.1) and a
+/// stiffness-only virtual network, as the element does with -damping exact.
+void runBP(benchmark::State& st, Case& cs, const BPNetwork& net, bool exactDamping) {
   BPWorkspace w;
+  DampingBlocks d;
   Mat6x18 a, b, e, f;
   Eigen::Matrix<double, 18, 18> K, C;
   for (auto _ : st) {
-    ContactResult r = cs.k.evaluate(cs.g, cs.u, cs.v);
+    ContactResult r = exactDamping ? cs.k.evaluate(cs.g, cs.u, cs.v, d) : cs.k.evaluate(cs.g, cs.u, cs.v);
     const Eigen::Matrix<double, 6, 12> S = cs.k.shapeMatrix(cs.g, cs.u);
     predictTangentBlocks(net, cs.u, cs.v, r.xi, S, w, a, b, e, f);
+    if (exactDamping) {
+      expandToRailNodes(d.dRw, S, e);
+      expandToRailNodes(d.dRr, S, f);
+    }
     K.topRows<6>() = a;
     K.bottomRows<12>().noalias() = S.transpose() * b;
     C.topRows<6>() = e;
@@ -121,40 +128,11 @@ void BM_BP(benchmark::State& st, Case& (*c)()) {
     benchmark::DoNotOptimize(C.data());
   }
 }
-/// -damping exact: R with the kernel's damping (docs/contact-theory.md §4.1) and a
-/// stiffness-only virtual network (144 outputs, 12 groups), as the element does.
+void BM_BP(benchmark::State& st, Case& (*c)()) {
+  runBP(st, c(), makeNetwork(static_cast<int>(st.range(0))), false);
+}
 void BM_BPExactDamping(benchmark::State& st, Case& (*c)()) {
-  Case& cs = c();
-  std::mt19937 rng(1);
-  std::normal_distribution<double> N(0, 1);
-  Eigen::MatrixXd X(40, kVirtualInputs), Y(40, 144);
-  for (int i = 0; i < X.size(); ++i) X.data()[i] = N(rng);
-  for (int i = 0; i < Y.size(); ++i) Y.data()[i] = N(rng);
-  BPNetwork::TrainOptions o;
-  o.hidden = 20;
-  o.groups = 12;
-  o.maxEpochs = 0;
-  o.threads = 1;
-  const BPNetwork net = BPNetwork::train(X, Y, o);
-  BPWorkspace w;
-  DampingBlocks d;
-  Mat6x18 a, b, e, f;
-  Eigen::Matrix<double, 18, 18> K, C;
-  for (auto _ : st) {
-    ContactResult r = cs.k.evaluate(cs.g, cs.u, cs.v, d);
-    const Eigen::Matrix<double, 6, 12> S = cs.k.shapeMatrix(cs.g, cs.u);
-    predictTangentBlocks(net, cs.u, cs.v, r.xi, S, w, a, b, e, f);
-    e.leftCols<6>() = d.dRw.leftCols<6>();
-    e.rightCols<12>().noalias() = d.dRw.rightCols<6>() * S;
-    f.leftCols<6>() = d.dRr.leftCols<6>();
-    f.rightCols<12>().noalias() = d.dRr.rightCols<6>() * S;
-    K.topRows<6>() = a;
-    K.bottomRows<12>().noalias() = S.transpose() * b;
-    C.topRows<6>() = e;
-    C.bottomRows<12>().noalias() = S.transpose() * f;
-    benchmark::DoNotOptimize(K.data());
-    benchmark::DoNotOptimize(C.data());
-  }
+  runBP(st, c(), makeNetwork(kVirtualInputs, true), true);
 }
 /// R with the exact damping alone (what -damping exact adds to every residual evaluation).
 void BM_RDamping(benchmark::State& st, Case& (*c)()) {

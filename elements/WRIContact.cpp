@@ -147,11 +147,9 @@ void WRIContact::bpTangent() {
   const wri::Mat6x12 S = kernel_->shapeMatrix(geom_, u_);
   wri::predictTangentBlocks(*bp_, u_, v_, result_.xi, S, bpWork_, tan_.dRw_du, tan_.dRr_du, tan_.dRw_dv,
                             tan_.dRr_dv);
-  if (opt_.exactDamping) {  // [A_w | A_r S] of the kernel's damping (docs/contact-theory.md §4.1)
-    tan_.dRw_dv.leftCols<6>() = damping_.dRw.leftCols<6>();
-    tan_.dRw_dv.rightCols<12>().noalias() = damping_.dRw.rightCols<6>() * S;
-    tan_.dRr_dv.leftCols<6>() = damping_.dRr.leftCols<6>();
-    tan_.dRr_dv.rightCols<12>().noalias() = damping_.dRr.rightCols<6>() * S;
+  if (opt_.exactDamping) {  // the kernel's damping (docs/contact-theory.md §4.1)
+    wri::expandToRailNodes(damping_.dRw, S, tan_.dRw_dv);
+    wri::expandToRailNodes(damping_.dRr, S, tan_.dRr_dv);
   }
   K_.topRows(6) = tan_.dRw_du;
   K_.bottomRows(12).noalias() = S.transpose() * tan_.dRr_du;

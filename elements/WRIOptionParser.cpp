@@ -286,15 +286,16 @@ WRISpec parseWRI(OptionWords& a) {
     a.fail("-damping is used with -tangent BP or -tangent auto (the CTS and perturbation tangents are exact)");
   if (o.tangent == WRITangent::BP) {
     if (bpPath.empty()) a.fail("-tangent BP needs -bp networkFile");
+    wri::NetworkLayout layout{};
     try {
       o.bp = std::make_shared<wri::BPNetwork>(wri::BPNetwork::load(bpPath));
-      wri::layoutOf(*o.bp);
+      layout = wri::layoutOf(*o.bp);
     } catch (const std::exception& e) {
       a.fail(std::string("-bp: ") + e.what());
     }
     // A stiffness-only network (-outputs K) would leave the damping at zero: a tangent that
     // is wrong by the whole creep damping, so Newton would crawl or fail.
-    if (o.bp->outputs() != wri::layoutOutputs(wri::layoutOf(*o.bp)) && !o.exactDamping)
+    if (o.bp->outputs() != wri::layoutOutputs(layout) && !o.exactDamping)
       a.fail("-bp: the network " + bpPath + " predicts the stiffness only (trained with -outputs K); add -damping exact");
   } else if (o.tangent == WRITangent::Auto) {
     if (!haveTrainAfter) a.fail("-tangent auto needs -trainAfter nSteps");

@@ -50,11 +50,6 @@ void unpackRowMajor(const Eigen::VectorXd& y, int offset, M& m) {
     for (int j = 0; j < m.cols(); ++j) m(i, j) = y[offset + m.cols() * i + j];
 }
 
-/// [A_w | A_r S]: a 6x18 block from the 6x12 block with respect to [u_w; u_r].
-void expand(const Mat6x12& A, const Mat6x12& S, Mat6x18& out) {
-  out.leftCols<6>() = A.leftCols<6>();
-  out.rightCols<12>().noalias() = A.rightCols<6>() * S;
-}
 
 }  // namespace
 
@@ -77,14 +72,14 @@ void predictTangentBlocks(const BPNetwork& net, const Vec18& u, const Vec18& v, 
   } else {
     Mat6x12 A;
     unpackRowMajor(w.y, 0, A);
-    expand(A, S, dRw_du);
+    expandToRailNodes(A, S, dRw_du);
     unpackRowMajor(w.y, 72, A);
-    expand(A, S, dRr_du);
+    expandToRailNodes(A, S, dRr_du);
     if (withC) {
       unpackRowMajor(w.y, 144, A);
-      expand(A, S, dRw_dv);
+      expandToRailNodes(A, S, dRw_dv);
       unpackRowMajor(w.y, 216, A);
-      expand(A, S, dRr_dv);
+      expandToRailNodes(A, S, dRr_dv);
     }
   }
   if (!withC) {
@@ -313,7 +308,7 @@ void measureNetwork(const BPNetwork& net, const std::vector<Sample>& samples, Tr
     const double nk = std::sqrt(x.dRw_du.squaredNorm() + x.dRr_du.squaredNorm());
     const double nc = std::sqrt(x.dRw_dv.squaredNorm() + x.dRr_dv.squaredNorm());
     errK[i] = nk > 0 ? std::sqrt((pw - x.dRw_du).squaredNorm() + (pr - x.dRr_du).squaredNorm()) / nk : 0.0;
-    errC[i] = !withC ? std::nan("") : nc > 0 ? std::sqrt((cw - x.dRw_dv).squaredNorm() + (cr - x.dRr_dv).squaredNorm()) / nc : 0.0;
+    if (withC) errC[i] = nc > 0 ? std::sqrt((cw - x.dRw_dv).squaredNorm() + (cr - x.dRr_dv).squaredNorm()) / nc : 0.0;
     // MAPE (Eq. 10): true values near zero (below 1e-6 of the component's largest magnitude)
     // are left out and counted, since |Y - Y'|/|Y| is unbounded there.
     for (int c = 0; c < 3; ++c) {

@@ -694,30 +694,27 @@ void ContactKernel::core(const SegmentGeometry& g, const Eigen::Matrix<T, 18, 1>
   R.template tail<12>() = p.S.transpose() * Rr;  // virtual work (Eq. 4)
 }
 
-ContactResult ContactKernel::evaluate(const SegmentGeometry& g, const Vec18& u, const Vec18& v) const {
+ContactResult ContactKernel::evaluateForce(const SegmentGeometry& g, const Vec18& u, const Vec18& v,
+                                           DampingBlocks* damping) const {
   ContactResult out;
   out.peaks = search(g, u);
   Vec18 R;
   Vec6 Rw, Rr;
-  core<double>(g, u, v, out.peaks, out, R, Rw, Rr);
+  if (damping) *damping = DampingBlocks();
+  core<double>(g, u, v, out.peaks, out, R, Rw, Rr, damping);
   out.R = R;
   out.Rw = Rw;
   out.Rr = Rr;
   return out;
 }
 
+ContactResult ContactKernel::evaluate(const SegmentGeometry& g, const Vec18& u, const Vec18& v) const {
+  return evaluateForce(g, u, v, nullptr);
+}
+
 ContactResult ContactKernel::evaluate(const SegmentGeometry& g, const Vec18& u, const Vec18& v,
                                       DampingBlocks& damping) const {
-  ContactResult out;
-  out.peaks = search(g, u);
-  Vec18 R;
-  Vec6 Rw, Rr;
-  damping = DampingBlocks();
-  core<double>(g, u, v, out.peaks, out, R, Rw, Rr, &damping);
-  out.R = R;
-  out.Rw = Rw;
-  out.Rr = Rr;
-  return out;
+  return evaluateForce(g, u, v, &damping);
 }
 
 ContactResult ContactKernel::evaluate(const SegmentGeometry& g, const Vec18& u, const Vec18& v,

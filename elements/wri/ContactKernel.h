@@ -110,6 +110,14 @@ void fillRailShape(const T& xi, const T& L, Eigen::Matrix<T, 6, 12>& S) {
   S(5, 1) = d1; S(5, 5) = d2; S(5, 7) = d3; S(5, 11) = d4;
 }
 
+/// [A_w | A_r S]: a 6x18 block over [wheel; rail i; rail j] from the 6x12 block A over
+/// [wheel; virtual rail node] (the rail enters only through u_r = S u_rail).
+inline void expandToRailNodes(const Eigen::Matrix<double, 6, 12>& A, const Eigen::Matrix<double, 6, 12>& S,
+                              Mat6x18& out) {
+  out.leftCols<6>() = A.leftCols<6>();
+  out.rightCols<12>().noalias() = A.rightCols<6>() * S;
+}
+
 /// Lateral distance from the track centre to the rail-profile origin when the gauge points
 /// (depth below the highest point of the canted head, gauge side) are `gauge` apart.
 double railOriginForGauge(const Profile& rail, double cant, double gauge = 1.435,
@@ -144,6 +152,8 @@ class ContactKernel {
 
  private:
   mutable double lastClearance_ = 0.0;
+  /// R (search included), and the exact damping when `damping` is given.
+  ContactResult evaluateForce(const SegmentGeometry& g, const Vec18& u, const Vec18& v, DampingBlocks* damping) const;
   template <class T>
   void core(const SegmentGeometry& g, const Eigen::Matrix<T, 18, 1>& u,
             const Eigen::Matrix<T, 18, 1>& v, const OverlapPeaks& peaks, ContactResult& out,
