@@ -6,6 +6,7 @@
 #include <string>
 
 #include "wri/BPTraining.h"
+#include "wri/TangentColumns.h"
 #include "wrisees/Error.h"
 
 namespace wrisees {
@@ -161,12 +162,20 @@ void WRIContact::bpTangent() {
   }
 }
 
-void WRIContact::tangentSubspace(Eigen::Matrix<double, 18, 12>& Q) const {
+int WRIContact::tangentSubspace(Eigen::Matrix<double, 18, 12>& Q, int candidate) const {
   const wri::Mat6x12 S = kernel_->shapeMatrix(geom_, u_);
+  if (exactTangent_ && candidate == 0) {
+    Eigen::Matrix<double, 18, 9> basis;
+    wri::exactTangentColumns(result_, S, kernel_->shapeSlope(geom_, u_), basis);
+    Q.leftCols<9>() = basis;
+    return 9;
+  }
+  if (candidate > (exactTangent_ ? 1 : 0)) return 0;
   const Eigen::HouseholderQR<Eigen::Matrix<double, 12, 6>> qr(S.transpose());
   Q.setZero();
   Q.topLeftCorner<6, 6>().setIdentity();
   Q.bottomRightCorner<12, 6>() = qr.householderQ() * Eigen::Matrix<double, 12, 6>::Identity();
+  return 12;
 }
 
 void WRIContact::ensureTangent() {
@@ -183,6 +192,7 @@ void WRIContact::ensureTangent() {
     } else {
       bpTangent();
       tangentValid_ = true;
+      exactTangent_ = false;
       return;
     }
   }
@@ -191,6 +201,7 @@ void WRIContact::ensureTangent() {
   K_ = tan_.K;
   C_ = tan_.C;
   tangentValid_ = true;
+  exactTangent_ = opt_.kernelMode() == wri::TangentMode::CTS;
   const bool collect = opt_.tangent == WRITangent::Auto && !bp_ && moving_;
   if ((recorder_ || collect) && result_.nPatches > 0) {
     // One sample per Newton iteration (paper §2.2 step 1): X = [u; v], Y = the blocks of Eq. (4).

@@ -40,11 +40,13 @@ class WRIContact {
   const Eigen::MatrixXd& force() const { return R_; }  ///< 18 x 1, on the active nodes
   const Eigen::MatrixXd& tangent();                    ///< dR/du of the mode in use
   const Eigen::MatrixXd& damping();                    ///< dR/dv of the mode in use
-  /// Orthonormal basis of span{wheel DOFs, S^T}, S the shape matrix at the trial station: the
-  /// rail nodes enter the contact only through the virtual rail node (so the CTS's rows lie in
-  /// it) and the BP tangent's rail rows are S^T times its blocks (its columns lie in it). Lets
-  /// the low-rank solve take 12 columns per wheel instead of 18 (docs/fe-core.md §5b).
-  void tangentSubspace(Eigen::Matrix<double, 18, 12>& Q) const;
+  /// An orthonormal basis (first k columns of Q; k returned, 0: none) holding the rows or the
+  /// columns of the current c1 K + c2 C, candidates in order of preference (docs/fe-core.md §5b):
+  /// for the exact CTS first its 9 columns (the force pair, docs/contact-theory.md §4.2), then
+  /// span{wheel DOFs, S^T} (12), in which the CTS's rows and the BP tangent's columns lie (the
+  /// rail nodes enter only through the virtual rail node; the BP tangent's rail rows are S^T
+  /// times its blocks).
+  int tangentSubspace(Eigen::Matrix<double, 18, 12>& Q, int candidate) const;
 
   /// Converged step: counts transient steps, schedules auto training.
   void commit();
@@ -109,6 +111,7 @@ class WRIContact {
   wri::ContactTangent tan_;
   wri::DampingBlocks damping_;  ///< -damping exact: the kernel's damping at the last update's state
   bool tangentValid_ = false;
+  bool exactTangent_ = false;  ///< the tangent in use is the kernel's CTS (rank <= 9)
   Eigen::MatrixXd R_, K_, C_;  // R_ is 18x1
 };
 

@@ -46,11 +46,11 @@ void WRIElement::update() {
   contact_.evaluate(u_, v_);
 }
 
-bool WRIElement::tangentSubspace(Eigen::Ref<Eigen::MatrixXd> Q, int& k) const {
+bool WRIElement::tangentSubspace(Eigen::Ref<Eigen::MatrixXd> Q, int& k, int candidate) const {
   Eigen::Matrix<double, 18, 12> basis;
-  contact_.tangentSubspace(basis);
-  Q.topLeftCorner<18, 12>() = basis;
-  k = 12;
+  k = contact_.tangentSubspace(basis, candidate);
+  if (k == 0) return false;
+  Q.topLeftCorner(18, k) = basis.leftCols(k);
   return true;
 }
 

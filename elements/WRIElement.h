@@ -21,7 +21,7 @@ class WRIElement : public Element {
   VecRef resistingForce() override { return contact_.force(); }
   VecRef resistingForceIncInertia() override { return contact_.force(); }
   bool isLinear() const override { return false; }
-  bool tangentSubspace(Eigen::Ref<Eigen::MatrixXd> Q, int& k) const override;
+  bool tangentSubspace(Eigen::Ref<Eigen::MatrixXd> Q, int& k, int candidate) const override;
   bool hasElementDamping() const override { return contact_.hasDamping(); }
   bool takesRayleigh() const override { return false; }
 

@@ -308,7 +308,9 @@ bool LowRankSolve::formAndFactor(double c1, double c2, double c3, TangentKind ki
     bool taken = false;
     // A subspace pays only with fewer columns than the block has equations (rigid rails: 6).
     const int neqs = static_cast<int>(ne.activeGroups().size());
-    if (useSubspaces_ && ne.element->tangentSubspace(basis_.topLeftCorner(n, n), kc) && kc > 0 && kc < neqs) {
+    for (int cand = 0; useSubspaces_ && !taken && ne.element->tangentSubspace(basis_.topLeftCorner(n, n), kc, cand);
+         ++cand) {
+      if (kc <= 0 || kc >= neqs) continue;
       const auto Q = basis_.topLeftCorner(n, kc);
       auto L = left_.topLeftCorner(n, kc);
       auto E = right_.topLeftCorner(n, n);

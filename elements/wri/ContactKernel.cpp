@@ -482,6 +482,18 @@ Eigen::Matrix<double, 6, 12> ContactKernel::shapeMatrix(const SegmentGeometry& g
   return makePose<double>(s_, g, u, Vec18::Zero()).S;
 }
 
+Eigen::Matrix<double, 6, 12> ContactKernel::shapeSlope(const SegmentGeometry& g, const Vec18& u) const {
+  using Dual = Eigen::AutoDiffScalar<Eigen::Matrix<double, 1, 1>>;
+  const Pose<double> p = makePose<double>(s_, g, u, Vec18::Zero());
+  const Dual xi(p.xi, 1, 0);
+  Eigen::Matrix<Dual, 6, 12> S;
+  fillRailShape<Dual>(xi, Dual(p.L), S);
+  Eigen::Matrix<double, 6, 12> dS;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 12; ++j) dS(i, j) = S(i, j).derivatives()[0] / p.L;
+  return dS;
+}
+
 OverlapPeaks ContactKernel::search(const SegmentGeometry& g, const Vec18& u) const {
   const Pose<double> p = makePose<double>(s_, g, u, Vec18::Zero());
   const Profile& w = *s_.wheel;
@@ -523,6 +535,7 @@ void ContactKernel::core(const SegmentGeometry& g, const Eigen::Matrix<T, 18, 1>
   using std::sqrt;
   const Pose<T> p = makePose<T>(s_, g, u, v);
   out.xi = valueOf(p.xi);
+  out.arm = Eigen::Vector3d(0.0, valueOf(p.Yw - p.Yr), valueOf(p.Zw - p.Zr));
   out.nPatches = 0;
   Rw.setZero();
   Rr.setZero();

@@ -74,6 +74,9 @@ struct ContactResult {
   PatchInfo patch[kMaxPatches];  ///< largest normal force first
   Vec18 R = Vec18::Zero();  ///< [wheel; rail i; rail j]
   Vec6 Rw = Vec6::Zero(), Rr = Vec6::Zero();  ///< wheel node and virtual rail node
+  /// Wheel centre minus the virtual rail node's point, Cw − Or (x = 0): the force pair is
+  /// Rr = −[Rw_f; Rw_m + arm × Rw_f] (docs/contact-theory.md §4.2).
+  Eigen::Vector3d arm = Eigen::Vector3d::Zero();
   double xi = 0.0;  ///< local coordinate of the station in the segment (0..1)
   OverlapPeaks peaks;  ///< the search this result came from (reused for the tangent at the same state)
 };
@@ -140,6 +143,8 @@ class ContactKernel {
 
   /// Virtual-rail-node DOFs from the two rail nodes' DOFs (paper Eq. 1), at the station.
   Eigen::Matrix<double, 6, 12> shapeMatrix(const SegmentGeometry& g, const Vec18& u) const;
+  /// Its slope along the rail, dS/dx [1/m]: the station moves with the wheel's u_x.
+  Eigen::Matrix<double, 6, 12> shapeSlope(const SegmentGeometry& g, const Vec18& u) const;
 
   /// Overlap peaks and the valleys between them for a state (docs/contact-theory.md §3.1).
   OverlapPeaks search(const SegmentGeometry& g, const Vec18& u) const;

@@ -66,9 +66,12 @@ class Element {
   /// An orthonormal basis (the first k columns of Q, which has numDOF of the active segment
   /// rows and as many columns) that contains the row space or the column space of the
   /// element's c1 K + c2 C + c3 M in its current state; false when the element knows none.
-  /// The low-rank solve checks which (if either) holds and then works on k columns instead
-  /// of the segment's size (docs/fe-core.md §5b).
-  virtual bool tangentSubspace(Eigen::Ref<Eigen::MatrixXd> /*Q*/, int& /*k*/) const { return false; }
+  /// Candidates 0, 1, … in order of preference (smallest first): the low-rank solve checks
+  /// which (if either) holds for each until one does, and then works on k columns instead of
+  /// the segment's size (docs/fe-core.md §5b).
+  virtual bool tangentSubspace(Eigen::Ref<Eigen::MatrixXd> /*Q*/, int& /*k*/, int /*candidate*/) const {
+    return false;
+  }
   /// Called at the start of every analyze command with the kind of analysis and the time.
   virtual void startAnalysis(bool /*transient*/, double /*time*/) {}
 

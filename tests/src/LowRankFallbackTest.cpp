@@ -70,7 +70,23 @@ class ScriptedContact : public Element {
     reference_ = on;
     return true;
   }
+  /// With `offerSubspaces`: candidate 0 misses the block (the wheel's x), candidate 1 holds
+  /// its columns (e_z,wheel − e_z,rail), as an element whose smallest basis fits only some
+  /// tangents (the WRI element's force-pair columns fit the CTS, not a BP tangent).
+  bool tangentSubspace(Eigen::Ref<Eigen::MatrixXd> Q, int& k, int candidate) const override {
+    if (!offerSubspaces || candidate > 1) return false;
+    Q.col(0).setZero();
+    if (candidate == 0) {
+      Q(0, 0) = 1.0;
+    } else {
+      Q(2, 0) = std::sqrt(0.5);
+      Q(8, 0) = -std::sqrt(0.5);
+    }
+    k = 1;
+    return true;
+  }
   int thrown = 0;
+  bool offerSubspaces = false;
 
  protected:
   void setUp(Domain&) override { update(); }
@@ -111,14 +127,16 @@ ScriptedContact* build(Domain& d, int switchAt) {
 }
 
 struct RunResult {
-  long iterations = 0, formations = 0, fallbacks = 0;
+  long iterations = 0, formations = 0, fallbacks = 0, subspaceBlocks = 0, wholeBlocks = 0;
+  int capacitance = 0;
   int thrown = 0;
   Eigen::VectorXd u;  ///< z of every node at the end
 };
 
-RunResult run(bool lowRank, int switchAt) {
+RunResult run(bool lowRank, int switchAt, bool offerSubspaces = false) {
   Domain d;
   ScriptedContact* contact = build(d, switchAt);
+  contact->offerSubspaces = offerSubspaces;
   Analysis an(d, true, HandlerOptions{}, NumbererType::RCM);
   an.setSolver(makeLinearSolver("UmfPack"));
   an.setTest(std::make_unique<ConvergenceTest>(ConvergenceTest::Kind::NormUnbalance, 1e-6, 30, 0, 2, 1e300));
@@ -129,6 +147,9 @@ RunResult run(bool lowRank, int switchAt) {
   r.iterations = an.stats().iterations;
   r.fallbacks = an.stats().fallbackSteps;
   r.formations = an.model().lowRankStats().formations;
+  r.subspaceBlocks = an.model().lowRankStats().subspaceBlocks;
+  r.wholeBlocks = an.model().lowRankStats().wholeBlocks;
+  r.capacitance = an.model().lowRankStats().capacitanceSize;
   r.thrown = contact->thrown;
   r.u.resize(10);
   for (int i = 1; i <= 9; ++i) r.u[i - 1] = d.node(i)->commitDisp[2];
@@ -157,4 +178,19 @@ TEST(LowRankFallback, AbandonedFormationOnANewSegmentLeavesTheNextExact) {
     EXPECT_LT((low.u - full.u).cwiseAbs().maxCoeff(), 1e-10 * scale)
         << "switchAt " << switchAt << ": low-rank " << low.u.transpose() << "\nfull " << full.u.transpose();
   }
+}
+
+TEST(LowRankFallback, ASubspaceCandidateThatMissesTheBlockGivesWayToTheNext) {
+  // docs/fe-core.md §5b: each candidate is checked against the block itself; the first that
+  // holds it is taken (here the second, one column), and the answer is the full solve's.
+  const RunResult whole = run(true, 3), sub = run(true, 3, true), full = run(false, 3);
+  EXPECT_EQ(whole.subspaceBlocks, 0);
+  EXPECT_GT(whole.wholeBlocks, 10);
+  EXPECT_GT(sub.subspaceBlocks, 10);
+  EXPECT_EQ(sub.wholeBlocks, 0);
+  EXPECT_EQ(sub.capacitance, 1);
+  EXPECT_GT(whole.capacitance, 1);
+  EXPECT_EQ(sub.iterations, full.iterations);
+  const double scale = full.u.cwiseAbs().maxCoeff();
+  EXPECT_LT((sub.u - full.u).cwiseAbs().maxCoeff(), 1e-10 * scale);
 }

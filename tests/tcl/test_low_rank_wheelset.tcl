@@ -1,9 +1,9 @@
 # The wheelset example (the paper's wheelset on the seven-span bridge, 7018 equations, two WRI
 # elements) gives the same histories with the low-rank solve as with a full refactorisation
 # per iteration (`system SparseGeneral -fullFactor`), and the same Newton iteration counts —
-# with the CTS (each WRI block on its 12-column row subspace, capacitance order 24) and with
-# a BP tangent (on its column subspace); a perturbation tangent has neither subspace exactly,
-# so its blocks are taken whole (order 36).
+# with the CTS (each WRI block on the 9 columns of its force pair, docs/contact-theory.md §4.2:
+# capacitance order 18) and with a BP tangent (on its 12-column subspace, order 24); a
+# perturbation tangent has neither subspace exactly, so its blocks are taken whole (order 36).
 source testlib.tcl
 set nSteps 120
 set example [file normalize [file join [pwd] .. .. examples wheelset wheelset.tcl]]
@@ -42,7 +42,7 @@ compareRuns CTS $::outDir/ws_lowrank $::outDir/ws_full $nSteps
 assertTrue "same Newton iterations ([iterations $outLow] vs [iterations $outFull])" {[iterations $outLow] == [iterations $outFull]}
 assertTrue "the low-rank run factorised no full matrix" {[string match "*full factorisations 0,*" $outLow]}
 assertTrue "the full run formed no low-rank update" {[string match "*low-rank formations 0 *" $outFull]}
-assertTrue "CTS: blocks on their subspaces, capacitance order 2 x 12 ([capacitance $outLow])" {[capacitance $outLow] == 24}
+assertTrue "CTS: blocks on their force-pair columns, capacitance order 2 x 9 ([capacitance $outLow])" {[capacitance $outLow] == 18}
 
 # BP: a small network from those samples (its quality does not matter here, only that the
 # two solves of the same tangents agree).

@@ -1,4 +1,4 @@
-# Three wheelsets (six WRI elements, m = 108 active equations, capacitance order 72) rolling
+# Three wheelsets (six WRI elements, m = 108 active equations, capacitance order 6 x 9) rolling
 # over a two-span bridge: the low-rank solve with condensed iterations gives the same
 # histories and Newton iteration counts as a full refactorisation per iteration
 # (`system … -fullFactor`) and as `-fullIterations`. This is the case the one-wheelset tests do
@@ -54,7 +54,7 @@ foreach s [list $refSt $refISt] label {-fullFactor -fullIterations} {
       {[dict get $st iterations] == [dict get $s iterations]}
 }
 assertTrue "m = 108 active equations ([dict get $st lowRankEquations])" {[dict get $st lowRankEquations] == 108}
-assertTrue "capacitance order 72 ([dict get $st capacitanceSize])" {[dict get $st capacitanceSize] == 72}
+assertTrue "capacitance order 54 ([dict get $st capacitanceSize])" {[dict get $st capacitanceSize] == 54}
 assertTrue "column combinations formed by solves ([dict get $st combinationSolves])" {[dict get $st combinationSolves] >= $nSteps}
 assertTrue "condensed corrections taken ([dict get $st condensedCorrections])" {[dict get $st condensedCorrections] > $nSteps}
 # 150 steps of 20 mm over 0.6 m rail elements: the wheels cross rail nodes, whose columns are
