@@ -1,6 +1,7 @@
 // Cost of one WRI kernel call: R alone, R + CTS (forward-mode AD), R + central and forward
 // perturbation tangents, R + BP-network tangent (BPTS, paper Eq. 4 with the 432-output
-// network of the wheelset example; and with -damping exact), on a tread and a flange state (S1002 / UIC60 1:40, Polach).
+// network of the wheelset example; and with -damping exact), on a tread and a flange state (S1002 / UIC60 1:40, Polach);
+// and the CTS block's 9 columns for the low-rank solve.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -9,6 +10,7 @@
 #include "BPNetwork.h"
 #include "BPTraining.h"
 #include "ContactKernel.h"
+#include "TangentColumns.h"
 
 using namespace wri;
 
@@ -71,6 +73,17 @@ void BM_CTS(benchmark::State& st, Case& (*c)()) {
   Case& cs = c();
   ContactTangent t;
   for (auto _ : st) benchmark::DoNotOptimize(cs.k.evaluate(cs.g, cs.u, cs.v, TangentMode::CTS, t));
+}
+// The 9 force-pair columns of the CTS block (docs/contact-theory.md §4.2), as the element
+// builds them per formation for the low-rank solve.
+void BM_TangentColumns(benchmark::State& st, Case& (*c)()) {
+  Case& cs = c();
+  const ContactResult r = cs.k.evaluate(cs.g, cs.u, cs.v);
+  Eigen::Matrix<double, 18, 9> Q;
+  for (auto _ : st) {
+    exactTangentColumns(r, cs.k.shapeMatrix(cs.g, cs.u), cs.k.shapeSlope(cs.g, cs.u), Q);
+    benchmark::DoNotOptimize(Q.data());
+  }
 }
 void BM_Central(benchmark::State& st, Case& (*c)()) {
   Case& cs = c();
@@ -172,4 +185,5 @@ BENCHMARK_CAPTURE(BM_CTS, flange_yaw20mrad, flangeYawed)->Unit(benchmark::kMicro
 BENCHMARK_CAPTURE(BM_CTS, flange, flange)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Central, flange, flange)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Forward, flange, flange)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_TangentColumns, tread, tread)->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();

@@ -12,7 +12,7 @@
 #            {{"low-rank, full iterations" -fullIterations} {low-rank ""}}: every iteration
 #            forming the whole correction and pushing every node (docs/fe-core.md §5b), then
 #            the condensed iterations (§5d, the default). `-wholeBlocks` takes every WRI block
-#            whole (k = 18 per wheel instead of 12).
+#            whole (k = 18 per wheel instead of 9 with the CTS, 12 with a BP tangent).
 # Prints one markdown table row per case: equations, active equations m, capacitance order k, the first transient
 # step (set-up included), then over the other steps: ms per step and per iteration, and the
 # per-iteration ms of element state, residual, tangent (incl. the low-rank formation), solve

@@ -160,7 +160,7 @@ BENCHMARK(BM_SolveCholmodSimplicialLLT)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SolveCholmodSimplicialLDLT)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SpMVColumns)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SpMVRows)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_CapacitanceLU)->Arg(24)->Arg(48)->Arg(96)->Arg(192)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CapacitanceLU)->Arg(18)->Arg(24)->Arg(36)->Arg(48)->Arg(72)->Arg(96)->Arg(144)->Arg(192)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_UpdateElements)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StepLinear)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StepNewton)->Unit(benchmark::kMillisecond);

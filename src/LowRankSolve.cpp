@@ -326,7 +326,15 @@ bool LowRankSolve::formAndFactor(double c1, double c2, double c3, TangentKind ki
         E = W;
         E.noalias() -= Q * Rt.transpose();
         if (E.cwiseAbs().maxCoeff() <= kSubspaceTolerance * wmax) {
-          appendFactors(ne, Q, Rt);
+          // U carries the block's scale, as in the rows form (W Q, Q) and the shift block
+          // (−δ I, I): the capacitance matrix's rows and columns then have like scales. With
+          // (Q, Wᵀ Q) the coupling of a contact block with the static stage's shift differed by
+          // |W|² between the two off-diagonal blocks, its LU's rcond fell to 1e-18 and every
+          // formation took the full path (the wheelset's static stage, 30 full factorisations).
+          auto Qs = basis_.topLeftCorner(n, kc);
+          Qs *= wmax;
+          Rt /= wmax;
+          appendFactors(ne, Qs, Rt);
           taken = true;
         }
       }

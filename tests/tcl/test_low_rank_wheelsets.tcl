@@ -26,6 +26,7 @@ proc run {sysOpts nSteps} {
   test NormUnbalance 0.1 30; algorithm Newton; integrator LoadControl 0.1
   analysis Static
   if {[analyze 10] != 0} { error "static stage failed ($sysOpts)" }
+  set ::staticStats($sysOpts) [analysisStats]
   loadConst -time 0.0
   remove loadPattern 2
   wipeAnalysis
@@ -45,6 +46,14 @@ proc run {sysOpts nSteps} {
 
 set nSteps 150
 lassign [run "" $nSteps] h st
+# The static stage: the wheels are held only by their contacts (singular linear part, the
+# shifted split of docs/fe-core.md §5b) and take the low-rank path like the transient — a
+# badly scaled capacitance matrix (contact blocks as (Q, Wᵀ Q)) once sent every one of its
+# formations to the full factorisation without changing any answer.
+set sst $staticStats()
+assertTrue "static: shifted split ([dict get $sst shiftedFactorizations])" {[dict get $sst shiftedFactorizations] >= 1}
+assertTrue "static: low-rank formations ([dict get $sst lowRankFormations])" {[dict get $sst lowRankFormations] >= 10}
+assertTrue "static: no full factorisation ([dict get $sst factorizations])" {[dict get $sst factorizations] == 0}
 lassign [run -fullFactor $nSteps] ref refSt
 lassign [run -fullIterations $nSteps] refI refISt
 compareHistories "three wheelsets" $h $ref -fullFactor
