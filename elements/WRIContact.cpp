@@ -178,10 +178,21 @@ int WRIContact::tangentSubspace(Eigen::Matrix<double, 18, 12>& Q, int candidate)
   return 12;
 }
 
+double WRIContact::steepestContactAngle() const {
+  double a = 0.0;
+  for (int k = 0; k < result_.nPatches; ++k) a = std::max(a, std::fabs(result_.patch[k].contactAngle));
+  return a;
+}
+
 void WRIContact::ensureTangent() {
   if (tangentValid_) return;
   if (trainPending_ && moving_) trainNow();
-  if (usingBP() && !referenceThisStep_) {
+  // A network trained on a contact regime (wriTrain -maxContactAngle) is not asked outside it:
+  // this formation takes the reference tangent (result_ is this very state's evaluation).
+  const bool outsideDomain = usingBP() && !referenceThisStep_ && bp_->maxContactAngle() > 0 &&
+                             steepestContactAngle() > bp_->maxContactAngle();
+  if (outsideDomain) ++domainForms_;
+  if (usingBP() && !referenceThisStep_ && !outsideDomain) {
     if (opt_.fallbackIter > 0 && bpFormsThisStep_ >= opt_.fallbackIter) {
       ++abandonedForms_;
       if (!fallbackInStep_)
@@ -210,6 +221,7 @@ void WRIContact::ensureTangent() {
     smp.xi = result_.xi;
     smp.segment = seg_;
     smp.L = geom_.railJ.x() - geom_.railI.x();
+    smp.contactAngle = steepestContactAngle();
     smp.u = u_;
     smp.v = v_;
     smp.dRw_du = tan_.dRw_du;
@@ -356,9 +368,10 @@ bool WRIContact::response(const std::vector<std::string>& args, std::vector<doub
     out = {static_cast<double>(recordedSamples())};
   } else if (a == "fallbacks" || a == "bpStats") {
     // steps redone with the reference tangent, BP tangent formations (all, abandoned),
-    // whether the network is in use, training time [s]
+    // whether the network is in use, training time [s], reference-tangent formations at
+    // states outside the network's domain (-maxContactAngle)
     out = {static_cast<double>(fallbackSteps_), static_cast<double>(bpForms_), static_cast<double>(abandonedForms_),
-           bp_ ? 1.0 : 0.0, trainSeconds_};
+           bp_ ? 1.0 : 0.0, trainSeconds_, static_cast<double>(domainForms_)};
   } else if (a == "patches") {
     out = {static_cast<double>(r.nPatches)};
   } else if (a == "tangent" || a == "damping") {

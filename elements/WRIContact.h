@@ -78,6 +78,8 @@ class WRIContact {
  private:
   std::string who() const { return "element WRI " + std::to_string(tag_); }
   void ensureTangent();
+  /// The steepest |contact angle| of the patches at the last evaluation [rad] (0: none).
+  double steepestContactAngle() const;
   void bpTangent();
   void trainNow();
 
@@ -95,6 +97,7 @@ class WRIContact {
   bool fallbackInStep_ = false;
   bool referenceThisStep_ = false;  ///< in-step fallback active until the next commit
   long fallbackSteps_ = 0, abandonedForms_ = 0, bpForms_ = 0;
+  long domainForms_ = 0;  ///< reference-tangent formations outside the network's domain
   double trainSeconds_ = 0.0;
   double time_ = 0.0;  ///< domain time of the last locate
   Eigen::Vector3d wheelRef_;

@@ -47,6 +47,8 @@ void cmdWriTrain(Session&, Args& a) {
   Tcl_Obj* res = Tcl_NewListObj(0, nullptr);
   Tcl_ListObjAppendElement(ip, res, Tcl_NewStringObj("samples", -1));
   Tcl_ListObjAppendElement(ip, res, Tcl_NewIntObj(sum.samples));
+  Tcl_ListObjAppendElement(ip, res, Tcl_NewStringObj("outsideDomain", -1));
+  Tcl_ListObjAppendElement(ip, res, Tcl_NewIntObj(sum.outsideDomain));
   Tcl_ListObjAppendElement(ip, res, Tcl_NewStringObj("mse", -1));
   Tcl_ListObjAppendElement(ip, res, mseList);
   Tcl_ListObjAppendElement(ip, res, Tcl_NewStringObj("mape", -1));

@@ -281,9 +281,12 @@ void BPNetwork::save(const std::string& path) const {
   std::ofstream f(path);
   if (!f) throw std::runtime_error("cannot write network file '" + path + "'");
   f.precision(17);
-  f << "WRISEES-BPNET 1\n";
+  // Version 2 only for a network with a domain, so that files without one stay readable by
+  // builds that know version 1 alone.
+  f << "WRISEES-BPNET " << (maxContactAngle_ > 0 ? 2 : 1) << "\n";
   f << "inputs " << inputs() << " outputs " << outputs() << " hidden " << hidden() << " groups "
     << groups() << "\n";
+  if (maxContactAngle_ > 0) f << "maxContactAngle " << maxContactAngle_ << "\n";
   auto vec = [&](const char* name, const Eigen::VectorXd& v) {
     f << name;
     for (int i = 0; i < v.size(); ++i) f << ' ' << v[i];
@@ -312,8 +315,8 @@ BPNetwork BPNetwork::load(const std::string& path) {
   std::string magic;
   int version = 0;
   f >> magic >> version;
-  if (magic != "WRISEES-BPNET" || version != 1)
-    throw std::runtime_error("'" + path + "' is not a version-1 wrisees BP network file");
+  if (magic != "WRISEES-BPNET" || (version != 1 && version != 2))
+    throw std::runtime_error("'" + path + "' is not a version-1 or -2 wrisees BP network file");
   std::string k1, k2, k3, k4;
   int nin, nout, H, G;
   f >> k1 >> nin >> k2 >> nout >> k3 >> H >> k4 >> G;
@@ -335,6 +338,14 @@ BPNetwork BPNetwork::load(const std::string& path) {
     return v;
   };
   BPNetwork net;
+  if (version == 2) {  // the training domain (version 2 adds it)
+    std::string key;
+    double a = 0;
+    f >> key >> a;
+    if (!f || key != "maxContactAngle" || !(a > 0 && a < M_PI / 2))
+      throw std::runtime_error("'" + path + "': expected 'maxContactAngle a' with 0 < a < pi/2 after the layer sizes");
+    net.maxContactAngle_ = a;
+  }
   net.xmin_ = readVec("xmin", nin);
   net.xmax_ = readVec("xmax", nin);
   net.ymin_ = readVec("ymin", nout);

@@ -26,6 +26,12 @@ class BPNetwork {
   /// y = network(x) in physical units; no allocation once `work` is sized.
   void evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
 
+  /// The contact regime the network was trained on: states with a patch steeper than this
+  /// |contact angle| [rad] were left out of its samples (0: all states). The WRI element uses
+  /// its reference tangent outside (docs/wri-element.md §BPTS, "Tread networks").
+  double maxContactAngle() const { return maxContactAngle_; }
+  void setMaxContactAngle(double a) { maxContactAngle_ = a; }
+
   void save(const std::string& path) const;
   /// Throws std::runtime_error with a clear message for a bad or wrong-shape file.
   static BPNetwork load(const std::string& path);
@@ -48,6 +54,9 @@ class BPNetwork {
     /// Train the stiffness blocks only (`-outputs K`): for -damping exact, where the element
     /// takes the damping from the kernel (docs/wri-element.md §BPTS). Used by trainFromSamples.
     bool stiffnessOnly = false;
+    /// Train on the states whose patches are all at most this steep (|contact angle|, rad;
+    /// `-maxContactAngle`; 0: all); stored in the network (maxContactAngle()).
+    double maxContactAngle = 0.0;
   };
   struct GroupReport {
     double trainMSE, validationMSE;
@@ -67,6 +76,7 @@ class BPNetwork {
   Eigen::VectorXd xmin_, xmax_, ymin_, ymax_;
   std::vector<BPGroup> groups_;
   std::vector<int> groupStart_;
+  double maxContactAngle_ = 0.0;
   mutable Eigen::VectorXd xn_, h_;
 };
 

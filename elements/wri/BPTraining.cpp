@@ -147,9 +147,22 @@ void relativeLossWeights(const Eigen::MatrixXd& Y, Eigen::VectorXd& wK, Eigen::V
   }
 }
 
-BPNetwork trainFromSamples(const std::vector<Sample>& samples, int inputs,
+BPNetwork trainFromSamples(const std::vector<Sample>& recorded, int inputs,
                            const BPNetwork::TrainOptions& o, TrainingSummary* summary) {
   const auto t0 = std::chrono::steady_clock::now();
+  // A domain (-maxContactAngle): the states with a steeper patch are left out; the element
+  // takes its reference tangent there (docs/wri-element.md §BPTS, "Tread networks").
+  std::vector<Sample> inDomain;
+  int outside = 0;
+  if (o.maxContactAngle > 0) {
+    for (const Sample& s : recorded) {
+      if (s.contactAngle < 0)
+        throw std::runtime_error("-maxContactAngle needs the contact angle of version-3 samples (re-record them)");
+      if (s.contactAngle <= o.maxContactAngle) inDomain.push_back(s);
+      else ++outside;
+    }
+  }
+  const std::vector<Sample>& samples = o.maxContactAngle > 0 ? inDomain : recorded;
   const int n = static_cast<int>(samples.size());
   if (n < 10) throw std::runtime_error("only " + std::to_string(n) + " samples; at least 10 are needed");
   Eigen::MatrixXd X, Y;
@@ -172,10 +185,13 @@ BPNetwork trainFromSamples(const std::vector<Sample>& samples, int inputs,
     if (o.relativeLoss) weights.resize(o.groups);
   }
   BPNetwork net = BPNetwork::train(X, Y, oo, &rep, o.relativeLoss ? &weights : nullptr);
+  net.setMaxContactAngle(o.maxContactAngle);
   if (!summary) return net;
   TrainingSummary& s = *summary;
   s = TrainingSummary{};
   s.samples = n;
+  s.outsideDomain = outside;
+  s.maxContactAngle = o.maxContactAngle;
   s.inputs = inputs;
   s.hidden = o.hidden;
   s.groupsK = o.groups;
@@ -236,6 +252,11 @@ TrainRequest parseTrainRequest(const std::vector<std::string>& words, bool needF
         throw std::invalid_argument("-outputQuantile: expected a number in [0, 0.25) (0: min-max scaling)");
     }
     else if (f == "-maxEpochs") o.maxEpochs = toInteger(f, value(f));
+    else if (f == "-maxContactAngle") {
+      o.maxContactAngle = toNumber(f, value(f));
+      if (!(o.maxContactAngle > 0.0 && o.maxContactAngle < M_PI / 2))
+        throw std::invalid_argument("-maxContactAngle: expected an angle in (0, pi/2) rad");
+    }
     else if (f == "-validation") o.validation = toNumber(f, value(f));
     else if (f == "-seed") o.seed = static_cast<unsigned>(toInteger(f, value(f)));
     else if (f == "-inputs") {
@@ -339,6 +360,11 @@ std::string summaryText(const TrainingSummary& s) {
   std::snprintf(line, sizeof line, "wriTrain: %d samples, %d inputs (%s layout), %d hidden, %d groups (K) + %d (C), %.1f s\n",
                 s.samples, s.inputs, s.inputs == kVirtualInputs ? "virtual" : "nodal", s.hidden, s.groupsK, groupsC, s.seconds);
   out += line;
+  if (s.maxContactAngle > 0) {
+    std::snprintf(line, sizeof line, "  domain: patches up to %.3f rad; %d samples with a steeper patch left out\n",
+                  s.maxContactAngle, s.outsideDomain);
+    out += line;
+  }
   for (std::size_t g = 0; g < s.groups.size(); ++g) {
     std::snprintf(line, sizeof line, "  group %2zu (%s): MSE train %.3e validation %.3e, %d iterations\n", g,
                   static_cast<int>(g) < s.groupsK ? "K" : "C", s.groups[g].trainMSE, s.groups[g].validationMSE,

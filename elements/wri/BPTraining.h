@@ -48,6 +48,9 @@ void buildTrainingSet(const std::vector<Sample>& samples, int inputs, Eigen::Mat
 /// (Eq. 10) of the paper's three reported components.
 struct TrainingSummary {
   int samples = 0, inputs = 36, hidden = 0, groupsK = 0;
+  /// -maxContactAngle: the domain and how many samples lay outside it (not trained on).
+  double maxContactAngle = 0;
+  int outsideDomain = 0;
   double seconds = 0;
   std::vector<BPNetwork::GroupReport> groups;  ///< K groups first, then C groups
   /// dRw1/du1, dRr2/du2, dRr4/du16 in percent, over all samples whose true value is not

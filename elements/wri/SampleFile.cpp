@@ -11,7 +11,8 @@ namespace wri {
 namespace {
 
 constexpr char kMagic[8] = {'W', 'R', 'I', 'S', 'M', 'P', 'L', '\0'};
-constexpr int kRecordDoubles = 4 + 36 + 4 * 108;  // time, xi, segment, L, X, four 6x18 blocks
+constexpr int kRecordDoubles = 5 + 36 + 4 * 108;  // time, xi, segment, L, angle, X, four 6x18 blocks
+constexpr int kRecordDoublesV2 = 4 + 36 + 4 * 108;  // version 2: no contact angle
 constexpr int kRecordDoublesV1 = 3 + 36 + 4 * 108;  // version 1: no L
 
 }  // namespace
@@ -45,6 +46,7 @@ void SampleWriter::write(const Sample& s) {
   rec[k++] = s.xi;
   rec[k++] = s.segment;
   rec[k++] = s.L;
+  rec[k++] = s.contactAngle;
   for (int i = 0; i < 18; ++i) rec[k++] = s.u[i];
   for (int i = 0; i < 18; ++i) rec[k++] = s.v[i];
   for (const Mat6x18* m : {&s.dRw_du, &s.dRr_du, &s.dRw_dv, &s.dRr_dv})
@@ -66,11 +68,11 @@ std::vector<Sample> readSamples(const std::string& path, SampleHeader* header) {
     std::fclose(f);
     throw std::runtime_error("'" + path + "' is not a wrisees sample file");
   }
-  if ((h.version != 1 && h.version != 2) || h.nInputs != 36 || h.nOutputsK != 216 || h.nOutputsC != 216) {
+  if (h.version < 1 || h.version > 3 || h.nInputs != 36 || h.nOutputsK != 216 || h.nOutputsC != 216) {
     std::fclose(f);
     throw std::runtime_error("'" + path + "': unsupported sample file version or layout");
   }
-  const int nRec = h.version == 1 ? kRecordDoublesV1 : kRecordDoubles;
+  const int nRec = h.version == 1 ? kRecordDoublesV1 : h.version == 2 ? kRecordDoublesV2 : kRecordDoubles;
   // The size must be what the header says before anything is allocated: a wrong version or
   // count would otherwise be read misaligned, or reserve gigabytes.
   const long dataStart = std::ftell(f);
@@ -102,6 +104,7 @@ std::vector<Sample> readSamples(const std::string& path, SampleHeader* header) {
     s.xi = rec[k++];
     s.segment = static_cast<int>(rec[k++]);
     s.L = h.version == 1 ? 0.0 : rec[k++];
+    s.contactAngle = h.version < 3 ? -1.0 : rec[k++];
     for (int i = 0; i < 18; ++i) s.u[i] = rec[k++];
     for (int i = 0; i < 18; ++i) s.v[i] = rec[k++];
     for (Mat6x18* m : {&s.dRw_du, &s.dRr_du, &s.dRw_dv, &s.dRr_dv})

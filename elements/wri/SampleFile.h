@@ -14,13 +14,16 @@ namespace wri {
 struct Sample {
   double time = 0, xi = 0;
   double L = 0;  ///< length of the active segment (version 2; 0 in version-1 files)
+  /// The steepest patch's |contact angle| [rad] (version 3; -1 in older files): the contact
+  /// regime, for networks trained on a domain (wriTrain -maxContactAngle).
+  double contactAngle = -1;
   int segment = 0;
   Vec18 u, v;                       ///< network input X = [u; v] (36 values)
   Mat6x18 dRw_du, dRr_du, dRw_dv, dRr_dv;  ///< outputs (216 + 216 values)
 };
 
 struct SampleHeader {
-  uint32_t version = 2;  ///< 2 adds the segment length; version 1 files are still read
+  uint32_t version = 3;  ///< 2 adds the segment length, 3 the contact angle; 1 and 2 are still read
   uint32_t nInputs = 36, nOutputsK = 216, nOutputsC = 216;
   uint32_t tangentMode = 0;  ///< 0 CTS, 1 central perturbation, 2 forward perturbation
   uint32_t side = 1;
@@ -43,7 +46,7 @@ class SampleWriter {
   std::string path_;
 };
 
-/// Reads a whole sample file (version 1 or 2); throws std::runtime_error for a wrong magic,
+/// Reads a whole sample file (version 1, 2 or 3); throws std::runtime_error for a wrong magic,
 /// version or layout.
 std::vector<Sample> readSamples(const std::string& path, SampleHeader* header = nullptr);
 

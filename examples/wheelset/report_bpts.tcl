@@ -34,11 +34,12 @@ proc summary {dir} {
   if {$status ne "0" && $status ne "?"} { append failure " (exit status $status)" }
   return [list $steps [dict get $d iterations] [format %.2f [expr {double([dict get $d iterations]) / max(1, $steps)}]] \
       [dict get $d retries] [dict get $d wall] [string trim $failure] [dict get $d fallbackSteps] \
-      [dict get $d abandonedIterations] [dict get $d training] [dict get $d substepped]]
+      [dict get $d abandonedIterations] [dict get $d training] [dict get $d substepped] \
+      [dict get $d bpForms] [expr {[dict exists $d domainForms] ? [dict get $d domainForms] : 0}]]
 }
 proc readFile {path} { set f [open $path]; set t [read $f]; close $f; return $t }
 proc label {v} {
-  return [dict get {nodal "BPTS nodal (paper, 36 inputs)" nodal37 "BPTS nodal, 37 inputs" robust "BPTS nodal, 2 % quantile output scaling" virtual "BPTS virtual layout" exact "BPTS stiffness only, exact damping" auto "auto (train in the run)"} $v]
+  return [dict get {nodal "BPTS nodal (paper, 36 inputs)" nodal37 "BPTS nodal, 37 inputs" robust "BPTS nodal, 2 % quantile output scaling" virtual "BPTS virtual layout" exact "BPTS stiffness only, exact damping" tread "BPTS tread network (≤ 0.15 rad), exact damping" auto "auto (train in the run)"} $v]
 }
 set md [open $out/report.md w]
 puts $md "# CTS vs BPTS: single wheelset over the seven-span bridge\n"
@@ -48,7 +49,7 @@ foreach v $variants { set S($v) [summary $out/bp_$v] }
 set head "| | CTS"; set sep "|---|---"
 foreach v $variants { append head " | [label $v]"; append sep "|---" }
 puts $md "\n$head |\n$sep|"
-foreach {name idx} {"steps" 0 "Newton iterations (converged attempts)" 1 "iterations per step" 2 "steps redone with the CTS (fallback)" 6 "iterations of the abandoned BP attempts" 7 "steps retried with a line search" 3 "steps then sub-stepped (2, 4, 8)" 9 "training in the run \[s\]" 8 "wall time \[s\]" 4} {
+foreach {name idx} {"steps" 0 "Newton iterations (converged attempts)" 1 "iterations per step" 2 "steps redone with the CTS (fallback)" 6 "iterations of the abandoned BP attempts" 7 "steps retried with a line search" 3 "steps then sub-stepped (2, 4, 8)" 9 "BP tangent formations (left wheel)" 10 "CTS formations outside the network's domain (left wheel)" 11 "training in the run \[s\]" 8 "wall time \[s\]" 4} {
   set row "| $name | [lindex $S(cts) $idx]"
   foreach v $variants { append row " | [lindex $S($v) $idx]" }
   puts $md "$row |"

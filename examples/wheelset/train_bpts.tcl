@@ -5,7 +5,9 @@
 # scaled by their 2 % quantiles instead of min-max), or exact (the virtual layout's stiffness
 # only, -outputs K, for -damping exact; trained for all maxEpochs, -targetMSE 0, since the
 # paper's stop at a normalised MSE of 1e-3 ends the flange-heavy left wheel's groups after
-# 20-700 iterations).
+# 20-700 iterations), or tread (exact, trained on the states whose patches are all at most
+# 0.15 rad steep: tread contact; the element takes the CTS at flange-root and flange states,
+# docs/wri-element.md §BPTS "Tread networks").
 set out [lindex $argv 0]
 set epochs [expr {$argc > 1 ? [lindex $argv 1] : 300}]
 set variant [expr {$argc > 2 ? [lindex $argv 2] : "nodal"}]
@@ -15,7 +17,8 @@ switch -- $variant {
   nodal37 { set opts {-inputs 37} }
   virtual { set opts {-layout virtual} }
   exact { set opts {-layout virtual -outputs K -targetMSE 0} }
-  default { error "train_bpts.tcl: variant must be nodal, nodal37, virtual, robust or exact, got '$variant'" }
+  tread { set opts {-layout virtual -outputs K -targetMSE 0 -maxContactAngle 0.15} }
+  default { error "train_bpts.tcl: variant must be nodal, nodal37, virtual, robust, exact or tread, got '$variant'" }
 }
 set fh [open $out/training.$variant.txt w]
 foreach side {left right} {

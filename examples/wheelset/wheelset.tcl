@@ -142,14 +142,14 @@ if {$inOpenSees} {
 } else {
   set st [analysisStats]
   set fallbacks [dict get $st fallbackSteps]; set abandoned [dict get $st abandonedIterations]
-  puts "wheelset: steps redone with the CTS $fallbacks (their abandoned iterations $abandoned), BP tangent formations [expr {int([lindex $bp 1])}] (left wheel), training $training s"
+  puts "wheelset: steps redone with the CTS $fallbacks (their abandoned iterations $abandoned), BP tangent formations [expr {int([lindex $bp 1])}] (left wheel), CTS formations outside the network's domain [expr {int([lindex $bp 5])}] (left wheel), training $training s"
 }
 # The run in machine-readable form, for the regression reports (a Tcl dict).
 set fs [open $outDir/run_summary.tcl w]
 puts $fs [dict create interpreter [expr {$inOpenSees ? "OpenSees" : "wrisees"}] tangent $tangent \
     steps $done requested $nSteps iterations $iters retries $retries substepped $substepped \
     failedStep $failed wall $wall fallbackSteps $fallbacks abandonedIterations $abandoned \
-    bpForms [expr {int([lindex $bp 1])}] training $training]
+    bpForms [expr {int([lindex $bp 1])}] domainForms [expr {int([lindex $bp 5])}] training $training]
 close $fs
 puts "wheelset: steps sub-stepped $substepped"
 puts "wheelset: left wheel lateral displacement at t = [format %.3f [getTime]] s: [format %.4e [nodeDisp 101 2]] m"

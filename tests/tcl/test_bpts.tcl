@@ -117,6 +117,40 @@ expectError "-fallback without BP" {element WRI 98 101 -rail 1000 1001 -v 5 -sid
 expectError "auto without -trainAfter" {element WRI 98 101 -rail 1000 1001 -v 5 -side left -tangent auto} "*-tangent auto needs -trainAfter nSteps*"
 expectError "bad -train option" {element WRI 98 101 -rail 1000 1001 -v 5 -side left -tangent auto -trainAfter 5 -train {-hidden x}} "*-train: -hidden: expected an integer, got 'x'*"
 expectError "bad -fallback" {element WRI 98 101 -rail 1000 1001 -v 5 -side left -tangent BP -bp $net -fallback -2} "*-fallback: expected off or an iteration count*"
+# Tread networks (wriTrain -maxContactAngle): trained on the states whose patches are all at
+# most that steep; the element takes the CTS at steeper states. The recorded samples carry the
+# contact angle (version 3).
+set netD $::outDir/bpts_net_domain.txt
+set resD [wriTrain -samples $rec.11 $rec.12 -out $netD -hidden 8 -groups 12 -maxEpochs 20 -seed 7 -maxContactAngle 0.0508]
+puts "domain training: [dict get $resD samples] samples inside, [dict get $resD outsideDomain] outside"
+assertTrue "domain: samples on both sides of 0.0508 rad (the conical contact: 0.0500-0.0509)" {[dict get $resD samples] > 10 && [dict get $resD outsideDomain] > 10}
+assertTrue "domain: all samples accounted for" {[dict get $resD samples] + [dict get $resD outsideDomain] == [dict get $res samples]}
+set f [open $netD]; set head [gets $f]; gets $f; set dom [gets $f]; close $f
+assertTrue "domain network: version 2 with its domain" {$head eq "WRISEES-BPNET 2" && [lindex $dom 0] eq "maxContactAngle" && abs([lindex $dom 1] - 0.0508) < 1e-15}
+expectError "bad -maxContactAngle" {wriTrain -samples $rec.11 -out $netD -maxContactAngle 2} "*-maxContactAngle: expected an angle in (0, pi/2) rad*"
+# The rule itself, with the zero network of the fallback test given a domain: below every
+# state's angle, every formation takes the CTS (no fallback, the CTS's iterations); above
+# every angle, the zero tangent is used and fails as before.
+foreach {name angle} {zero_tiny 1e-6 zero_wide 1.5} {
+  set f [open $::outDir/$name.txt w]
+  puts $f "WRISEES-BPNET 2\ninputs 36 outputs 432 hidden 1 groups 1\nmaxContactAngle $angle"
+  foreach {key n} {xmin 36 xmax 36 ymin 432 ymax 432} { puts $f "$key [lrepeat $n 0]" }
+  puts $f "group 0 start 0 outputs 432\nW [lrepeat 36 0]\nb 0\nV [lrepeat 432 0]\nd [lrepeat 432 0]"
+  close $f
+}
+lassign [run BP 60 "-bp $::outDir/zero_tiny.txt -fallback 2"] hT itT
+set st [eleResponse 11 bpStats]
+puts "outside the domain: bpStats $st, iterations $itT"
+assertTrue "outside the domain: no BP formation, no fallback" {[lindex $st 1] == 0 && [lindex $st 0] == 0}
+assertTrue "outside the domain: the CTS formations counted" {[lindex $st 5] >= $itT}
+assertTrue "outside the domain: the CTS history" {[maxDiff [lrange $hC 0 59] $hT] < 1e-12}
+lassign [run BP 60 "-bp $::outDir/zero_wide.txt -fallback 2"] hW itW
+set st [eleResponse 11 bpStats]
+assertTrue "inside the domain: the zero tangent is used and falls back" {[lindex $st 0] > 30 && [lindex $st 5] == 0}
+expectError "bad domain line" {
+  set f [open $::outDir/bad_dom.txt w]; puts $f "WRISEES-BPNET 2\ninputs 36 outputs 432 hidden 1 groups 1\nmaxContactAngle 3"; close $f
+  element WRI 99 101 -rail 1000 1001 -v 5 -side left -tangent BP -bp $::outDir/bad_dom.txt
+} "*expected 'maxContactAngle a' with 0 < a < pi/2*"
 expectError "wrong-shape network" {
   set f [open $::outDir/bad_net.txt w]; puts $f "WRISEES-BPNET 1\ninputs 5 outputs 3 hidden 2 groups 1"; close $f
   element WRI 99 101 -rail 1000 1001 -v 5 -side left -tangent BP -bp $::outDir/bad_net.txt

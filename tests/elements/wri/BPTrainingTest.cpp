@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 
 #include "wri/ContactKernel.h"
 #include "S1002Case.h"
@@ -46,6 +47,48 @@ TEST(BPTraining, RejectsBadOptionsWithTheirNames) {
   EXPECT_EQ(message({"-outputs", "C"}, false), "-outputs: expected KC (stiffness and damping) or K, got 'C'");
   EXPECT_TRUE(parseTrainRequest({"-outputs", "K"}, false).options.stiffnessOnly);
   EXPECT_FALSE(parseTrainRequest({"-outputs", "KC"}, false).options.stiffnessOnly);
+  EXPECT_DOUBLE_EQ(parseTrainRequest({"-maxContactAngle", "0.3"}, false).options.maxContactAngle, 0.3);
+  EXPECT_EQ(message({"-maxContactAngle", "0"}, false), "-maxContactAngle: expected an angle in (0, pi/2) rad");
+  EXPECT_EQ(message({"-maxContactAngle", "1.6"}, false), "-maxContactAngle: expected an angle in (0, pi/2) rad");
+}
+
+// -maxContactAngle: the steeper samples are left out and counted, the network keeps its domain
+// through its file (version 2), and samples without the angle (version 1-2 files) are refused.
+TEST(BPTraining, ContactAngleDomainFiltersSamplesAndTravelsWithTheNetwork) {
+  std::vector<Sample> samples(40);
+  for (int n = 0; n < 40; ++n) {
+    Sample& s = samples[n];
+    s.u = Vec18::Random();
+    s.v = Vec18::Random();
+    s.dRw_du = s.dRr_du = Mat6x18::Random();
+    s.dRw_dv = s.dRr_dv = Mat6x18::Random();
+    s.contactAngle = n < 25 ? 0.05 : 0.8;  // 25 tread states, 15 flange states
+  }
+  BPNetwork::TrainOptions o;
+  o.hidden = 2;
+  o.maxEpochs = 3;
+  o.maxContactAngle = 0.3;
+  TrainingSummary sum;
+  const BPNetwork net = trainFromSamples(samples, 36, o, &sum);
+  EXPECT_EQ(sum.samples, 25);
+  EXPECT_EQ(sum.outsideDomain, 15);
+  EXPECT_DOUBLE_EQ(net.maxContactAngle(), 0.3);
+  EXPECT_NE(summaryText(sum).find("15 samples with a steeper patch left out"), std::string::npos);
+  const std::string path = ::testing::TempDir() + "/domain_net.txt";
+  net.save(path);
+  EXPECT_DOUBLE_EQ(BPNetwork::load(path).maxContactAngle(), 0.3);
+  o.maxContactAngle = 0.0;
+  const BPNetwork all = trainFromSamples(samples, 36, o, &sum);
+  EXPECT_EQ(sum.samples, 40);
+  EXPECT_EQ(all.maxContactAngle(), 0.0);
+  all.save(path);
+  std::ifstream f(path);
+  std::string head;
+  std::getline(f, head);
+  EXPECT_EQ(head, "WRISEES-BPNET 1");  // no domain: the file older builds read
+  o.maxContactAngle = 0.3;
+  samples[7].contactAngle = -1.0;  // a version-2 sample
+  EXPECT_THROW(trainFromSamples(samples, 36, o), std::runtime_error);
 }
 
 TEST(BPTraining, TrainingSetRowsAreInputsAndTheFourTangentBlocks) {

@@ -18,6 +18,7 @@ TEST(SampleFile, RoundTripAndErrors) {
       s.time = 0.001 * n;
       s.xi = 0.1 * n;
       s.segment = n;
+      s.contactAngle = 0.05 * n;
       s.u = Vec18::Random();
       s.v = Vec18::Random();
       s.dRw_du = Mat6x18::Random();
@@ -34,9 +35,11 @@ TEST(SampleFile, RoundTripAndErrors) {
   EXPECT_EQ(h.count, 5u);
   EXPECT_EQ(h.side, 2u);
   EXPECT_EQ(h.tangentMode, 0u);
+  EXPECT_EQ(h.version, 3u);
   for (int n = 0; n < 5; ++n) {
     EXPECT_EQ(r[n].segment, n);
     EXPECT_EQ(r[n].time, written[n].time);
+    EXPECT_EQ(r[n].contactAngle, written[n].contactAngle);
     EXPECT_TRUE(r[n].u == written[n].u);
     EXPECT_TRUE(r[n].v == written[n].v);
     EXPECT_TRUE(r[n].dRr_du == written[n].dRr_du);
@@ -93,4 +96,32 @@ TEST(SampleFile, HeaderAndValuesAreChecked) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("sample 2 holds a non-finite value"), std::string::npos) << e.what();
   }
+}
+
+// Version-2 files (no contact angle) are still read; their samples carry the angle -1
+// ("unknown"), which training on a contact-angle domain refuses (BPTrainingTest).
+TEST(SampleFile, VersionTwoRecordsReadWithoutAngle) {
+  const std::string path = ::testing::TempDir() + "/samples_v2.bin";
+  {
+    std::ofstream f(path, std::ios::binary);
+    const char magic[8] = {'W', 'R', 'I', 'S', 'M', 'P', 'L', '\0'};
+    f.write(magic, 8);
+    SampleHeader h;
+    h.version = 2;
+    h.count = 1;
+    f.write(reinterpret_cast<const char*>(&h), sizeof h);
+    std::vector<double> rec(4 + 36 + 432, 0.0);
+    rec[1] = 0.25;  // xi
+    rec[3] = 0.6;   // L
+    rec[4] = 1e-3;  // u[0]
+    f.write(reinterpret_cast<const char*>(rec.data()), sizeof(double) * rec.size());
+  }
+  SampleHeader h;
+  const auto r = readSamples(path, &h);
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ(h.version, 2u);
+  EXPECT_EQ(r[0].xi, 0.25);
+  EXPECT_EQ(r[0].L, 0.6);
+  EXPECT_EQ(r[0].u[0], 1e-3);
+  EXPECT_EQ(r[0].contactAngle, -1.0);
 }
