@@ -222,20 +222,21 @@ set result [runTransient $nSteps 0.001 $outDir/unbalance_norms.out "ml95 ($tange
 dict with result {}
 puts "ml95 ($tangent, $speed m/s): $done steps, $iters iterations, [format %.2f [expr {double($iters)/max(1,$done)}]] per step, $retries steps retried with a line search, $substepped sub-stepped, wall time [format %.1f $wall] s[expr {$failed ? " -- step $failed did not converge" : ""}]"
 set st [analysisStats]
-set bpF 0; set bpN 0; set train 0.0
+set bpF 0; set bpN 0; set bpD 0; set train 0.0
 foreach e $ml95(wri) {
   set bp [eleResponse $e bpStats]
   set bpF [expr {$bpF + int([lindex $bp 0])}]; set bpN [expr {$bpN + int([lindex $bp 1])}]
+  set bpD [expr {$bpD + int([lindex $bp 5])}]
   set train [expr {$train + [lindex $bp 4]}]
 }
-puts "ml95: steps redone with the CTS [dict get $st fallbackSteps] (abandoned iterations [dict get $st abandonedIterations]), BP tangent formations $bpN (all wheels), training [format %.1f $train] s"
+puts "ml95: steps redone with the CTS [dict get $st fallbackSteps] (abandoned iterations [dict get $st abandonedIterations]), BP tangent formations $bpN (all wheels), CTS formations outside the networks' domain $bpD, training [format %.1f $train] s"
 puts "ml95: at t = [getTime %.3f] s: wheelset 1 left wheel lateral [format %.4e [nodeDisp [expr {$ws1 + 1}] 2]] m, car body lateral [format %.4e [nodeDisp $ml95(car) 2]] m"
 # The run in machine-readable form, for the regression report (a Tcl dict).
 set fs [open $outDir/run_summary.tcl w]
 puts $fs [dict create tangent $tangent speed $speed steps $done requested $nSteps iterations $iters \
     retries $retries substepped $substepped failedStep $failed wall $wall \
     fallbackSteps [dict get $st fallbackSteps] abandonedIterations [dict get $st abandonedIterations] \
-    bpForms $bpN training $train elementSeconds [dict get $st elementSeconds] \
+    bpForms $bpN domainForms $bpD training $train elementSeconds [dict get $st elementSeconds] \
     residualSeconds [dict get $st residualSeconds] tangentSeconds [dict get $st tangentSeconds] \
     solveSeconds [dict get $st solveSeconds] commitSeconds [dict get $st commitSeconds] \
     lowRankFormations [dict get $st lowRankFormations]]

@@ -7,10 +7,12 @@ set speed [lindex $argv 1]
 set wsnets [lindex $argv 2]
 set runs {cts bp_reuse bp_own}
 if {[file isdirectory $out/bp_exact]} { lappend runs bp_exact }
+if {[file isdirectory $out/bp_tread]} { lappend runs bp_tread }
 set label(cts) "CTS"
 set label(bp_reuse) "BPTS, wheelset networks reused"
 set label(bp_own) "BPTS, vehicle-trained networks"
 set label(bp_exact) "BPTS, vehicle-trained stiffness, exact damping"
+set label(bp_tread) "BPTS, tread stiffness networks (≤ 0.15 rad; CTS beyond), exact damping"
 # the paper's wall times (§3.4; CTS / BPTS, run length not stated)
 set paper(30) {11508 8264}
 set paper(50) {16528 13004}
@@ -36,14 +38,15 @@ proc atTimesOf {a b} {
 proc summary {dir} {
   set status [expr {[file exists $dir/exit_status] ? [string trim [slurp $dir/exit_status]] : "?"}]
   if {![file exists $dir/run_summary.tcl]} {
-    return [list 0 0 0 0 0 0 "no run summary (exit status $status)" 0 0 $status]
+    return [list 0 0 0 0 0 0 "no run summary (exit status $status)" 0 0 $status 0 0]
   }
   set d [string trim [slurp $dir/run_summary.tcl]]
   set steps [dict get $d steps]
   set failure [expr {[dict get $d failedStep] ? "step [dict get $d failedStep] did not converge" : ""}]
   return [list $steps [dict get $d iterations] [format %.2f [expr {double([dict get $d iterations]) / max(1, $steps)}]] \
       [dict get $d retries] [dict get $d substepped] [format %.1f [dict get $d wall]] $failure \
-      [dict get $d fallbackSteps] [dict get $d abandonedIterations] $status]
+      [dict get $d fallbackSteps] [dict get $d abandonedIterations] $status \
+      [expr {[dict exists $d bpForms] ? [dict get $d bpForms] : 0}] [expr {[dict exists $d domainForms] ? [dict get $d domainForms] : 0}]]
 }
 foreach v $runs { set S($v) [summary $out/$v] }
 
@@ -52,7 +55,7 @@ puts $md "# CTS vs BPTS: the ML95 vehicle over the seven-span bridge at $speed m
 puts $md "Produced by `examples/vehicle/compare_cts_bpts` ([clock format [clock seconds] -format %Y-%m-%d]); the model is `examples/vehicle/ml95.tcl` (assumptions in its header and docs/vehicle.md). Every step converges to 0.1 N; a BPTS step that 25 BP iterations do not converge is redone with the CTS (`-fallback 25`) and counted; a step Newton does not converge is retried with a line search, then in 2, 4, 8 sub-steps (counted), and a step none of them converges ends the run. Reused networks: `$wsnets.left|right` (virtual layout)."
 set head "| | [join [lmap v $runs {set label($v)}] { | }] |"
 puts $md "\n$head\n|---[string repeat |--- [llength $runs]]|"
-foreach {name idx} {"exit status" 9 "steps" 0 "Newton iterations (converged attempts)" 1 "iterations per step" 2 "steps redone with the CTS (fallback)" 7 "iterations of the abandoned BP attempts" 8 "steps retried with a line search" 3 "steps sub-stepped" 4 "wall time \[s\]" 5} {
+foreach {name idx} {"exit status" 9 "steps" 0 "Newton iterations (converged attempts)" 1 "iterations per step" 2 "steps redone with the CTS (fallback)" 7 "iterations of the abandoned BP attempts" 8 "steps retried with a line search" 3 "steps sub-stepped" 4 "BP tangent formations (all wheels)" 10 "CTS formations outside the networks' domain" 11 "wall time \[s\]" 5} {
   puts $md "| $name | [join [lmap v $runs {lindex $S($v) $idx}] { | }] |"
 }
 lassign $S(cts) cs - - - - cw
@@ -83,6 +86,7 @@ proc phases {dir} {
 if {[file exists $out/timing_cts/run_summary.tcl] && [file exists $out/timing_bp_own/run_summary.tcl]} {
   set timed {timing_cts CTS timing_bp_own "BPTS, vehicle-trained"}
   if {[file exists $out/timing_bp_exact/run_summary.tcl]} { lappend timed timing_bp_exact "BPTS, stiffness networks + exact damping" }
+  if {[file exists $out/timing_bp_tread/run_summary.tcl]} { lappend timed timing_bp_tread "BPTS, tread networks + exact damping" }
   puts $md "\n## Run time, CTS and BPTS back to back\n"
   puts $md "The wall times above come from runs that shared the 2 cores with training and other runs. Rerun one after the other with nothing else running ([join [lmap {v n} $timed {set v "`$v`"}] {, }]; same networks):\n"
   puts $md "| | steps | iterations per step | wall time \[s\] | element \[s\] | residual \[s\] | tangent + capacitance LU \[s\] | solves \[s\] | commit \[s\] | ms per iteration | wall time per step / CTS |\n|---|---|---|---|---|---|---|---|---|---|---|"
@@ -189,7 +193,7 @@ if {[file exists $out/training.own.txt]} {
   puts $md "\n## Training on the vehicle's samples\n"
   puts $md "Block error = ‖K̂ − K‖/‖K‖ of the stacked 12×18 \[∂R_w/∂u; ∂R_r/∂u\] (C likewise), median / 95th percentile; MAPE of Eq. (10) with true values below 1e-6 of the component's maximum left out. The stiffness-only networks (`-outputs K`) have no C: the exact damping is the kernel's.\n"
   puts $md "| networks | side | samples | train time \[s\] | MAPE dRw1/du1, dRr2/du2, dRr4/du16 | block error K | block error C |\n|---|---|---|---|---|---|---|"
-  foreach {variant name} {own "stiffness and damping" exact "stiffness only"} {
+  foreach {variant name} {own "stiffness and damping" exact "stiffness only" tread "stiffness only, tread states (≤ 0.15 rad)"} {
     if {![file exists $out/training.$variant.txt]} { continue }
     set f [open $out/training.$variant.txt]
     while {[gets $f line] >= 0} {
