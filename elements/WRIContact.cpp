@@ -254,11 +254,15 @@ void WRIContact::trainNow() {
                          " steps failed: " + e.what());
   }
   trainSeconds_ = sum.seconds;
+  std::string domain;
+  if (sum.maxContactAngle > 0)
+    domain = ", on the states up to " + std::to_string(sum.maxContactAngle) + " rad (" +
+             std::to_string(sum.outsideDomain) + " steeper left out)";
   std::fprintf(stderr,
-               "%s: trained the BP tangent on %d samples after %ld steps in %.1f s (validation MSE K %.2e-%.2e, "
+               "%s: trained the BP tangent on %d samples%s after %ld steps in %.1f s (validation MSE K %.2e-%.2e, "
                "C %.2e-%.2e); continuing with the BPTS\n",
-               who().c_str(), sum.samples, transientSteps_, sum.seconds, sum.mseK[0], sum.mseK[1], sum.mseC[0],
-               sum.mseC[1]);
+               who().c_str(), sum.samples, domain.c_str(), transientSteps_, sum.seconds, sum.mseK[0], sum.mseK[1],
+               sum.mseC[0], sum.mseC[1]);
   bp_ = net;
   trainPending_ = false;
   memory_.clear();
