@@ -163,14 +163,16 @@ void WRIContact::bpTangent() {
 }
 
 int WRIContact::tangentSubspace(Eigen::Matrix<double, 18, 12>& Q, int candidate) const {
-  const wri::Mat6x12 S = kernel_->shapeMatrix(geom_, u_);
+  if (candidate > (exactTangent_ ? 1 : 0)) return 0;
+  wri::Mat6x12 S;
   if (exactTangent_ && candidate == 0) {
+    const wri::Mat6x12 dS = kernel_->shapeSlope(geom_, u_, &S);
     Eigen::Matrix<double, 18, 9> basis;
-    wri::exactTangentColumns(result_, S, kernel_->shapeSlope(geom_, u_), basis);
+    wri::exactTangentColumns(result_, S, dS, basis);
     Q.leftCols<9>() = basis;
     return 9;
   }
-  if (candidate > (exactTangent_ ? 1 : 0)) return 0;
+  S = kernel_->shapeMatrix(geom_, u_);
   const Eigen::HouseholderQR<Eigen::Matrix<double, 12, 6>> qr(S.transpose());
   Q.setZero();
   Q.topLeftCorner<6, 6>().setIdentity();
@@ -189,10 +191,11 @@ void WRIContact::ensureTangent() {
   if (trainPending_ && moving_) trainNow();
   // A network trained on a contact regime (wriTrain -maxContactAngle) is not asked outside it:
   // this formation takes the reference tangent (result_ is this very state's evaluation).
-  const bool outsideDomain = usingBP() && !referenceThisStep_ && bp_->maxContactAngle() > 0 &&
+  const bool networkAsked = usingBP() && !referenceThisStep_;
+  const bool outsideDomain = networkAsked && bp_->maxContactAngle() > 0 &&
                              steepestContactAngle() > bp_->maxContactAngle();
   if (outsideDomain) ++domainForms_;
-  if (usingBP() && !referenceThisStep_ && !outsideDomain) {
+  if (networkAsked && !outsideDomain) {
     if (opt_.fallbackIter > 0 && bpFormsThisStep_ >= opt_.fallbackIter) {
       ++abandonedForms_;
       if (!fallbackInStep_)

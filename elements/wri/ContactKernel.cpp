@@ -482,15 +482,19 @@ Eigen::Matrix<double, 6, 12> ContactKernel::shapeMatrix(const SegmentGeometry& g
   return makePose<double>(s_, g, u, Vec18::Zero()).S;
 }
 
-Eigen::Matrix<double, 6, 12> ContactKernel::shapeSlope(const SegmentGeometry& g, const Vec18& u) const {
+Eigen::Matrix<double, 6, 12> ContactKernel::shapeSlope(const SegmentGeometry& g, const Vec18& u,
+                                                       Eigen::Matrix<double, 6, 12>* S) const {
   using Dual = Eigen::AutoDiffScalar<Eigen::Matrix<double, 1, 1>>;
   const Pose<double> p = makePose<double>(s_, g, u, Vec18::Zero());
   const Dual xi(p.xi, 1, 0);
-  Eigen::Matrix<Dual, 6, 12> S;
-  fillRailShape<Dual>(xi, Dual(p.L), S);
+  Eigen::Matrix<Dual, 6, 12> Sd;
+  fillRailShape<Dual>(xi, Dual(p.L), Sd);
   Eigen::Matrix<double, 6, 12> dS;
   for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 12; ++j) dS(i, j) = S(i, j).derivatives()[0] / p.L;
+    for (int j = 0; j < 12; ++j) {
+      dS(i, j) = Sd(i, j).derivatives()[0] / p.L;
+      if (S) (*S)(i, j) = Sd(i, j).value();
+    }
   return dS;
 }
 

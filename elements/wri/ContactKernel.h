@@ -143,8 +143,10 @@ class ContactKernel {
 
   /// Virtual-rail-node DOFs from the two rail nodes' DOFs (paper Eq. 1), at the station.
   Eigen::Matrix<double, 6, 12> shapeMatrix(const SegmentGeometry& g, const Vec18& u) const;
-  /// Its slope along the rail, dS/dx [1/m]: the station moves with the wheel's u_x.
-  Eigen::Matrix<double, 6, 12> shapeSlope(const SegmentGeometry& g, const Vec18& u) const;
+  /// Its slope along the rail, dS/dx [1/m]: the station moves with the wheel's u_x. `S`, if
+  /// given, receives the shape matrix itself from the same evaluation (bitwise shapeMatrix's).
+  Eigen::Matrix<double, 6, 12> shapeSlope(const SegmentGeometry& g, const Vec18& u,
+                                          Eigen::Matrix<double, 6, 12>* S = nullptr) const;
 
   /// Overlap peaks and the valleys between them for a state (docs/contact-theory.md §3.1).
   OverlapPeaks search(const SegmentGeometry& g, const Vec18& u) const;

@@ -26,8 +26,8 @@ void exactTangentColumns(const ContactResult& r, const Mat6x12& S, const Mat6x12
   Eigen::Matrix<double, 18, 9> G;
   G.topRows<6>() = A.topRows<6>();
   G.bottomRows<12>().noalias() = S.transpose() * A.bottomRows<6>();
-  // The station moves with the wheel's u_x: Sᵀ(x) Rr has the column (dS/dx)ᵀ Rr there.
-  G.col(8).setZero();
+  // The station moves with the wheel's u_x: Sᵀ(x) Rr has the column (dS/dx)ᵀ Rr there (A's
+  // column 8 is zero, so G's is until then).
   const Eigen::Matrix<double, 12, 1> s = dSdx.transpose() * r.Rr;
   if (s.norm() > 0) G.col(8).tail<12>() = s.normalized();
   const Eigen::HouseholderQR<Eigen::Matrix<double, 18, 9>> qr(G);

@@ -87,11 +87,19 @@ assertTrue "auto: network written" {[file exists $::outDir/auto_net.11] && [file
 assertTrue "auto history equals the CTS history" {[maxDiff $hC $hA] < 1e-8}
 # Fallback: a network that predicts a zero contact tangent cannot converge within 2
 # iterations; every such step is redone with the CTS and counted.
-set f [open $::outDir/zero_net.txt w]
-puts $f "WRISEES-BPNET 1\ninputs 36 outputs 432 hidden 1 groups 1"
-foreach {key n} {xmin 36 xmax 36 ymin 432 ymax 432} { puts $f "$key [lrepeat $n 0]" }
-puts $f "group 0 start 0 outputs 432\nW [lrepeat 36 0]\nb 0\nV [lrepeat 432 0]\nd [lrepeat 432 0]"
-close $f
+# A nodal network file predicting zero (with a training domain when `angle` is given).
+proc writeZeroNetwork {path {angle ""}} {
+  set f [open $path w]
+  if {$angle eq ""} {
+    puts $f "WRISEES-BPNET 1\ninputs 36 outputs 432 hidden 1 groups 1"
+  } else {
+    puts $f "WRISEES-BPNET 2\ninputs 36 outputs 432 hidden 1 groups 1\nmaxContactAngle $angle"
+  }
+  foreach {key n} {xmin 36 xmax 36 ymin 432 ymax 432} { puts $f "$key [lrepeat $n 0]" }
+  puts $f "group 0 start 0 outputs 432\nW [lrepeat 36 0]\nb 0\nV [lrepeat 432 0]\nd [lrepeat 432 0]"
+  close $f
+}
+writeZeroNetwork $::outDir/zero_net.txt
 lassign [run BP 60 "-bp $::outDir/zero_net.txt -fallback 2"] hF itF
 set st [eleResponse 11 bpStats]
 puts "fallback run: bpStats $st, max diff [maxDiff [lrange $hC 0 59] $hF] m"
@@ -131,13 +139,7 @@ expectError "bad -maxContactAngle" {wriTrain -samples $rec.11 -out $netD -maxCon
 # The rule itself, with the zero network of the fallback test given a domain: below every
 # state's angle, every formation takes the CTS (no fallback, the CTS's iterations); above
 # every angle, the zero tangent is used and fails as before.
-foreach {name angle} {zero_tiny 1e-6 zero_wide 1.5} {
-  set f [open $::outDir/$name.txt w]
-  puts $f "WRISEES-BPNET 2\ninputs 36 outputs 432 hidden 1 groups 1\nmaxContactAngle $angle"
-  foreach {key n} {xmin 36 xmax 36 ymin 432 ymax 432} { puts $f "$key [lrepeat $n 0]" }
-  puts $f "group 0 start 0 outputs 432\nW [lrepeat 36 0]\nb 0\nV [lrepeat 432 0]\nd [lrepeat 432 0]"
-  close $f
-}
+foreach {name angle} {zero_tiny 1e-6 zero_wide 1.5} { writeZeroNetwork $::outDir/$name.txt $angle }
 lassign [run BP 60 "-bp $::outDir/zero_tiny.txt -fallback 2"] hT itT
 set st [eleResponse 11 bpStats]
 puts "outside the domain: bpStats $st, iterations $itT"

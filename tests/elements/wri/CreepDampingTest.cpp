@@ -15,7 +15,6 @@ namespace {
 
 TEST(CreepDamping, EqualsTheCTSDampingBlocks) {
   std::mt19937 rng(77);
-  std::uniform_real_distribution<double> U(-1, 1);
   int states = 0, twoPoint = 0, flange = 0;
   double worst = 0;
   for (CreepLaw law : {CreepLaw::Polach, CreepLaw::Kalker, CreepLaw::Polach2005, CreepLaw::ShenHedrickElkins}) {
@@ -23,23 +22,9 @@ TEST(CreepDamping, EqualsTheCTSDampingBlocks) {
       ContactKernel k(s1002Setup(side, law));
       const SegmentGeometry g = s1002Geometry(side);
       for (int n = 0; n < 60; ++n) {
-        Vec18 u = Vec18::Zero(), v = Vec18::Zero();
-        u[0] = 0.2 * U(rng);
-        // Across the tread, the flange root (two-point contact) and the flange.
-        u[1] = side * (n % 3 == 0 ? 6.5e-3 + 1.5e-3 * U(rng) : 3e-3 + 4e-3 * U(rng));
-        u[3] = 1e-3 * U(rng);
-        u[4] = 1e-2 * U(rng);
-        u[5] = 2e-3 * U(rng);
-        for (int i = 6; i < 18; ++i) u[i] = (i % 6 < 3 ? 2e-4 : 1e-4) * U(rng);
-        // Rates up to saturation of the creep law (creepage ~ 1 % at 20 m/s).
-        for (int i = 0; i < 18; ++i) v[i] = (i % 6 < 3 ? 0.2 : 0.05) * U(rng);
-        u[2] = -0.02;
-        ContactResult r = k.evaluate(g, u, v);
-        for (int it = 0; it < 4 && r.nPatches > 0; ++it) {
-          u[2] += r.patch[0].penetration - (3e-5 + 1.5e-4 * 0.5 * (1 + U(rng)));
-          r = k.evaluate(g, u, v);
-        }
-        if (r.nPatches == 0) continue;
+        Vec18 u, v;
+        ContactResult r;
+        if (!randomContactState(k, g, side, n, rng, u, v, r)) continue;
         DampingBlocks d;
         const ContactResult rd = k.evaluate(g, u, v, d);
         // The same resisting force as the plain evaluation, to the bit.

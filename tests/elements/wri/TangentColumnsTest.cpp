@@ -37,7 +37,6 @@ TEST(TangentColumns, ShapeSlopeIsTheDerivativeAlongTheRail) {
 
 TEST(TangentColumns, HoldEveryCTSTangent) {
   std::mt19937 rng(11);
-  std::uniform_real_distribution<double> U(-1, 1);
   int states = 0, twoPoint = 0, flange = 0, needNine = 0;
   int rankCount[19] = {};
   double worstK = 0, worstC = 0;
@@ -45,21 +44,9 @@ TEST(TangentColumns, HoldEveryCTSTangent) {
     ContactKernel k(s1002Setup(side));
     const SegmentGeometry g = s1002Geometry(side);
     for (int n = 0; n < 150; ++n) {
-      Vec18 u = Vec18::Zero(), v = Vec18::Zero();
-      u[0] = 0.2 * U(rng);
-      u[1] = side * (n % 3 == 0 ? 6.5e-3 + 1.5e-3 * U(rng) : 3e-3 + 4e-3 * U(rng));
-      u[3] = 1e-3 * U(rng);
-      u[4] = 1e-2 * U(rng);
-      u[5] = 2e-3 * U(rng);
-      for (int i = 6; i < 18; ++i) u[i] = (i % 6 < 3 ? 2e-4 : 1e-4) * U(rng);
-      for (int i = 0; i < 18; ++i) v[i] = (i % 6 < 3 ? 0.2 : 0.05) * U(rng);
-      u[2] = -0.02;
-      ContactResult r = k.evaluate(g, u, v);
-      for (int it = 0; it < 4 && r.nPatches > 0; ++it) {
-        u[2] += r.patch[0].penetration - (3e-5 + 1.5e-4 * 0.5 * (1 + U(rng)));
-        r = k.evaluate(g, u, v);
-      }
-      if (r.nPatches == 0) continue;
+      Vec18 u, v;
+      ContactResult r;
+      if (!randomContactState(k, g, side, n, rng, u, v, r)) continue;
       ContactTangent t;
       const ContactResult rc = k.evaluate(g, u, v, TangentMode::CTS, t);
       Eigen::Matrix<double, 18, 9> Q;
