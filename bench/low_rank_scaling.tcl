@@ -66,7 +66,7 @@ proc runCase {spans nWheelsets steps sysOpts} {
   set wall [expr {([clock microseconds] - $t0) * 1e-6}]
   set st [analysisStats]
   dict for {k v} $st {
-    if {$k ni {equations lowRankEquations capacitanceSize}} { dict set st $k [expr {$v - [dict get $st0 $k]}] }
+    if {$k ni {equations lowRankEquations capacitanceSize capacitanceLeaves separatorEquations}} { dict set st $k [expr {$v - [dict get $st0 $k]}] }
   }
   set neq [dict get $st equations]
   return [list $wall $st $neq $setup]
@@ -82,14 +82,15 @@ proc row {label spans nW steps sysOpts} {
   foreach k {elementSeconds residualSeconds tangentSeconds solveSeconds commitSeconds} {
     lappend cells [format %.3f [expr {[dict get $st $k] * $per}]]
   }
-  puts stdout [format "| %s | %d | %d | %d | %d | %d | %.2f | %.2f | %.2f | %.3f | %s |" $label $spans $nW $neq \
-      [dict get $st lowRankEquations] [dict get $st capacitanceSize] $setup [expr {double($its) / $steps}] $ms [expr {1e3 * $wall / $its}] [join $cells " | "]]
+  puts stdout [format "| %s | %d | %d | %d | %d | %d | %d | %d | %.2f | %.2f | %.2f | %.3f | %s |" $label $spans $nW $neq \
+      [dict get $st lowRankEquations] [dict get $st capacitanceSize] \
+      [dict get $st capacitanceLeaves] [dict get $st separatorEquations] $setup [expr {double($its) / $steps}] $ms [expr {1e3 * $wall / $its}] [join $cells " | "]]
   flush stdout
   return $ms
 }
 
-puts stdout "| solve | spans | wheelsets | equations | m | k | first step (s) | iterations/step | ms/step | ms/iteration | element | residual | tangent | solve | commit |"
-puts stdout "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+puts stdout "| solve | spans | wheelsets | equations | m | k | leaves | separators | first step (s) | iterations/step | ms/step | ms/iteration | element | residual | tangent | solve | commit |"
+puts stdout "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
 if {$fullSteps > 0} { set full [row "full refactorisation" 7 1 $fullSteps -fullFactor] }
 foreach c $cases {
   lassign $c spans nW

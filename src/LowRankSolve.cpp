@@ -66,6 +66,25 @@ void LowRankSolve::build(Domain& d, const DofMap& map, const Assembler& all, con
   if (!applicable_) return;
 
   linear_.build(d, map, AssemblyPart::LinearOnly);
+  // More elements than one leaf holds at 9 columns each (the smallest block, the WRI CTS):
+  // the capacitance matrix may be split (§5f), for which the elements are ordered along the
+  // linear part's level structure.
+  const int nNonlinear = static_cast<int>(nonlinear_.size());
+  hierarchical_ = nNonlinear > kLeafOrder / 9;
+  if (hierarchical_) {
+    // One graph vertex per node: the node owning each equation.
+    std::vector<int> tags(neq_), owner(neq_);
+    for (int eq = 0; eq < neq_; ++eq) tags[eq] = map.equationOwner(eq).first;
+    std::vector<int> sorted = tags;
+    std::sort(sorted.begin(), sorted.end());
+    sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+    for (int eq = 0; eq < neq_; ++eq)
+      owner[eq] = static_cast<int>(std::lower_bound(sorted.begin(), sorted.end(), tags[eq]) - sorted.begin());
+    graph_.build(linear_.matrix(), owner);
+  }
+  order_.resize(nNonlinear);
+  for (int i = 0; i < nNonlinear; ++i) order_[i] = i;
+  orderKey_.assign(nNonlinear, 0.0);
   general_ = makeLinearSolver(solverName);
   if (!general_->requiresSymmetric()) spd_ = makeConstantSPDSolver();
   int maxSize = 0, sumCols = 0;
@@ -122,13 +141,45 @@ void LowRankSolve::build(Domain& d, const DofMap& map, const Assembler& all, con
   lastXJ_.resize(maxM_);
   shiftPos_.reserve(alwaysActive_.size());
   work_.resize(neq_, maxM_);
-  // Room for the active set and the previous one (the next rail nodes are a few columns each).
-  const int capacity = std::min(neq_, std::max(2 * maxM_, 64));
+  // The hierarchy's buffers: at most maxInternal splits (each half keeps more than a quarter of
+  // kLeafOrder), each with a separator of at most kMaxSeparator equations.
+  const int maxInternal = hierarchical_ ? 4 * maxK_ / kLeafOrder + 1 : 0;
+  int depth = 1;
+  while ((1 << depth) <= maxInternal + 1) ++depth;
+  hnodes_.clear();
+  hnodes_.reserve(2 * maxInternal + 1);
+  seps_.assign(2 * maxInternal + 1, GraphSeparators::Separator{});
+  leafLU_.resize(maxInternal + 1);
+  sLU_.resize(maxInternal);
+  xLU_.resize(maxInternal);
+  sepEqs_.clear();
+  // All separators together get a quarter of the active equations' room (a cross-section of
+  // 18-24 equations per split of ~144 active ones is what a bridge takes, §5f).
+  sepBudget_ = hierarchical_ ? std::max(kMaxSeparator, maxM_ / 4) : 0;
+  sepEqs_.reserve(sepBudget_);
+  sideA_.reserve(maxM_);
+  sideB_.reserve(maxM_);
+  rowsPos_.reserve(maxM_);
+  if (hierarchical_) {
+    const std::size_t r = kMaxSeparator;
+    pool_.assign(static_cast<std::size_t>(depth + 1) * 3 * r * maxK_ + maxInternal * 2 * r * r, 0.0);
+    const std::size_t ns = sepEqs_.capacity();
+    sepJS_.resize(maxM_, ns);
+    sepSJ_.resize(ns, maxM_);
+    sepSS_.resize(ns, ns);
+    gatheredSeps_.reserve(ns);
+    smat_.resize(2 * r, 2 * r);
+    xji_.resize(maxGroups, r);
+    xij_.resize(r, maxGroups);
+  }
+  // Room for the active set and the previous one (the next rail nodes are a few columns each),
+  // and for the separators.
+  const int capacity = std::min(neq_, std::max(2 * maxM_ + sepBudget_, 64));
   Z_.resize(neq_, capacity);
   slotEq_.assign(capacity, -1);
   lastUse_.assign(capacity, -1);
   eqSlot_.assign(neq_, -1);
-  missing_.reserve(maxM_);
+  missing_.reserve(maxM_ + sepEqs_.capacity());
   lastQ_.assign(maxM_, 0.0);
   lastSlot_.assign(maxM_, -1);
   lastM_ = 0;
@@ -223,30 +274,38 @@ void LowRankSolve::ensureColumns() {
     if (eqSlot_[eq] >= 0) lastUse_[eqSlot_[eq]] = clock_;
     else missing_.push_back(eq);
   }
-  if (missing_.empty()) return;
-  const int k = static_cast<int>(missing_.size());
-  auto rhs = work_.leftCols(k);
-  rhs.setZero();
-  for (int c = 0; c < k; ++c) rhs(missing_[c], c) = 1.0;
-  linSolver_->solveInPlace(rhs);
-  stats_.columnSolves += k;
-  for (int c = 0; c < k; ++c) {
-    // A free slot, else the least recently used one outside the current J (there is one:
-    // the capacity is at least the largest m).
-    int slot = -1;
-    for (int q = 0; q < static_cast<int>(slotEq_.size()); ++q) {
-      if (slotEq_[q] < 0) {
-        slot = q;
-        break;
+  // The separators' columns (§5f); a separator equation may also be in J or in another separator.
+  for (int eq : sepEqs_) {
+    if (eqSlot_[eq] >= 0) lastUse_[eqSlot_[eq]] = clock_;
+    else if (std::find(missing_.begin(), missing_.end(), eq) == missing_.end()) missing_.push_back(eq);
+  }
+  const int total = static_cast<int>(missing_.size());
+  for (int first = 0; first < total; first += static_cast<int>(work_.cols())) {
+    const int k = std::min(total - first, static_cast<int>(work_.cols()));
+    auto rhs = work_.leftCols(k);
+    rhs.setZero();
+    for (int c = 0; c < k; ++c) rhs(missing_[first + c], c) = 1.0;
+    linSolver_->solveInPlace(rhs);
+    stats_.columnSolves += k;
+    for (int c = 0; c < k; ++c) {
+      // A free slot, else the least recently used one outside the current J and separators
+      // (there is one: the capacity is at least the largest m plus the separators' room).
+      int slot = -1;
+      for (int q = 0; q < static_cast<int>(slotEq_.size()); ++q) {
+        if (slotEq_[q] < 0) {
+          slot = q;
+          break;
+        }
+        if (lastUse_[q] < clock_ && (slot < 0 || lastUse_[q] < lastUse_[slot])) slot = q;
       }
-      if (lastUse_[q] < clock_ && (slot < 0 || lastUse_[q] < lastUse_[slot])) slot = q;
+      if (pendListed_[slot]) flushPending();  // the column a pending increment needs
+      if (slotEq_[slot] >= 0) eqSlot_[slotEq_[slot]] = -1;
+      const int eq = missing_[first + c];
+      slotEq_[slot] = eq;
+      eqSlot_[eq] = slot;
+      lastUse_[slot] = clock_;
+      Z_.col(slot) = rhs.col(c);
     }
-    if (pendListed_[slot]) flushPending();  // the column a pending increment needs
-    if (slotEq_[slot] >= 0) eqSlot_[slotEq_[slot]] = -1;
-    slotEq_[slot] = missing_[c];
-    eqSlot_[missing_[c]] = slot;
-    lastUse_[slot] = clock_;
-    Z_.col(slot) = rhs.col(c);
   }
 }
 
@@ -257,8 +316,11 @@ bool LowRankSolve::formAndFactor(double c1, double c2, double c3, TangentKind ki
   std::copy(J_.begin(), J_.begin() + m_, oldJ_.begin());
   for (int a = 0; a < m_; ++a) pos_[J_[a]] = -1;
   m_ = 0;
-  for (const NonlinearElement& ne : nonlinear_) {
-    for (const Term& t : ne.active()) {
+  // J in the elements' order along the bridge (§5f), so that a leaf's blocks hold contiguous
+  // positions; without a hierarchy the elements' own order.
+  if (hierarchical_) orderElements();
+  for (const int ei : order_) {
+    for (const Term& t : nonlinear_[ei].active()) {
       const int eq = t.eq;
       if (pos_[eq] < 0) {
         pos_[eq] = m_;
@@ -295,7 +357,8 @@ bool LowRankSolve::formAndFactor(double c1, double c2, double c3, TangentKind ki
   blocks_.clear();
   posUsed_ = 0;
   valUsed_ = 0;
-  for (const NonlinearElement& ne : nonlinear_) {
+  for (const int ei : order_) {
+    const NonlinearElement& ne = nonlinear_[ei];
     const int n = ne.size;
     Eigen::Map<Eigen::MatrixXd> W(elem_.data(), n, n);
     formElementMatrix(*ne.element, c1, c2, c3, kind, W);
@@ -360,37 +423,263 @@ bool LowRankSolve::formAndFactor(double c1, double c2, double c3, TangentKind ki
     blockV(blk).setIdentity();
   }
   stats_.capacitanceSize = k_;
+  // The capacitance solve's hierarchy (§5f): its separators' columns are needed with J's.
+  hnodes_.clear();
+  sepEqs_.clear();
+  poolUsed_ = 0;
+  const int nBlocks = static_cast<int>(blocks_.size());
+  const bool split = split_ && hierarchical_ && shift_ == 0.0 && k_ > kLeafOrder && linSolver_->requiresSymmetric();
+  buildTree(0, nBlocks, split ? 0 : -1);
   ensureColumns();
   gValid_ = gWasValid;
   gatherActiveSet();
-  if (k_ > 0 && !factorCapacitance()) return false;
+  if (k_ > 0 && !factorCapacitance()) {
+    if (hnodes_.size() == 1) return false;
+    // A split whose pieces did not factorise (an ill-conditioned separator block or half):
+    // the whole matrix by one LU decides, as without the split.
+    hnodes_.clear();
+    sepEqs_.clear();
+    poolUsed_ = 0;
+    buildTree(0, nBlocks, -1);
+    if (!factorCapacitance()) return false;
+  }
+  int leaves = 0;
+  for (const HNode& h : hnodes_) leaves += h.left == -1;
+  stats_.capacitanceLeaves = leaves;
+  stats_.separatorEquations = static_cast<int>(sepEqs_.size());
+  if (leaves > 1) ++stats_.hierarchicalFormations;
   ++stats_.formations;
   return true;
 }
 
 bool LowRankSolve::factorCapacitance() {
-  // T = G Ũ block by block (G's columns at the block's positions times U_b), then
-  // cap = I + Ṽᵀ T (V_bᵀ times T's rows at the block's positions): dense products of
-  // m × |b| × kc_b and kc_b × |b| × k, O(m·k·|b|) as the sparse form, at matrix-product speed.
-  auto G = G_.topLeftCorner(m_, m_);
-  auto T = T_.topLeftCorner(m_, k_);
-  for (const FactorBlock& blk : blocks_) {
-    auto GS = gathered_.topLeftCorner(m_, blk.nS);
-    const int* p = &blkPos_[blk.posOff];
-    for (int c = 0; c < blk.nS; ++c) GS.col(c) = G.col(p[c]);
-    T.middleCols(blk.col0, blk.kc).noalias() = GS * blockU(blk);
+  if (k_ == 0) return true;
+  return factorNode(0);
+}
+
+void LowRankSolve::orderElements() {
+  // Along the level structure of the largest component (the bridge and its track): the mean
+  // level of an element's active equations there; elements with none go last, in their order.
+  const int nNonlinear = static_cast<int>(nonlinear_.size());
+  const int main = graph_.largestComponent();
+  for (int i = 0; i < nNonlinear; ++i) {
+    double sum = 0.0;
+    int count = 0;
+    for (const Term& t : nonlinear_[i].active())
+      if (graph_.component(t.eq) == main) {
+        sum += graph_.level(t.eq);
+        ++count;
+      }
+    orderKey_[i] = count > 0 ? sum / count : std::numeric_limits<double>::infinity();
+    order_[i] = i;
   }
-  auto cap = cap_.topLeftCorner(k_, k_);
-  for (const FactorBlock& blk : blocks_) {
-    auto TS = rowsT_.topLeftCorner(blk.nS, k_);
+  std::sort(order_.begin(), order_.end(), [&](int a, int b) {
+    return orderKey_[a] < orderKey_[b] || (orderKey_[a] == orderKey_[b] && a < b);
+  });
+}
+
+int LowRankSolve::buildTree(int b0, int b1, int depth) {
+  const int idx = static_cast<int>(hnodes_.size());
+  HNode node;
+  node.b0 = b0;
+  node.b1 = b1;
+  node.c0 = b1 > b0 ? blocks_[b0].col0 : 0;
+  node.c1 = b1 > b0 ? blocks_[b1 - 1].col0 + blocks_[b1 - 1].kc : 0;
+  hnodes_.push_back(node);
+  const int order = node.c1 - node.c0;
+  int leafCount = 0, internalCount = 0;
+  for (const HNode& h : hnodes_) (h.left == -1 ? leafCount : internalCount) += 1;
+  auto makeLeaf = [&]() {
+    hnodes_[idx].left = hnodes_[idx].right = -1;
+    hnodes_[idx].lu = leafCount - 1;
+    return idx;
+  };
+  // Room: a split adds one internal node and one more leaf.
+  if (depth < 0 || order <= kLeafOrder || idx >= static_cast<int>(seps_.size()) ||
+      internalCount + 1 > static_cast<int>(sLU_.size()) || leafCount + 1 > static_cast<int>(leafLU_.size()) ||
+      hnodes_.size() + 2 > hnodes_.capacity())
+    return makeLeaf();
+  // Split points from the middle of the order outward, each half keeping a quarter of it; the
+  // separator this node had is kept while it still separates the halves (its columns and
+  // gathered rows stay), else one is sought.
+  int mid = b0 + 1;
+  while (mid < b1 - 1 && blocks_[mid].col0 - node.c0 < order / 2) ++mid;
+  int split = -1;
+  for (int d = 0; split < 0 && d < b1 - b0; ++d) {
+    for (int sign : {-1, 1}) {
+      const int s = mid + sign * d;
+      if (split >= 0 || s <= b0 || s >= b1 || (d == 0 && sign > 0)) continue;
+      const int ka = blocks_[s].col0 - node.c0;
+      if (4 * ka < order || 4 * (order - ka) < order) continue;
+      sideA_.clear();
+      sideB_.clear();
+      for (int b = b0; b < b1; ++b) {
+        std::vector<int>& side = b < s ? sideA_ : sideB_;
+        for (int g = 0; g < blocks_[b].nS; ++g) side.push_back(J_[blkPos_[blocks_[b].posOff + g]]);
+      }
+      if (GraphSeparators::stillSeparates(seps_[idx], sideA_, sideB_)) {
+        split = s;
+      } else if (graph_.separate(sideA_, sideB_, kMaxSeparator, trySep_)) {
+        std::swap(seps_[idx], trySep_);
+        split = s;
+      }
+    }
+  }
+  if (split < 0) return makeLeaf();
+  const int r = static_cast<int>(seps_[idx].eqs.size());
+  const int ka = blocks_[split].col0 - node.c0, kb = order - ka;
+  // Pool room: P_a, Q_a, Y_a (ka × r each), the same for b, the 2r × r scratch of solves.
+  const std::size_t need = 3 * static_cast<std::size_t>(r) * (ka + kb) + 2 * static_cast<std::size_t>(r) * kMaxSeparator;
+  if (poolUsed_ + need > pool_.size() || sepEqs_.size() + r > static_cast<std::size_t>(sepBudget_)) return makeLeaf();
+  HNode& h = hnodes_[idx];
+  h.r = r;
+  h.lu = internalCount;
+  h.sepOff = static_cast<int>(sepEqs_.size());
+  sepEqs_.insert(sepEqs_.end(), seps_[idx].eqs.begin(), seps_[idx].eqs.end());
+  h.pa = poolUsed_;
+  poolUsed_ += static_cast<std::size_t>(ka) * r;
+  h.qa = poolUsed_;
+  poolUsed_ += static_cast<std::size_t>(ka) * r;
+  h.ya = poolUsed_;
+  poolUsed_ += static_cast<std::size_t>(ka) * r;
+  h.pb = poolUsed_;
+  poolUsed_ += static_cast<std::size_t>(kb) * r;
+  h.qb = poolUsed_;
+  poolUsed_ += static_cast<std::size_t>(kb) * r;
+  h.yb = poolUsed_;
+  poolUsed_ += static_cast<std::size_t>(kb) * r;
+  h.scratch = poolUsed_;
+  poolUsed_ += 2 * static_cast<std::size_t>(r) * kMaxSeparator;
+  // Mark this node internal before the children count the leaves.
+  hnodes_[idx].left = hnodes_[idx].right = -2;
+  const int left = buildTree(b0, split, depth + 1);
+  const int right = buildTree(split, b1, depth + 1);
+  hnodes_[idx].left = left;
+  hnodes_[idx].right = right;
+  return idx;
+}
+
+bool LowRankSolve::factorLeaf(int node) {
+  const HNode& h = hnodes_[node];
+  const int kl = h.c1 - h.c0;
+  auto G = G_.topLeftCorner(m_, m_);
+  auto cap = cap_.block(h.c0, h.c0, kl, kl);
+  // T = G[rows, :] Ũ_leaf block by block (G's columns at the block's positions times U_b),
+  // then cap = I + Ṽᵀ T (V_bᵀ times T's rows at the block's positions): dense products of
+  // rows × |b| × kc_b and kc_b × |b| × k, O(rows·k·|b|). The rows: all of J for a leaf of every
+  // block, else the range of positions the leaf's blocks hold (contiguous but for lifted-off
+  // elements', as J follows the blocks' order, §5f).
+  int rmin = 0, rmax = m_ - 1;
+  if (h.b0 != 0 || h.b1 != static_cast<int>(blocks_.size())) {
+    rmin = m_;
+    rmax = -1;
+    for (int b = h.b0; b < h.b1; ++b)
+      for (int g = 0; g < blocks_[b].nS; ++g) {
+        rmin = std::min(rmin, blkPos_[blocks_[b].posOff + g]);
+        rmax = std::max(rmax, blkPos_[blocks_[b].posOff + g]);
+      }
+  }
+  const int nr = rmax - rmin + 1;
+  auto T = T_.topLeftCorner(nr, kl);
+  for (int b = h.b0; b < h.b1; ++b) {
+    const FactorBlock& blk = blocks_[b];
+    auto GS = gathered_.topLeftCorner(nr, blk.nS);
     const int* p = &blkPos_[blk.posOff];
-    for (int r = 0; r < blk.nS; ++r) TS.row(r) = T.row(p[r]);
-    if (blk.vIdentity) cap.middleRows(blk.col0, blk.kc) = TS;
-    else cap.middleRows(blk.col0, blk.kc).noalias() = blockV(blk).transpose() * TS;
+    for (int c = 0; c < blk.nS; ++c) GS.col(c) = G.col(p[c]).segment(rmin, nr);
+    T.middleCols(blk.col0 - h.c0, blk.kc).noalias() = GS * blockU(blk);
+  }
+  for (int b = h.b0; b < h.b1; ++b) {
+    const FactorBlock& blk = blocks_[b];
+    auto TS = rowsT_.topLeftCorner(blk.nS, kl);
+    const int* p = &blkPos_[blk.posOff];
+    for (int r = 0; r < blk.nS; ++r) TS.row(r) = T.row(p[r] - rmin);
+    if (blk.vIdentity) cap.middleRows(blk.col0 - h.c0, blk.kc) = TS;
+    else cap.middleRows(blk.col0 - h.c0, blk.kc).noalias() = blockV(blk).transpose() * TS;
   }
   cap.diagonal().array() += 1.0;
-  lu_.compute(cap);
-  return lu_.rcond() > 10 * std::numeric_limits<double>::epsilon();
+  Eigen::PartialPivLU<Eigen::MatrixXd>& lu = leafLU_[h.lu];
+  lu.compute(cap);
+  return lu.rcond() > 10 * std::numeric_limits<double>::epsilon();
+}
+
+bool LowRankSolve::factorNode(int node) {
+  const HNode& h = hnodes_[node];
+  if (h.left < 0) return factorLeaf(node);
+  if (!factorNode(h.left) || !factorNode(h.right)) return false;
+  const int r = h.r;
+  if (r == 0) return true;  // the halves are not coupled at all (G's block between them is 0)
+  const int cm = hnodes_[h.right].c0;
+  const int ka = cm - h.c0, kb = h.c1 - cm;
+  // X[I, I] and its LU (X = A_lin⁻¹ is symmetric positive definite here: the split is used
+  // only with an SPD linear part, so X[I, I] is too).
+  auto XII = sepSS_.block(h.sepOff, h.sepOff, r, r);
+  Eigen::PartialPivLU<Eigen::MatrixXd>& xlu = xLU_[h.lu];
+  xlu.compute(XII);
+  if (!(xlu.rcond() > 10 * std::numeric_limits<double>::epsilon())) return false;
+  // P = Ṽᵀ X[J, I] and Q = X[I, I]⁻¹ X[I, J] Ũ of each half, block by block.
+  auto halfFactors = [&](int bFrom, int bTo, int c0, int k, std::size_t pOff, std::size_t qOff) {
+    auto P = poolMat(pOff, k, r);
+    auto Q = poolMat(qOff, r, k);
+    for (int b = bFrom; b < bTo; ++b) {
+      const FactorBlock& blk = blocks_[b];
+      const int* p = &blkPos_[blk.posOff];
+      auto XJI = xji_.topLeftCorner(blk.nS, r);
+      auto XIJ = xij_.topLeftCorner(r, blk.nS);
+      for (int g = 0; g < blk.nS; ++g) {
+        XJI.row(g) = sepJS_.block(p[g], h.sepOff, 1, r);
+        XIJ.col(g) = sepSJ_.block(h.sepOff, p[g], r, 1);
+      }
+      if (blk.vIdentity) P.middleRows(blk.col0 - c0, blk.kc) = XJI;
+      else P.middleRows(blk.col0 - c0, blk.kc).noalias() = blockV(blk).transpose() * XJI;
+      Q.middleCols(blk.col0 - c0, blk.kc).noalias() = XIJ * blockU(blk);
+    }
+    Q = xlu.permutationP() * Q;
+    xlu.matrixLU().triangularView<Eigen::UnitLower>().solveInPlace(Q);
+    xlu.matrixLU().triangularView<Eigen::Upper>().solveInPlace(Q);
+  };
+  halfFactors(h.b0, hnodes_[h.right].b0, h.c0, ka, h.pa, h.qa);
+  halfFactors(hnodes_[h.right].b0, h.b1, cm, kb, h.pb, h.qb);
+  auto Ya = poolMat(h.ya, ka, r);
+  auto Yb = poolMat(h.yb, kb, r);
+  Ya = poolMat(h.pa, ka, r);
+  Yb = poolMat(h.pb, kb, r);
+  solveNode(h.left, Ya);
+  solveNode(h.right, Yb);
+  auto S = smat_.topLeftCorner(2 * r, 2 * r);
+  S.setIdentity();
+  S.topRightCorner(r, r).noalias() = poolMat(h.qb, r, kb) * Yb;
+  S.bottomLeftCorner(r, r).noalias() = poolMat(h.qa, r, ka) * Ya;
+  Eigen::PartialPivLU<Eigen::MatrixXd>& slu = sLU_[h.lu];
+  slu.compute(S);
+  return slu.rcond() > 10 * std::numeric_limits<double>::epsilon();
+}
+
+void LowRankSolve::solveNode(int node, Eigen::Ref<Eigen::MatrixXd> X) {
+  const HNode& h = hnodes_[node];
+  if (h.left < 0) {
+    const Eigen::PartialPivLU<Eigen::MatrixXd>& lu = leafLU_[h.lu];
+    X = lu.permutationP() * X;
+    lu.matrixLU().triangularView<Eigen::UnitLower>().solveInPlace(X);
+    lu.matrixLU().triangularView<Eigen::Upper>().solveInPlace(X);
+    return;
+  }
+  // z = diag(C_aa, C_bb)⁻¹ t; w = S⁻¹ [Q_b z_b; Q_a z_a]; x = z − [Y_a w_1; Y_b w_2].
+  const int r = h.r, nc = static_cast<int>(X.cols());
+  const int ka = hnodes_[h.right].c0 - h.c0, kb = h.c1 - hnodes_[h.right].c0;
+  auto Xa = X.topRows(ka);
+  auto Xb = X.bottomRows(kb);
+  solveNode(h.left, Xa);
+  solveNode(h.right, Xb);
+  if (r == 0) return;
+  auto W = poolMat(h.scratch, 2 * r, nc);
+  W.topRows(r).noalias() = poolMat(h.qb, r, kb) * Xb;
+  W.bottomRows(r).noalias() = poolMat(h.qa, r, ka) * Xa;
+  const Eigen::PartialPivLU<Eigen::MatrixXd>& slu = sLU_[h.lu];
+  W = slu.permutationP() * W;
+  slu.matrixLU().triangularView<Eigen::UnitLower>().solveInPlace(W);
+  slu.matrixLU().triangularView<Eigen::Upper>().solveInPlace(W);
+  Xa.noalias() -= poolMat(h.ya, ka, r) * W.topRows(r);
+  Xb.noalias() -= poolMat(h.yb, kb, r) * W.bottomRows(r);
 }
 
 void LowRankSolve::gatherActiveSet() {
@@ -411,6 +700,36 @@ void LowRankSolve::gatherActiveSet() {
         G(a, b) = Z_(eq, eqSlot_[J_[b]]);
       }
     }
+  }
+  // The separators' rows and columns of X = A_lin⁻¹ at J and at themselves (§5f), kept the same
+  // way while the separators stay: each entry is a cache miss in Z, too many to read per formation.
+  const int ns = static_cast<int>(sepEqs_.size());
+  if (ns > 0) {
+    auto JS = sepJS_.topLeftCorner(m_, ns);
+    auto SJ = sepSJ_.topLeftCorner(ns, m_);
+    if (!gValid_ || sepEqs_ != gatheredSeps_) {
+      auto SS = sepSS_.topLeftCorner(ns, ns);
+      for (int i = 0; i < ns; ++i) {
+        const int slot = eqSlot_[sepEqs_[i]];
+        for (int a = 0; a < m_; ++a) JS(a, i) = Z_(J_[a], slot);
+        for (int j = 0; j < ns; ++j) SS(j, i) = Z_(sepEqs_[j], slot);
+      }
+      for (int a = 0; a < m_; ++a) {
+        const int slot = eqSlot_[J_[a]];
+        for (int i = 0; i < ns; ++i) SJ(i, a) = Z_(sepEqs_[i], slot);
+      }
+      gatheredSeps_ = sepEqs_;
+    } else {
+      for (int a : changed_) {
+        const int eq = J_[a], slot = eqSlot_[eq];
+        for (int i = 0; i < ns; ++i) {
+          JS(a, i) = Z_(eq, eqSlot_[sepEqs_[i]]);
+          SJ(i, a) = Z_(sepEqs_[i], slot);
+        }
+      }
+    }
+  } else {
+    gatheredSeps_.clear();  // not followed through this J: gathered whole when next needed
   }
   gValid_ = true;
 }
@@ -474,7 +793,8 @@ void LowRankSolve::capacitanceSolve(const Eigen::Ref<const Eigen::VectorXd>& yJ,
     t.segment(blk.col0, blk.kc).noalias() = blockV(blk).transpose() * in;
   }
   auto s = s_.head(k_);
-  s = lu_.solve(t);
+  s = t;
+  solveNode(0, Eigen::Map<Eigen::MatrixXd>(s_.data(), k_, 1));
   for (const FactorBlock& blk : blocks_) {
     auto out = smallIn_.head(blk.nS);
     out.noalias() = blockU(blk) * s.segment(blk.col0, blk.kc);

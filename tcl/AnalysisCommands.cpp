@@ -53,7 +53,7 @@ void cmdNumberer(Session& s, Args& a) {
 void cmdSystem(Session& s, Args& a) {
   std::string name = a.str("system type");
   auto solver = makeLinearSolver(name);  // validates the name
-  bool fullFactor = false, wholeBlocks = false, fullIterations = false;
+  bool fullFactor = false, wholeBlocks = false, fullIterations = false, denseCapacitance = false;
   while (a.more()) {
     std::string opt = a.str("option");
     if (opt == "-fullFactor") {
@@ -68,15 +68,21 @@ void cmdSystem(Session& s, Args& a) {
       fullIterations = true;
       continue;
     }
+    if (opt == "-denseCapacitance") {
+      denseCapacitance = true;
+      continue;
+    }
     if (opt != "p" && opt != "piv" && opt != "-piv" && opt != "-lvalueFact" && opt != "-factLVALUE")
-      a.fail("unknown option '" + opt + "'; expected -fullFactor, -wholeBlocks, -fullIterations, -lvalueFact f or -piv");
+      a.fail("unknown option '" + opt + "'; expected -fullFactor, -wholeBlocks, -fullIterations, -denseCapacitance, -lvalueFact f or -piv");
     if (opt == "-lvalueFact" || opt == "-factLVALUE") a.number("fill factor");
   }
   s.systemName = name;
   s.systemFullFactor = fullFactor;
   s.systemWholeBlocks = wholeBlocks;
   s.systemFullIterations = fullIterations;
+  s.systemDenseCapacitance = denseCapacitance;
   if (s.analysis) {
+    s.analysis->model().setLowRankSplit(!denseCapacitance);
     s.analysis->model().setCondensedIterations(!fullIterations);
     s.analysis->setSolver(std::move(solver));
     s.analysis->model().setLowRankEnabled(!fullFactor);
@@ -243,6 +249,7 @@ std::unique_ptr<Analysis> makeAnalysis(Session& s, bool transient, bool quiet) {
   an->model().setLowRankEnabled(!s.systemFullFactor);
   an->model().setLowRankSubspaces(!s.systemWholeBlocks);
   an->model().setCondensedIterations(!s.systemFullIterations);
+  an->model().setLowRankSplit(!s.systemDenseCapacitance);
   if (s.test) an->setTest(std::move(s.test));
   if (s.algorithm) an->setAlgorithm(std::move(s.algorithm));
   if (s.integrator) {
@@ -354,6 +361,9 @@ void cmdAnalysisStats(Session& s, Args& a) {
   put("lowRankEquations", lr.activeEquations);
   put("capacitanceSize", lr.capacitanceSize);
   put("combinationSolves", lr.combinationSolves);
+  put("capacitanceLeaves", lr.capacitanceLeaves);
+  put("separatorEquations", lr.separatorEquations);
+  put("hierarchicalFormations", lr.hierarchicalFormations);
   put("incrementalResiduals", s.analysis->model().incrementalResiduals());
   put("lazyCommits", s.analysis->model().lazyCommits());
   put("condensedCorrections", s.analysis->model().condensedCorrections());

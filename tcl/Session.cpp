@@ -22,6 +22,7 @@ void Session::wipeAnalysis() {
   systemFullFactor = false;
   systemWholeBlocks = false;
   systemFullIterations = false;
+  systemDenseCapacitance = false;
   handler = HandlerOptions{};
   handlerGiven = false;
   numberer = NumbererType::RCM;

@@ -30,6 +30,7 @@ struct Session {
   bool systemFullFactor = false;  ///< `system … -fullFactor`: no low-rank update
   bool systemWholeBlocks = false; ///< `system … -wholeBlocks`: low-rank blocks not reduced
   bool systemFullIterations = false; ///< `system … -fullIterations`: no condensed iterations
+  bool systemDenseCapacitance = false; ///< `system … -denseCapacitance`: one LU, no split
   std::unique_ptr<ConvergenceTest> test;
   std::unique_ptr<Algorithm> algorithm;
   std::unique_ptr<Integrator> integrator;

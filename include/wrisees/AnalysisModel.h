@@ -133,6 +133,12 @@ class AnalysisModel {
     lowRank_.setUseSubspaces(on);
     factorValid_ = false;
   }
+  /// Split a large capacitance matrix at separators of the linear part (default on; `system …
+  /// -denseCapacitance` factorises it whole, for comparison; docs/fe-core.md §5f).
+  void setLowRankSplit(bool on) {
+    lowRank_.setSplit(on);
+    factorValid_ = false;
+  }
   const LowRankStats& lowRankStats() const { return lowRank_.stats(); }
 
   Domain& domain;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "wrisees/Assembler.h"
+#include "wrisees/GraphSeparators.h"
 #include "wrisees/LinearSolver.h"
 
 namespace wrisees {
@@ -26,6 +27,9 @@ struct LowRankStats {
   long shiftedFactorizations = 0; ///< of which with the diagonal shift (singular linear part)
   double linearCondition = 0.0;   ///< 1-norm condition estimate of the last linear part
   long combinationSolves = 0;     ///< column combinations formed by a solve (kColumnsPerSolve)
+  int capacitanceLeaves = 0;      ///< dense diagonal blocks of the capacitance solve (§5f; 1: one LU)
+  int separatorEquations = 0;     ///< Σ of the separators' sizes at the last formation (§5f)
+  long hierarchicalFormations = 0;///< formations whose capacitance matrix was split (§5f)
 };
 
 /// docs/fe-core.md §5b. With J the equations the nonlinear elements' active segments touch
@@ -97,6 +101,9 @@ class LowRankSolve {
   /// Take each element block on its tangent subspace when the element gives one that holds
   /// (default); off: every block whole, k = Σ segment sizes (for comparison).
   void setUseSubspaces(bool on) { useSubspaces_ = on; }
+  /// Split a capacitance matrix of order beyond kLeafOrder where the linear part's graph has a
+  /// separator (default); off: one dense LU whatever the order (for comparison; §5f).
+  void setSplit(bool on) { split_ = on; }
 
   /// An element's subspace is used when it reproduces the block to this relative accuracy
   /// (max-norm; the CTS does to round-off, ~1e-16).
@@ -105,6 +112,11 @@ class LowRankSolve {
   /// Beyond this many columns, a combination of Z's columns (the first solve of a step, the
   /// pending increments) is formed by one more solve with A_lin instead of reading them.
   static constexpr int kColumnsPerSolve = 48;
+  /// Capacitance orders beyond this are split at a separator of the linear part's graph
+  /// (docs/fe-core.md §5f); the dense diagonal blocks keep at most about this order.
+  static constexpr int kLeafOrder = 72;
+  /// Separators with more equations than this are not used (the split would not pay).
+  static constexpr int kMaxSeparator = 48;
   /// Largest m this method takes on (beyond it the dense m×m work outgrows a refactorisation).
   static constexpr int kMaxEquations = 600;
   /// Below this reciprocal condition estimate the linear part counts as singular.
@@ -154,7 +166,6 @@ class LowRankSolve {
   std::vector<int> J_, pos_;  ///< pos_[eq]: index of eq in J, -1 if absent
   int m_ = 0;
   Eigen::MatrixXd B_, G_, T_, cap_, work_, elem_, basis_, left_, right_;
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   Eigen::VectorXd yJ_, xJ_, w_, t_, s_, bx_;  ///< bx_: B_true x_J of the last solve
   std::vector<int> shiftPos_;         ///< positions in J of the shifted equations
   // Ũ and Ṽ by block: columns col0 .. col0 + kc of both are zero outside the block's nS
@@ -178,6 +189,7 @@ class LowRankSolve {
   Eigen::Map<const Eigen::MatrixXd> blockV(const FactorBlock& b) const { return {blkV_.data() + b.valOff, b.nS, b.kc}; }
   int k_ = 0, maxK_ = 0;
   bool useSubspaces_ = true;
+  bool split_ = true;
   std::vector<Element*> linearElements_;
   /// Append an element block W = L Rᵀ (L, R: size × kc, local DOFs) as a block of Ũ, Ṽ.
   void appendFactors(const NonlinearElement& ne, const Eigen::Ref<const Eigen::MatrixXd>& L,
@@ -195,6 +207,46 @@ class LowRankSolve {
   bool factorCapacitance();
   /// bx_ = B_true x_J.
   void blockProduct(const Eigen::Ref<const Eigen::VectorXd>& xJ);
+
+  // Hierarchical capacitance solve (docs/fe-core.md §5f). The blocks are ordered along the
+  // linear part's level structure; a range of blocks whose order exceeds kLeafOrder is split
+  // where a level of that structure separates the two halves' equations I: then, exactly,
+  // G[J_a, J_b] = X[J_a, I] X[I, I]⁻¹ X[I, J_b] (X = A_lin⁻¹), so the capacitance matrix's
+  // off-diagonal blocks are C_ab = P_a Q_b, C_ba = P_b Q_a of rank |I|, and
+  // C = diag(C_aa, C_bb) + [P_a 0; 0 P_b] [0 Q_b; Q_a 0] is solved by Woodbury with the two
+  // halves' own (recursive) solves and a 2|I| × 2|I| matrix S = [I, Q_b Y_b; Q_a Y_a, I],
+  // Y_a = C_aa⁻¹ P_a, Y_b = C_bb⁻¹ P_b.
+  struct HNode {
+    int b0, b1, c0, c1;      ///< blocks [b0, b1) of blocks_, capacitance columns [c0, c1)
+    int left = -1, right = -1;
+    int lu = 0;              ///< index in leafLU_ (leaves) or sLU_ and xLU_ (internal nodes)
+    int r = 0;               ///< separator size (internal nodes)
+    int sepOff = 0;          ///< its equations: sepEqs_[sepOff, sepOff + r)
+    std::size_t pa = 0, qa = 0, pb = 0, qb = 0, ya = 0, yb = 0, scratch = 0;  ///< offsets in pool_
+  };
+  GraphSeparators graph_;
+  bool hierarchical_ = false;      ///< more elements than one leaf holds: order and split
+  std::vector<int> order_;         ///< nonlinear_ indices along the level structure
+  std::vector<double> orderKey_;
+  std::vector<HNode> hnodes_;
+  std::vector<GraphSeparators::Separator> seps_;  ///< per node index, kept while it still separates
+  GraphSeparators::Separator trySep_;
+  std::vector<int> sepEqs_, sideA_, sideB_;
+  int sepBudget_ = 0;  ///< room for all separators' equations together
+  std::vector<Eigen::PartialPivLU<Eigen::MatrixXd>> leafLU_, sLU_, xLU_;
+  std::vector<int> leafOfNode_;
+  std::vector<double> pool_;
+  std::size_t poolUsed_ = 0;
+  Eigen::MatrixXd smat_, xji_, xij_;
+  Eigen::MatrixXd sepJS_, sepSJ_, sepSS_;  ///< X[J, I], X[I, J], X[I, I] for all separators I
+  std::vector<int> gatheredSeps_;           ///< the separators they hold
+  std::vector<int> rowsPos_;
+  void orderElements();
+  int buildTree(int b0, int b1, int depth);
+  bool factorNode(int node);
+  bool factorLeaf(int node);
+  void solveNode(int node, Eigen::Ref<Eigen::MatrixXd> X);
+  Eigen::Map<Eigen::MatrixXd> poolMat(std::size_t off, int rows, int cols) { return {pool_.data() + off, rows, cols}; }
 
   // The last implicit solve: its coefficients and the Z slots they multiply.
   std::vector<double> lastQ_;

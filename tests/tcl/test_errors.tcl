@@ -29,7 +29,7 @@ expectError "3D shearDist" {element twoNodeLink 5 1 2 -mat 4 -dir 2 -shearDist 0
 expectError "load size" {pattern Plain 1 Linear { load 2 1 2 3 }} "*expected 6 load values, got 3*"
 expectError "fix size" {fix 1 1 1 1} "fix: node 1 has 6 DOFs; expected 6 fixity flags, got 3"
 expectError "unknown system" {system Foo} "system: unknown system 'Foo'*"
-expectError "unknown system option" {system UmfPack -wholeblocks} "system: unknown option '-wholeblocks'; expected -fullFactor, -wholeBlocks, -fullIterations, -lvalueFact f or -piv*"
+expectError "unknown system option" {system UmfPack -wholeblocks} "system: unknown option '-wholeblocks'; expected -fullFactor, -wholeBlocks, -fullIterations, -denseCapacitance, -lvalueFact f or -piv*"
 expectError "test maxIter" {test NormUnbalance 1e-6} "test NormUnbalance: missing maxIter*"
 expectError "Path without values" {timeSeries Path 3 -dt 0.1} "timeSeries Path 3: needs -values*"
 expectError "Path useless startTime" {timeSeries Path 3 -time {0 1} -values {0 1} -startTime 2} "*apply to the -dt form only*"

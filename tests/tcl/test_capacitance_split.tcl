@@ -1,0 +1,73 @@
+# Six wheelsets (twelve WRI elements, m = 216, capacitance order 108 > 72) rolling over a
+# two-span bridge: the capacitance matrix is split at a separator of the linear part's graph
+# (docs/fe-core.md §5f: a cross-section of rails and girder between the third and the fourth
+# wheelset; G's off-diagonal block through it is X[J_a, I] X[I, I]⁻¹ X[I, J_b] exactly) and the
+# run gives the same histories and Newton iteration counts as one dense LU of the whole
+# capacitance matrix (`-denseCapacitance`) and as a full refactorisation per iteration
+# (`-fullFactor`). The wheels cross rail nodes, so J and the separators' gathered rows change.
+source testlib.tcl
+source [file join [pwd] .. .. examples bridge seven_span_model.tcl]
+source [file join [pwd] .. .. examples wheelset wheelset_parts.tcl]
+
+set nW 6
+proc run {sysOpts nSteps} {
+  global nW
+  buildSevenSpan 0.6 2
+  geomTransf Linear 90 0 0 1
+  timeSeries Linear 1
+  pattern Plain 1 1 { for {set k 0} {$k < $nW} {incr k} { addWheelset $k [expr {3.0 + 2.5 * $k}] } }
+  pattern Plain 2 1 {
+    for {set k 0} {$k < $nW} {incr k} { set c [expr {100 + 10 * $k}]; sp $c 5 0.0; sp $c 6 0.0 }
+    sp 100 2 1.0e-3
+  }
+  constraints Transformation; numberer RCM; system UmfPack {*}$sysOpts
+  test NormUnbalance 0.1 30; algorithm Newton; integrator LoadControl 0.1
+  analysis Static
+  if {[analyze 10] != 0} { error "static stage failed ($sysOpts)" }
+  set ::staticStats($sysOpts) [analysisStats]
+  loadConst -time 0.0
+  remove loadPattern 2
+  wipeAnalysis
+  constraints Transformation; numberer RCM; system SparseGeneral {*}$sysOpts
+  test NormUnbalance 0.1 20; algorithm Newton; integrator Newmark 0.5 0.25
+  analysis Transient
+  set h {}
+  for {set i 0} {$i < $nSteps} {incr i} {
+    if {[analyze 1 0.001] != 0} { error "step [expr {$i + 1}] failed ($sysOpts)" }
+    for {set k 0} {$k < $nW} {incr k} {
+      set c [expr {100 + 10 * $k}]
+      lappend h [nodeDisp $c 2] [nodeDisp $c 3] [nodeDisp [expr {$c + 1}] 3]
+    }
+  }
+  return [list $h [analysisStats]]
+}
+
+set nSteps 120
+lassign [run "" $nSteps] h st
+lassign [run -denseCapacitance $nSteps] hd dst
+lassign [run -fullFactor $nSteps] ref refSt
+compareHistories "six wheelsets, split" $h $hd -denseCapacitance
+compareHistories "six wheelsets, split" $h $ref -fullFactor
+foreach s [list $dst $refSt] label {-denseCapacitance -fullFactor} {
+  assertTrue "same Newton iterations as $label ([dict get $st iterations] vs [dict get $s iterations])" \
+      {[dict get $st iterations] == [dict get $s iterations]}
+}
+assertTrue "capacitance order 108 ([dict get $st capacitanceSize])" {[dict get $st capacitanceSize] == 108}
+# Every transient formation split in two, at one separator of one level: the rails' two nodes
+# and the girder's (3 × 6 equations; with the Transformation handler the slab nodes are the
+# girder's).
+assertTrue "two dense leaves ([dict get $st capacitanceLeaves])" {[dict get $st capacitanceLeaves] == 2}
+assertTrue "separator of the bridge's level ([dict get $st separatorEquations])" \
+    {[dict get $st separatorEquations] > 0 && [dict get $st separatorEquations] <= 48}
+assertTrue "every formation split ([dict get $st hierarchicalFormations] of [dict get $st lowRankFormations])" \
+    {[dict get $st hierarchicalFormations] == [dict get $st lowRankFormations]}
+assertTrue "the wheels cross rail nodes ([dict get $st columnSolves] columns)" \
+    {[dict get $st columnSolves] > [dict get $st lowRankEquations] + [dict get $st separatorEquations]}
+assertTrue "-denseCapacitance: one LU ([dict get $dst capacitanceLeaves])" \
+    {[dict get $dst capacitanceLeaves] == 1 && [dict get $dst hierarchicalFormations] == 0}
+# The static stage's shifted split couples every wheel node in one block: no split there.
+set sst $staticStats()
+assertTrue "static: shifted, not split ([dict get $sst shiftedFactorizations], [dict get $sst hierarchicalFormations])" \
+    {[dict get $sst shiftedFactorizations] >= 1 && [dict get $sst hierarchicalFormations] == 0}
+assertTrue "static: low-rank path ([dict get $sst factorizations] full)" {[dict get $sst factorizations] == 0}
+done
