@@ -5,17 +5,24 @@
 # run gives the same histories and Newton iteration counts as one dense LU of the whole
 # capacitance matrix (`-denseCapacitance`) and as a full refactorisation per iteration
 # (`-fullFactor`). The wheels cross rail nodes, so J and the separators' gathered rows change.
+# Then the same with the third and fourth axles joined by a linear link (as a bogie frame or a
+# car body would): the two groups are then also connected through the wheelsets, and the
+# separator must hold a node of that connection besides the bridge's cross-section.
 source testlib.tcl
 source [file join [pwd] .. .. examples bridge seven_span_model.tcl]
 source [file join [pwd] .. .. examples wheelset wheelset_parts.tcl]
 
 set nW 6
-proc run {sysOpts nSteps} {
+proc run {sysOpts nSteps {coupled 0}} {
   global nW
   buildSevenSpan 0.6 2
   geomTransf Linear 90 0 0 1
   timeSeries Linear 1
   pattern Plain 1 1 { for {set k 0} {$k < $nW} {incr k} { addWheelset $k [expr {3.0 + 2.5 * $k}] } }
+  if {$coupled} {
+    uniaxialMaterial Elastic 99 1.0e6 1.0e3
+    element twoNodeLink 990000 120 130 -mat 99 99 99 -dir 1 2 3
+  }
   pattern Plain 2 1 {
     for {set k 0} {$k < $nW} {incr k} { set c [expr {100 + 10 * $k}]; sp $c 5 0.0; sp $c 6 0.0 }
     sp 100 2 1.0e-3
@@ -70,4 +77,15 @@ set sst $staticStats()
 assertTrue "static: shifted, not split ([dict get $sst shiftedFactorizations], [dict get $sst hierarchicalFormations])" \
     {[dict get $sst shiftedFactorizations] >= 1 && [dict get $sst hierarchicalFormations] == 0}
 assertTrue "static: low-rank path ([dict get $sst factorizations] full)" {[dict get $sst factorizations] == 0}
+
+lassign [run "" $nSteps 1] hc stc
+lassign [run -denseCapacitance $nSteps 1] hcd stcd
+compareHistories "six wheelsets, two axles linked, split" $hc $hcd -denseCapacitance
+assertTrue "linked: same Newton iterations ([dict get $stc iterations] vs [dict get $stcd iterations])" \
+    {[dict get $stc iterations] == [dict get $stcd iterations]}
+assertTrue "linked: the link changes the motion" {$hc ne $h}
+assertTrue "linked: two leaves ([dict get $stc capacitanceLeaves])" {[dict get $stc capacitanceLeaves] == 2}
+# The bridge's cross-section and one of the link's axle nodes (its free equations, at most 6).
+set extra [expr {[dict get $stc separatorEquations] - [dict get $st separatorEquations]}]
+assertTrue "linked: the separator holds an axle node too (+$extra equations)" {$extra >= 1 && $extra <= 6}
 done
