@@ -12,8 +12,11 @@
 #            {{"low-rank, full iterations" -fullIterations} {low-rank ""}}: every iteration
 #            forming the whole correction and pushing every node (docs/fe-core.md §5b), then
 #            the condensed iterations (§5d, the default). `-wholeBlocks` takes every WRI block
-#            whole (k = 18 per wheel instead of 9 with the CTS, 12 with a BP tangent).
-# Prints one markdown table row per case: equations, active equations m, capacitance order k, the first transient
+#            whole (k = 18 per wheel instead of 9 with the CTS, 12 with a BP tangent);
+#            `-denseCapacitance` factorises the capacitance matrix by one LU instead of
+#            splitting it at cross-sections (§5f).
+# Prints one markdown table row per case: equations, active equations m, capacitance order k,
+# its dense leaves and the separators' equations at the last formation (§5f), the first transient
 # step (set-up included), then over the other steps: ms per step and per iteration, and the
 # per-iteration ms of element state, residual, tangent (incl. the low-rank formation), solve
 # and commit (no recorders here).

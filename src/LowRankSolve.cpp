@@ -149,6 +149,7 @@ void LowRankSolve::build(Domain& d, const DofMap& map, const Assembler& all, con
   hnodes_.clear();
   hnodes_.reserve(2 * maxInternal + 1);
   seps_.assign(2 * maxInternal + 1, GraphSeparators::Separator{});
+  noSplit_.assign(2 * maxInternal + 1, NoSplit{});
   leafLU_.resize(maxInternal + 1);
   sLU_.resize(maxInternal);
   xLU_.resize(maxInternal);
@@ -502,10 +503,14 @@ int LowRankSolve::buildTree(int b0, int b1, int depth) {
   // Split points from the middle of the order outward, each half keeping a quarter of it; the
   // separator this node had is kept while it still separates the halves (its columns and
   // gathered rows stay), else one is sought.
+  // A search that failed for this node's blocks with this J fails again: not repeated until J
+  // changes (each attempt is a breadth-first search of the linear part's graph).
+  NoSplit& failed = noSplit_[idx];
+  if (failed.generation == jGeneration_ && failed.b0 == b0 && failed.b1 == b1) return makeLeaf();
   int mid = b0 + 1;
   while (mid < b1 - 1 && blocks_[mid].col0 - node.c0 < order / 2) ++mid;
   int split = -1;
-  for (int d = 0; split < 0 && d < b1 - b0; ++d) {
+  for (int d = 0; split < 0 && d < std::min(b1 - b0, kSplitTries); ++d) {
     for (int sign : {-1, 1}) {
       const int s = mid + sign * d;
       if (split >= 0 || s <= b0 || s >= b1 || (d == 0 && sign > 0)) continue;
@@ -525,7 +530,10 @@ int LowRankSolve::buildTree(int b0, int b1, int depth) {
       }
     }
   }
-  if (split < 0) return makeLeaf();
+  if (split < 0) {
+    failed = NoSplit{jGeneration_, b0, b1};
+    return makeLeaf();
+  }
   const int r = static_cast<int>(seps_[idx].eqs.size());
   const int ka = blocks_[split].col0 - node.c0, kb = order - ka;
   // Pool room: P_a, Q_a, Y_a (ka × r each), the same for b, the 2r × r scratch of solves.

@@ -231,6 +231,13 @@ class LowRankSolve {
   std::vector<HNode> hnodes_;
   std::vector<GraphSeparators::Separator> seps_;  ///< per node index, kept while it still separates
   GraphSeparators::Separator trySep_;
+  struct NoSplit {
+    long generation = -1;
+    int b0 = -1, b1 = -1;
+  };
+  std::vector<NoSplit> noSplit_;  ///< per node index: the J generation and blocks no separator was found for
+  /// Split points tried per node, from the middle outward (each a breadth-first search).
+  static constexpr int kSplitTries = 3;
   std::vector<int> sepEqs_, sideA_, sideB_;
   int sepBudget_ = 0;  ///< room for all separators' equations together
   std::vector<Eigen::PartialPivLU<Eigen::MatrixXd>> leafLU_, sLU_, xLU_;
