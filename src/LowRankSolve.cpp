@@ -27,7 +27,7 @@ void LowRankSolve::build(Domain& d, const DofMap& map, const Assembler& all, con
       linearElements_.push_back(e.get());
       continue;
     }
-    NonlinearElement ne{e.get(), {}, all.segmentSize(k, 0), {}};
+    NonlinearElement ne{e.get(), {}, all.segmentSize(k, 0), {}, {}};
     int segMax = 0;
     std::vector<int> common;  // equations of every segment so far
     for (int seg = 0; seg < e->numSegments(); ++seg) {
@@ -51,12 +51,17 @@ void LowRankSolve::build(Domain& d, const DofMap& map, const Assembler& all, con
       }
     }
     alwaysActive_.insert(alwaysActive_.end(), common.begin(), common.end());
+    ne.common = common;
     maxM_ += segMax;
     nonlinear_.push_back(std::move(ne));
   }
   std::sort(alwaysActive_.begin(), alwaysActive_.end());
   alwaysActive_.erase(std::unique(alwaysActive_.begin(), alwaysActive_.end()), alwaysActive_.end());
-  applicable_ = !nonlinear_.empty() && maxM_ > 0 && maxM_ <= kMaxEquations && 2 * maxM_ <= neq_;
+  // More elements than one leaf holds at 9 columns each (the smallest block, the WRI CTS):
+  // the capacitance matrix may be split (§5f).
+  const bool manyElements = static_cast<int>(nonlinear_.size()) > kLeafOrder / 9;
+  applicable_ = !nonlinear_.empty() && maxM_ > 0 && maxM_ <= (manyElements ? kMaxSplitEquations : kMaxEquations) &&
+                2 * maxM_ <= neq_;
   general_.reset();
   spd_.reset();
   linSolver_ = nullptr;
@@ -66,11 +71,9 @@ void LowRankSolve::build(Domain& d, const DofMap& map, const Assembler& all, con
   if (!applicable_) return;
 
   linear_.build(d, map, AssemblyPart::LinearOnly);
-  // More elements than one leaf holds at 9 columns each (the smallest block, the WRI CTS):
-  // the capacitance matrix may be split (§5f), for which the elements are ordered along the
-  // linear part's level structure.
+  // For the split the elements are ordered along the linear part's graph.
   const int nNonlinear = static_cast<int>(nonlinear_.size());
-  hierarchical_ = nNonlinear > kLeafOrder / 9;
+  hierarchical_ = manyElements;
   if (hierarchical_) {
     // One graph vertex per node: the node owning each equation.
     std::vector<int> tags(neq_), owner(neq_);
@@ -126,7 +129,8 @@ void LowRankSolve::build(Domain& d, const DofMap& map, const Assembler& all, con
     valRoom += static_cast<std::size_t>(g) * std::max(g, ne.size);
     maxGroups = std::max(maxGroups, g);
   }
-  blocks_.reserve(nonlinear_.size() + 1);
+  blocks_.reserve(2 * nonlinear_.size() + 1);
+  shiftSeen_.assign(maxM_, 0);
   blkPos_.assign(posRoom, 0);
   blkU_.assign(valRoom, 0.0);
   blkV_.assign(valRoom, 0.0);
@@ -358,8 +362,14 @@ bool LowRankSolve::formAndFactor(double c1, double c2, double c3, TangentKind ki
   blocks_.clear();
   posUsed_ = 0;
   valUsed_ = 0;
+  shiftPos_.clear();
+  // With a hierarchy the shift goes in by element, next to the element's block (it is
+  // diagonal, so its pieces are blocks of their own and the split can cut between wheels, §5f);
+  // without, one block after all (as it always was).
+  const bool shiftByElement = shift_ != 0.0 && hierarchical_;
   for (const int ei : order_) {
     const NonlinearElement& ne = nonlinear_[ei];
+    if (shiftByElement) appendShift(ne);
     const int n = ne.size;
     Eigen::Map<Eigen::MatrixXd> W(elem_.data(), n, n);
     formElementMatrix(*ne.element, c1, c2, c3, kind, W);
@@ -412,8 +422,9 @@ bool LowRankSolve::formAndFactor(double c1, double c2, double c3, TangentKind ki
   }
   if (checkSymmetry && (B - B.transpose()).cwiseAbs().maxCoeff() > 1e-10 * B.cwiseAbs().maxCoeff())
     return false;  // J changed without G following (gValid_ stays false)
-  shiftPos_.clear();
-  if (shift_ != 0.0) {
+  if (shiftByElement) {
+    for (int a : shiftPos_) shiftSeen_[a] = 0;
+  } else if (shift_ != 0.0) {
     // −δ Σ e eᵀ over the shifted equations: one block, U = −δ I, V = I.
     for (int eq : alwaysActive_) shiftPos_.push_back(pos_[eq]);
     const int ns = static_cast<int>(shiftPos_.size());
@@ -429,8 +440,10 @@ bool LowRankSolve::formAndFactor(double c1, double c2, double c3, TangentKind ki
   sepEqs_.clear();
   poolUsed_ = 0;
   const int nBlocks = static_cast<int>(blocks_.size());
-  const bool split = split_ && hierarchical_ && shift_ == 0.0 && k_ > kLeafOrder && linSolver_->requiresSymmetric();
+  const bool split = split_ && hierarchical_ && k_ > kLeafOrder && linSolver_->requiresSymmetric();
   buildTree(0, nBlocks, split ? 0 : -1);
+  // Beyond kMaxEquations only a split capacitance matrix pays (docs/fe-core.md §5f).
+  if (m_ > kMaxEquations && hnodes_.size() == 1) return false;
   ensureColumns();
   gValid_ = gWasValid;
   gatherActiveSet();
@@ -769,6 +782,29 @@ void LowRankSolve::appendFactors(const NonlinearElement& ne, const Eigen::Ref<co
       V.row(g) += terms[i].c * R.row(terms[i].local);
     }
   }
+}
+
+void LowRankSolve::appendShift(const NonlinearElement& ne) {
+  // −δ on the element's always-active equations not shifted yet in this formation: U = −δ I,
+  // V = I on those positions.
+  int ns = 0;
+  for (int eq : ne.common) {
+    const int a = pos_[eq];
+    if (a >= 0 && !shiftSeen_[a]) ++ns;
+  }
+  if (ns == 0) return;
+  FactorBlock& blk = newBlock(ns, ns, true);
+  int g = 0;
+  for (int eq : ne.common) {
+    const int a = pos_[eq];
+    if (a < 0 || shiftSeen_[a]) continue;
+    shiftSeen_[a] = 1;
+    shiftPos_.push_back(a);
+    blkPos_[blk.posOff + g++] = a;
+  }
+  blockU(blk).setIdentity();
+  blockU(blk) *= -shift_;
+  blockV(blk).setIdentity();
 }
 
 void LowRankSolve::appendWhole(const NonlinearElement& ne, const Eigen::Ref<const Eigen::MatrixXd>& W) {

@@ -117,8 +117,12 @@ class LowRankSolve {
   static constexpr int kLeafOrder = 72;
   /// Separators with more equations than this are not used (the split would not pay).
   static constexpr int kMaxSeparator = 48;
-  /// Largest m this method takes on (beyond it the dense m×m work outgrows a refactorisation).
+  /// Largest m this method takes on with one dense capacitance LU (beyond it the dense work
+  /// outgrows a refactorisation).
   static constexpr int kMaxEquations = 600;
+  /// Largest m with the split (§5f; 64 wheels, an eight-car train): a formation beyond
+  /// kMaxEquations whose capacitance matrix cannot be split takes the full path.
+  static constexpr int kMaxSplitEquations = 1200;
   /// Below this reciprocal condition estimate the linear part counts as singular.
   static constexpr double kMinLinearRcond = 1e-12;
   /// Above this 1-norm condition estimate of the linear part the full path is taken.
@@ -134,6 +138,7 @@ class LowRankSolve {
     int size;  ///< DOFs of a segment
     /// Per segment: indices into its terms grouped by equation (one group per distinct equation).
     std::vector<std::vector<std::vector<int>>> groups;
+    std::vector<int> common;  ///< its equations in every segment (the wheel node), sorted
     const std::vector<Term>& active() const { return *segments[element->activeSegment()]; }
     const std::vector<std::vector<int>>& activeGroups() const { return groups[element->activeSegment()]; }
   };
@@ -194,6 +199,9 @@ class LowRankSolve {
   /// Append an element block W = L Rᵀ (L, R: size × kc, local DOFs) as a block of Ũ, Ṽ.
   void appendFactors(const NonlinearElement& ne, const Eigen::Ref<const Eigen::MatrixXd>& L,
                      const Eigen::Ref<const Eigen::MatrixXd>& R);
+  /// Append the shift −δ I on the element's always-active equations (those not shifted yet).
+  void appendShift(const NonlinearElement& ne);
+  std::vector<char> shiftSeen_;  ///< per position in J: shifted already in this formation
   /// Append an element block whole: its matrix on its equations, V_b = I.
   void appendWhole(const NonlinearElement& ne, const Eigen::Ref<const Eigen::MatrixXd>& W);
   /// G = Z[J, :], gathered again where J changed.

@@ -72,10 +72,14 @@ assertTrue "the wheels cross rail nodes ([dict get $st columnSolves] columns)" \
     {[dict get $st columnSolves] > [dict get $st lowRankEquations] + [dict get $st separatorEquations]}
 assertTrue "-denseCapacitance: one LU ([dict get $dst capacitanceLeaves])" \
     {[dict get $dst capacitanceLeaves] == 1 && [dict get $dst hierarchicalFormations] == 0}
-# The static stage's shifted split couples every wheel node in one block: no split there.
+# The static stage (wheels held only by their contacts: the shifted split, whose −δ I enters
+# by element next to each element's block) is split too; -denseCapacitance's is not.
 set sst $staticStats()
-assertTrue "static: shifted, not split ([dict get $sst shiftedFactorizations], [dict get $sst hierarchicalFormations])" \
-    {[dict get $sst shiftedFactorizations] >= 1 && [dict get $sst hierarchicalFormations] == 0}
+set dsst $staticStats(-denseCapacitance)
+assertTrue "static: shifted and split ([dict get $sst shiftedFactorizations], [dict get $sst hierarchicalFormations])" \
+    {[dict get $sst shiftedFactorizations] >= 1 && [dict get $sst hierarchicalFormations] == [dict get $sst lowRankFormations]}
+assertTrue "static: the same Newton iterations as one LU ([dict get $sst iterations] vs [dict get $dsst iterations])" \
+    {[dict get $sst iterations] == [dict get $dsst iterations] && [dict get $dsst hierarchicalFormations] == 0}
 assertTrue "static: low-rank path ([dict get $sst factorizations] full)" {[dict get $sst factorizations] == 0}
 
 lassign [run "" $nSteps 1] hc stc
