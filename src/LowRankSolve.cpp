@@ -131,6 +131,9 @@ void LowRankSolve::build(Domain& d, const DofMap& map, const Assembler& all, con
   }
   blocks_.reserve(2 * nonlinear_.size() + 1);
   shiftSeen_.assign(maxM_, 0);
+  leafMark_.assign(maxM_, -1);
+  gt_.resize(kMaxSeparator);
+  treeProduct_ = false;
   blkPos_.assign(posRoom, 0);
   blkU_.assign(valRoom, 0.0);
   blkV_.assign(valRoom, 0.0);
@@ -315,6 +318,7 @@ void LowRankSolve::ensureColumns() {
 }
 
 bool LowRankSolve::formAndFactor(double c1, double c2, double c3, TangentKind kind) {
+  treeProduct_ = false;  // until this formation's tree is planned
   if (!applicable_ || !factorLinear(c1, c2, c3)) return false;
 
   const int oldM = m_;
@@ -457,6 +461,7 @@ bool LowRankSolve::formAndFactor(double c1, double c2, double c3, TangentKind ki
     buildTree(0, nBlocks, -1);
     if (!factorCapacitance()) return false;
   }
+  planTreeProduct();
   int leaves = 0;
   for (const HNode& h : hnodes_) leaves += h.left == -1;
   stats_.capacitanceLeaves = leaves;
@@ -863,6 +868,81 @@ void LowRankSolve::blockProduct(const Eigen::Ref<const Eigen::VectorXd>& xJ) {
   for (int a : shiftPos_) bx[a] += shift_ * xJ[a];
 }
 
+void LowRankSolve::planTreeProduct() {
+  // G q by the tree (§5f) needs every position of J in exactly one leaf, each leaf's positions
+  // one range (J follows the blocks): then G's block between two subtrees is X[J_a, I]
+  // X[I, I]⁻¹ X[I, J_b] through their parent's separator, which was checked for exactly those
+  // equations. A lifted-off element's positions are in no block: then G q stays dense.
+  treeProduct_ = false;
+  if (hnodes_.size() < 2) return;
+  std::fill(leafMark_.begin(), leafMark_.begin() + m_, -1);
+  for (int i = 0; i < static_cast<int>(hnodes_.size()); ++i) {
+    HNode& h = hnodes_[i];
+    if (h.left != -1) continue;
+    h.p0 = m_;
+    h.p1 = 0;
+    for (int b = h.b0; b < h.b1; ++b)
+      for (int g = 0; g < blocks_[b].nS; ++g) {
+        const int a = blkPos_[blocks_[b].posOff + g];
+        if (leafMark_[a] >= 0 && leafMark_[a] != i) return;  // shared with another leaf
+        leafMark_[a] = i;
+        h.p0 = std::min(h.p0, a);
+        h.p1 = std::max(h.p1, a + 1);
+      }
+  }
+  for (int a = 0; a < m_; ++a)
+    if (leafMark_[a] < 0) return;
+  for (int i = 0; i < static_cast<int>(hnodes_.size()); ++i) {
+    const HNode& h = hnodes_[i];
+    if (h.left != -1) continue;
+    for (int a = h.p0; a < h.p1; ++a)
+      if (leafMark_[a] != i) return;  // not one range
+  }
+  // Internal nodes after their children (children come later in the preorder).
+  for (int i = static_cast<int>(hnodes_.size()) - 1; i >= 0; --i) {
+    HNode& h = hnodes_[i];
+    if (h.left == -1) continue;
+    h.p0 = std::min(hnodes_[h.left].p0, hnodes_[h.right].p0);
+    h.p1 = std::max(hnodes_[h.left].p1, hnodes_[h.right].p1);
+  }
+  treeProduct_ = true;
+}
+
+void LowRankSolve::gProduct(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::VectorXd> y,
+                            bool subtract) {
+  auto G = G_.topLeftCorner(m_, m_);
+  if (!treeProduct_) {
+    if (subtract) y.noalias() -= G * q;
+    else y.noalias() = G * q;
+    return;
+  }
+  // The leaves' diagonal blocks of G, and between the two halves of every internal node
+  // X[J_a, I] (X[I, I]⁻¹ (X[I, J_b] q_b)) and the same the other way: O(m·|I|) per level
+  // instead of O(m²).
+  if (!subtract) y.setZero();
+  const double sign = subtract ? -1.0 : 1.0;
+  for (const HNode& h : hnodes_) {
+    if (h.left == -1) {
+      const int len = h.p1 - h.p0;
+      y.segment(h.p0, len).noalias() += sign * (G.block(h.p0, h.p0, len, len) * q.segment(h.p0, len));
+      continue;
+    }
+    const int r = h.r;
+    if (r == 0) continue;
+    const Eigen::PartialPivLU<Eigen::MatrixXd>& xlu = xLU_[h.lu];
+    auto t = gt_.head(r);
+    for (const auto& [from, to] : {std::pair{h.right, h.left}, std::pair{h.left, h.right}}) {
+      const HNode& f = hnodes_[from];
+      const HNode& d = hnodes_[to];
+      t.noalias() = sepSJ_.block(h.sepOff, f.p0, r, f.p1 - f.p0) * q.segment(f.p0, f.p1 - f.p0);
+      t = xlu.permutationP() * t;
+      xlu.matrixLU().triangularView<Eigen::UnitLower>().solveInPlace(t);
+      xlu.matrixLU().triangularView<Eigen::Upper>().solveInPlace(t);
+      y.segment(d.p0, d.p1 - d.p0).noalias() += sign * (sepJS_.block(d.p0, h.sepOff, d.p1 - d.p0, r) * t);
+    }
+  }
+}
+
 void LowRankSolve::solve(const Eigen::VectorXd& r, Eigen::VectorXd& x) {
   linSolver_->solve(r, x);
   auto yJ = yJ_.head(m_);
@@ -882,7 +962,7 @@ void LowRankSolve::solve(const Eigen::VectorXd& r, Eigen::VectorXd& x) {
   // x_J = y_J − G w, kept for addBlockProduct.
   auto xJ = xJ_.head(m_);
   xJ = yJ;
-  xJ.noalias() -= G_.topLeftCorner(m_, m_) * w;
+  gProduct(w, xJ, true);
   blockProduct(xJ);
 }
 
@@ -890,15 +970,14 @@ void LowRankSolve::solveOnActiveSet(const Eigen::VectorXd& r, Eigen::VectorXd& x
   // y = Z r_J, y_J = G r_J; x = Z (r_J − w) with w = Ũ (I + Ṽᵀ G Ũ)⁻¹ Ṽᵀ y_J.
   auto rJ = yJ_.head(m_);
   for (int a = 0; a < m_; ++a) rJ[a] = r[J_[a]];
-  auto G = G_.topLeftCorner(m_, m_);
   auto xJ = xJ_.head(m_);
-  xJ.noalias() = G * rJ;  // y_J
+  gProduct(rJ, xJ, false);  // y_J
   auto w = w_.head(m_);
   capacitanceSolve(xJ, w);
   rJ -= w;
   x.setZero();
   for (int a = 0; a < m_; ++a) x.noalias() += rJ[a] * Z_.col(eqSlot_[J_[a]]);
-  xJ.noalias() = G * rJ;  // x_J
+  gProduct(rJ, xJ, false);  // x_J
   blockProduct(xJ);
 }
 
@@ -906,9 +985,8 @@ bool LowRankSolve::solveOnActiveSetImplicit(const Eigen::VectorXd& r) {
   // As solveOnActiveSet, without forming x = Z (r_J − w).
   auto rJ = yJ_.head(m_);
   for (int a = 0; a < m_; ++a) rJ[a] = r[J_[a]];
-  auto G = G_.topLeftCorner(m_, m_);
   auto xJ = xJ_.head(m_);
-  xJ.noalias() = G * rJ;
+  gProduct(rJ, xJ, false);
   auto w = w_.head(m_);
   capacitanceSolve(xJ, w);
   rJ -= w;
@@ -919,7 +997,7 @@ bool LowRankSolve::solveOnActiveSetImplicit(const Eigen::VectorXd& r) {
     lastSlot_[a] = eqSlot_[J_[a]];
     finite = finite && std::isfinite(rJ[a]);
   }
-  xJ.noalias() = G * rJ;
+  gProduct(rJ, xJ, false);
   lastXJ_.head(m_) = xJ;
   lastGeneration_ = jGeneration_;
   blockProduct(xJ);

@@ -226,6 +226,7 @@ class LowRankSolve {
   // Y_a = C_aa⁻¹ P_a, Y_b = C_bb⁻¹ P_b.
   struct HNode {
     int b0, b1, c0, c1;      ///< blocks [b0, b1) of blocks_, capacitance columns [c0, c1)
+    int p0 = 0, p1 = 0;      ///< positions [p0, p1) of J its blocks hold (when treeProduct_)
     int left = -1, right = -1;
     int lu = 0;              ///< index in leafLU_ (leaves) or sLU_ and xLU_ (internal nodes)
     int r = 0;               ///< separator size (internal nodes)
@@ -261,6 +262,12 @@ class LowRankSolve {
   bool factorNode(int node);
   bool factorLeaf(int node);
   void solveNode(int node, Eigen::Ref<Eigen::MatrixXd> X);
+  /// y = G q (or y −= G q), by the tree when every position of J is in one leaf's range.
+  void gProduct(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::VectorXd> y, bool subtract);
+  void planTreeProduct();
+  bool treeProduct_ = false;
+  std::vector<int> leafMark_;
+  Eigen::VectorXd gt_;
   Eigen::Map<Eigen::MatrixXd> poolMat(std::size_t off, int rows, int cols) { return {pool_.data() + off, rows, cols}; }
 
   // The last implicit solve: its coefficients and the Z slots they multiply.
