@@ -167,7 +167,6 @@ void LowRankSolve::build(Domain& d, const DofMap& map, const Assembler& all, con
   sepEqs_.reserve(sepBudget_);
   sideA_.reserve(maxM_);
   sideB_.reserve(maxM_);
-  rowsPos_.reserve(maxM_);
   if (hierarchical_) {
     const std::size_t r = kMaxSeparator;
     pool_.assign(static_cast<std::size_t>(depth + 1) * 3 * r * maxK_ + maxInternal * 2 * r * r, 0.0);

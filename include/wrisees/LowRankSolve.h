@@ -235,7 +235,7 @@ class LowRankSolve {
   };
   GraphSeparators graph_;
   bool hierarchical_ = false;      ///< more elements than one leaf holds: order and split
-  std::vector<int> order_;         ///< nonlinear_ indices along the level structure
+  std::vector<int> order_;         ///< nonlinear_ indices along the bridge (J and blocks follow it)
   std::vector<double> orderKey_;
   std::vector<HNode> hnodes_;
   std::vector<GraphSeparators::Separator> seps_;  ///< per node index, kept while it still separates
@@ -250,17 +250,20 @@ class LowRankSolve {
   std::vector<int> sepEqs_, sideA_, sideB_;
   int sepBudget_ = 0;  ///< room for all separators' equations together
   std::vector<Eigen::PartialPivLU<Eigen::MatrixXd>> leafLU_, sLU_, xLU_;
-  std::vector<int> leafOfNode_;
   std::vector<double> pool_;
   std::size_t poolUsed_ = 0;
   Eigen::MatrixXd smat_, xji_, xij_;
   Eigen::MatrixXd sepJS_, sepSJ_, sepSS_;  ///< X[J, I], X[I, J], X[I, I] for all separators I
   std::vector<int> gatheredSeps_;           ///< the separators they hold
-  std::vector<int> rowsPos_;
+  /// order_ along the largest component's levels (one end of the bridge to the other).
   void orderElements();
+  /// The node for blocks [b0, b1), split at a separator while its order exceeds kLeafOrder
+  /// (depth < 0: one leaf whatever the order); returns its index in hnodes_.
   int buildTree(int b0, int b1, int depth);
+  /// Factorise a node (children first); false when a leaf, X[I, I] or S is singular.
   bool factorNode(int node);
   bool factorLeaf(int node);
+  /// X = C_node⁻¹ X in place (the node's rows of the capacitance system).
   void solveNode(int node, Eigen::Ref<Eigen::MatrixXd> X);
   /// y = G q (or y −= G q), by the tree when every position of J is in one leaf's range.
   void gProduct(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::VectorXd> y, bool subtract);
