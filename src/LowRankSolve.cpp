@@ -841,8 +841,14 @@ void LowRankSolve::capacitanceSolve(const Eigen::Ref<const Eigen::VectorXd>& yJ,
     t.segment(blk.col0, blk.kc).noalias() = blockV(blk).transpose() * in;
   }
   auto s = s_.head(k_);
-  s = t;
-  solveNode(0, Eigen::Map<Eigen::MatrixXd>(s_.data(), k_, 1));
+  if (hnodes_[0].left == -1) {
+    // One leaf: the LU's own vector solve (its triangular kernels for one right-hand side;
+    // solveNode's matrix ones round differently, and the one-LU path stays bitwise as it was).
+    s = leafLU_[hnodes_[0].lu].solve(t);
+  } else {
+    s = t;
+    solveNode(0, Eigen::Map<Eigen::MatrixXd>(s_.data(), k_, 1));
+  }
   for (const FactorBlock& blk : blocks_) {
     auto out = smallIn_.head(blk.nS);
     out.noalias() = blockU(blk) * s.segment(blk.col0, blk.kc);
