@@ -177,26 +177,9 @@ bool GraphSeparators::separate(const std::vector<int>& a, const std::vector<int>
     ok = bestEqs <= maxEqs;
   }
   if (ok) {
-    // a and b not connected (dB < 0): an empty separator, b's side what b reaches.
-    const int t = dB > 1 ? bestT : INT_MAX;
-    if (dB > 1) frontAt(t, front_);
-    else {
-      front_.clear();
-      rt.clear();
-      for (int eq : b) {
-        const int v = owner_[eq];
-        if (mark_[v] != 3) {
-          mark_[v] = 3;
-          rt.push_back(v);
-        }
-      }
-      for (std::size_t h = 0; h < rt.size(); ++h)
-        for (int p = start_[rt[h]]; p < start_[rt[h] + 1]; ++p)
-          if (mark_[nbr_[p]] != 3) {
-            mark_[nbr_[p]] = 3;
-            rt.push_back(nbr_[p]);
-          }
-    }
+    // a and b not connected (dB < 0): the front at an infinite distance is empty and b's side
+    // is all b reaches (nothing there was reached from a).
+    frontAt(dB > 1 ? bestT : INT_MAX, front_);
     sep.side.assign(n, 0);
     sep.eqs.clear();
     for (int v : rt)

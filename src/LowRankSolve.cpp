@@ -561,20 +561,19 @@ int LowRankSolve::buildTree(int b0, int b1, int depth) {
   h.lu = internalCount;
   h.sepOff = static_cast<int>(sepEqs_.size());
   sepEqs_.insert(sepEqs_.end(), seps_[idx].eqs.begin(), seps_[idx].eqs.end());
-  h.pa = poolUsed_;
-  poolUsed_ += static_cast<std::size_t>(ka) * r;
-  h.qa = poolUsed_;
-  poolUsed_ += static_cast<std::size_t>(ka) * r;
-  h.ya = poolUsed_;
-  poolUsed_ += static_cast<std::size_t>(ka) * r;
-  h.pb = poolUsed_;
-  poolUsed_ += static_cast<std::size_t>(kb) * r;
-  h.qb = poolUsed_;
-  poolUsed_ += static_cast<std::size_t>(kb) * r;
-  h.yb = poolUsed_;
-  poolUsed_ += static_cast<std::size_t>(kb) * r;
-  h.scratch = poolUsed_;
-  poolUsed_ += 2 * static_cast<std::size_t>(r) * kMaxSeparator;
+  auto take = [&](std::size_t count) {
+    const std::size_t off = poolUsed_;
+    poolUsed_ += count;
+    return off;
+  };
+  const std::size_t sa = static_cast<std::size_t>(ka) * r, sb = static_cast<std::size_t>(kb) * r;
+  h.pa = take(sa);
+  h.qa = take(sa);
+  h.ya = take(sa);
+  h.pb = take(sb);
+  h.qb = take(sb);
+  h.yb = take(sb);
+  h.scratch = take(2 * static_cast<std::size_t>(r) * kMaxSeparator);
   // Mark this node internal before the children count the leaves.
   hnodes_[idx].left = hnodes_[idx].right = -2;
   const int left = buildTree(b0, split, depth + 1);

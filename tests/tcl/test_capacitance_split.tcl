@@ -9,44 +9,13 @@
 # car body would): the two groups are then also connected through the wheelsets, and the
 # separator must hold a node of that connection besides the bridge's cross-section.
 source testlib.tcl
-source [file join [pwd] .. .. examples bridge seven_span_model.tcl]
-source [file join [pwd] .. .. examples wheelset wheelset_parts.tcl]
+source wheelsets_on_bridge.tcl
 
 set nW 6
 proc run {sysOpts nSteps {coupled 0}} {
   global nW
-  buildSevenSpan 0.6 2
-  geomTransf Linear 90 0 0 1
-  timeSeries Linear 1
-  pattern Plain 1 1 { for {set k 0} {$k < $nW} {incr k} { addWheelset $k [expr {3.0 + 2.5 * $k}] } }
-  if {$coupled} {
-    uniaxialMaterial Elastic 99 1.0e6 1.0e3
-    element twoNodeLink 990000 120 130 -mat 99 99 99 -dir 1 2 3
-  }
-  pattern Plain 2 1 {
-    for {set k 0} {$k < $nW} {incr k} { set c [expr {100 + 10 * $k}]; sp $c 5 0.0; sp $c 6 0.0 }
-    sp 100 2 1.0e-3
-  }
-  constraints Transformation; numberer RCM; system UmfPack {*}$sysOpts
-  test NormUnbalance 0.1 30; algorithm Newton; integrator LoadControl 0.1
-  analysis Static
-  if {[analyze 10] != 0} { error "static stage failed ($sysOpts)" }
-  set ::staticStats($sysOpts) [analysisStats]
-  loadConst -time 0.0
-  remove loadPattern 2
-  wipeAnalysis
-  constraints Transformation; numberer RCM; system SparseGeneral {*}$sysOpts
-  test NormUnbalance 0.1 20; algorithm Newton; integrator Newmark 0.5 0.25
-  analysis Transient
-  set h {}
-  for {set i 0} {$i < $nSteps} {incr i} {
-    if {[analyze 1 0.001] != 0} { error "step [expr {$i + 1}] failed ($sysOpts)" }
-    for {set k 0} {$k < $nW} {incr k} {
-      set c [expr {100 + 10 * $k}]
-      lappend h [nodeDisp $c 2] [nodeDisp $c 3] [nodeDisp [expr {$c + 1}] 3]
-    }
-  }
-  return [list $h [analysisStats]]
+  set link {uniaxialMaterial Elastic 99 1.0e6 1.0e3; element twoNodeLink 990000 120 130 -mat 99 99 99 -dir 1 2 3}
+  return [wheelsetsOnBridge $nW $sysOpts $nSteps [expr {$coupled ? $link : {}}]]
 }
 
 set nSteps 120

@@ -7,42 +7,9 @@
 # and the wheels cross rail nodes, so the active set (and the gathered G = Z[J, :]) changes
 # in place (docs/fe-core.md §5b, §5d).
 source testlib.tcl
-source [file join [pwd] .. .. examples bridge seven_span_model.tcl]
-source [file join [pwd] .. .. examples wheelset wheelset_parts.tcl]
+source wheelsets_on_bridge.tcl
 
-# Returns {history stats}: per step the axle centres' vertical and lateral displacements and
-# the left wheels' vertical ones.
-proc run {sysOpts nSteps} {
-  buildSevenSpan 0.6 2
-  geomTransf Linear 90 0 0 1
-  timeSeries Linear 1
-  pattern Plain 1 1 { foreach k {0 1 2} { addWheelset $k [expr {3.0 + 2.5 * $k}] } }
-  # A small lateral kick on the first axle so that the lateral DOFs move too.
-  pattern Plain 2 1 {
-    foreach k {0 1 2} { set c [expr {100 + 10 * $k}]; sp $c 5 0.0; sp $c 6 0.0 }
-    sp 100 2 1.0e-3
-  }
-  constraints Transformation; numberer RCM; system UmfPack {*}$sysOpts
-  test NormUnbalance 0.1 30; algorithm Newton; integrator LoadControl 0.1
-  analysis Static
-  if {[analyze 10] != 0} { error "static stage failed ($sysOpts)" }
-  set ::staticStats($sysOpts) [analysisStats]
-  loadConst -time 0.0
-  remove loadPattern 2
-  wipeAnalysis
-  constraints Transformation; numberer RCM; system SparseGeneral {*}$sysOpts
-  test NormUnbalance 0.1 20; algorithm Newton; integrator Newmark 0.5 0.25
-  analysis Transient
-  set h {}
-  for {set i 0} {$i < $nSteps} {incr i} {
-    if {[analyze 1 0.001] != 0} { error "step [expr {$i + 1}] failed ($sysOpts)" }
-    foreach k {0 1 2} {
-      set c [expr {100 + 10 * $k}]
-      lappend h [nodeDisp $c 2] [nodeDisp $c 3] [nodeDisp [expr {$c + 1}] 3]
-    }
-  }
-  return [list $h [analysisStats]]
-}
+proc run {sysOpts nSteps} { return [wheelsetsOnBridge 3 $sysOpts $nSteps] }
 
 set nSteps 150
 lassign [run "" $nSteps] h st
