@@ -14,6 +14,7 @@ namespace wrisees {
 
 void LowRankSolve::build(Domain& d, const DofMap& map, const Assembler& all, const std::string& solverName) {
   neq_ = map.numEquations();
+  inSupport_.assign(neq_, 0);
   pendSlots_.clear();
   lastM_ = 0;
   nonlinear_.clear();
@@ -1094,13 +1095,21 @@ void LowRankSolve::addBlockProduct(Eigen::VectorXd& R, std::vector<int>& support
 }
 
 void LowRankSolve::addNonlinearResidual(bool dynamic, Eigen::VectorXd& rnl, std::vector<int>& support) const {
+  const std::size_t first = support.size();
   for (const NonlinearElement& ne : nonlinear_) {
     VecRef f = dynamic ? ne.element->resistingForceIncInertia() : ne.element->resistingForce();
     for (const Term& term : ne.active()) {
       rnl[term.eq] -= term.c * f[term.local];
-      support.push_back(term.eq);
+      // Each equation once: a DOF constrained with an arm (rigidLink beam) has terms on several
+      // equations, and elements share nodes, so an equation recurs; the callers add rnl[eq] to
+      // R once per entry of the support.
+      if (!inSupport_[term.eq]) {
+        inSupport_[term.eq] = 1;
+        support.push_back(term.eq);
+      }
     }
   }
+  for (std::size_t i = first; i < support.size(); ++i) inSupport_[support[i]] = 0;
 }
 
 void LowRankSolve::updateNonlinearElements() const {

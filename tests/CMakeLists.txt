@@ -24,6 +24,24 @@ endforeach()
 # The fuzz script is also run on the sanitizer build by .ci/run (ctest -L fuzz).
 set_tests_properties(tcl.test_fuzz PROPERTIES LABELS fuzz)
 
+# The differential corpus (docs/compatibility.md): user-style scripts run with the fast paths and
+# with -fullFactor, each compared with OpenSees' committed outputs (tests/corpus/oracle/) and with
+# the other run.
+file(GLOB CORPUS_SCRIPTS CONFIGURE_DEPENDS corpus/*.tcl)
+list(FILTER CORPUS_SCRIPTS EXCLUDE REGEX "/check\\.tcl$")
+foreach(script ${CORPUS_SCRIPTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME corpus.${name}
+           COMMAND wrisees ${CMAKE_CURRENT_SOURCE_DIR}/corpus/check.tcl ${script}
+                   ${CMAKE_CURRENT_BINARY_DIR}/corpus_out/${name}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  if(WRISEES_SANITIZE)
+    set_tests_properties(corpus.${name} PROPERTIES LABELS corpus TIMEOUT 1800)
+  else()
+    set_tests_properties(corpus.${name} PROPERTIES LABELS corpus TIMEOUT 300)
+  endif()
+endforeach()
+
 # WRI.so in OpenSees vs wrisees (tests/opensees): skipped (code 77) unless the plugin is built
 # and an OpenSees executable is configured; CI configures neither.
 add_test(NAME opensees.test_plugin

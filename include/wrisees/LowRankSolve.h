@@ -90,6 +90,7 @@ class LowRankSolve {
   void addBlockProduct(Eigen::VectorXd& R, std::vector<int>& support) const;
   /// The nonlinear elements' contribution to the residual (−F scattered, as the assembler does),
   /// added into rnl; the equations touched are appended to support.
+  /// Each equation is appended to support once (the callers pass an empty one).
   void addNonlinearResidual(bool dynamic, Eigen::VectorXd& rnl, std::vector<int>& support) const;
   /// Recompute the trial state of the nonlinear elements only.
   void updateNonlinearElements() const;
@@ -159,6 +160,7 @@ class LowRankSolve {
   std::vector<int> alwaysActive_;  ///< equations in every segment of a nonlinear element
   double shift_ = 0.0;             ///< δ added to A_lin (and taken from B) on alwaysActive_
   int neq_ = 0, maxM_ = 0;
+  mutable std::vector<char> inSupport_;  ///< addNonlinearResidual's marks (all 0 between calls)
   bool applicable_ = false;
   double lastCondition_ = 0.0;
 
