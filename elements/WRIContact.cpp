@@ -56,22 +56,52 @@ void WRIContact::setUp(const Eigen::Vector3d& wheel, const std::vector<Eigen::Ve
     }
   }
   locate(time_, 0.0);
-  if (opt_.seatOnRail) {
-    // docs/wri-element.md, "Vertical datum": the reference state just touches, so that a wheel
-    // placed at its nominal height (a ~0.1 mm profile gap) is held from the first iteration.
-    seatShift_ = kernel_->touchingShift(geom_);
-    if (std::fabs(seatShift_) > kMaxSeatShift) {
-      char msg[320];
-      std::snprintf(msg, sizeof msg,
-                    ": the wheel node is %.2f mm %s the rail at its reference position (more than %.0f mm); place "
-                    "the wheel centre r0 above the rail top, or give -datum nodes to keep the coordinates as they are",
-                    1e3 * std::fabs(seatShift_), seatShift_ > 0 ? "above" : "into", 1e3 * kMaxSeatShift);
-      throw InputError(who() + msg);
-    }
-    wheelRef_.z() -= seatShift_;
-  }
+  if (opt_.seatOnRail) seat();
   locate(time_, 0.0);  // the seated wheel's geometry
   evaluate(wri::Vec18::Zero(), wri::Vec18::Zero());
+}
+
+void WRIContact::seat() {
+  // docs/wri-element.md, "Vertical datum": the shift is found at the nominal pose — the wheel
+  // centre r0 above the rail top at the station, no roll or yaw — so it is what the profiles'
+  // datums (and the irregularity at the station) disagree by; the user's own overlap or gap,
+  // the wheel node's height above or below that pose, is kept on top of it.
+  const double xi = (station_ - geom_.railI.x()) / (geom_.railJ.x() - geom_.railI.x());
+  const double zNominal = (1.0 - xi) * geom_.railI.z() + xi * geom_.railJ.z() + opt_.setup.railTop + opt_.setup.r0;
+  placement_ = wheelRef_.z() - zNominal;
+  // A wheel on its nominal height up to the round-off of that sum: the pose as placed (what the
+  // shift was always computed from there, so such models keep their numbers bit for bit).
+  const bool atNominal = std::fabs(placement_) <= 1e-12;
+  if (atNominal) placement_ = 0.0;
+  wri::SegmentGeometry nominal = geom_;
+  nominal.wheel.z() = atNominal ? wheelRef_.z() : zNominal;
+  const double total = kernel_->touchingShift(nominal);
+  double profiles = total;
+  if (opt_.setup.irregularity) {
+    wri::ContactSetup plain = kernel_->setup();
+    plain.irregularity.reset();
+    profiles = wri::ContactKernel(plain).touchingShift(nominal);
+  }
+  char msg[400];
+  if (std::fabs(profiles) > kMaxSeatShift) {
+    std::snprintf(msg, sizeof msg,
+                  ": at the nominal pose (wheel centre r0 = %.4g m above the rail top) the wheel profile is %.2f mm %s "
+                  "the rail profile (more than %.0f mm): check -r0, -railTop and the profiles' datums "
+                  "(-wheelFileDatum, -railFileDatum), or give -datum nodes to keep the coordinates as they are",
+                  opt_.setup.r0, 1e3 * std::fabs(profiles), profiles > 0 ? "above" : "into", 1e3 * kMaxSeatShift);
+    throw InputError(who() + msg);
+  }
+  if (std::fabs(placement_) > kMaxSeatShift) {
+    std::snprintf(msg, sizeof msg,
+                  ": the wheel node is %.2f mm %s its nominal height (wheel centre r0 = %.4g m above the rail top; "
+                  "more than %.0f mm, a placement error); place it there (a deliberate overlap or gap of up to %.0f mm "
+                  "is kept), or give -datum nodes to keep the coordinates as they are",
+                  1e3 * std::fabs(placement_), placement_ > 0 ? "above" : "below", opt_.setup.r0,
+                  1e3 * kMaxSeatShift, 1e3 * kMaxSeatShift);
+    throw InputError(who() + msg);
+  }
+  seatShift_ = total;
+  wheelRef_.z() -= seatShift_;
 }
 
 void WRIContact::startAnalysis(bool transient, double time) {
@@ -368,7 +398,9 @@ bool WRIContact::response(const std::vector<std::string>& args, std::vector<doub
     for (double s = w.xmin; s <= w.xmax; s += 5e-5) beta = std::max(beta, std::atan(-w.eval(s).f1));
     out = {beta};
   } else if (a == "datum") {
-    out = {seatShift_};  // how far -datum contact lowered the wheel to touch [m]
+    // how far -datum contact lowered the wheel (at the nominal pose it then just touches) and
+    // the user's placement above (+) or below (-) that pose, kept [m]
+    out = {seatShift_, placement_};
   } else if (a == "segment") {
     out = {static_cast<double>(seg_), r.xi};
   } else if (a == "samples") {
@@ -392,12 +424,23 @@ bool WRIContact::response(const std::vector<std::string>& args, std::vector<doub
   return true;
 }
 
-std::string WRIContact::singularHint() const {
-  if (result_.nPatches > 0) return "";
+std::string WRIContact::singularHint(int wheelNode, bool atCommitted) const {
+  const std::string node = wheelNode >= 0 ? " " + std::to_string(wheelNode) : "";
+  if (result_.nPatches > 0) {
+    // docs/wri-element.md, "Static stages": without rolling there is no creep, so the contact
+    // holds the wheel only along its normals.
+    if (moving_ || opt_.setup.creep == wri::CreepLaw::None) return "";
+    return who() + ": in a static analysis the wheel does not roll, so its contact gives no creep forces and "
+                   "restrains neither the longitudinal displacement (dof 1) nor the yaw (dof 6) of wheel node" + node +
+           "; if nothing else holds them, fix or prescribe them (sp) for the static stage, or add a spring";
+  }
   const double c = kernel_ ? kernel_->lastClearance() : 0.0;
   char gap[64] = "";
   if (std::isfinite(c) && c > 0.0) std::snprintf(gap, sizeof gap, " (gap %.3g mm)", 1e3 * c);
-  return who() + ": the wheel is not in contact with its rail" + gap + ", so nothing holds it against the rail";
+  return who() + ": the wheel is not in contact with its rail" + gap + ", so nothing holds it against the rail" +
+         (atCommitted ? std::string(" (at the last committed state)")
+                      : std::string(" (at the Newton iterate that was factorised, which a diverging iteration may "
+                                    "have carried far from any real state)"));
 }
 
 }  // namespace wrisees

@@ -63,7 +63,9 @@ class WRIContact {
 
   /// eleResponse / recorder Element names (docs/wri-element.md, "Responses").
   bool response(const std::vector<std::string>& args, std::vector<double>& out);
-  std::string singularHint() const;
+  /// Why a singular system may be this element's doing (empty: nothing to say): a wheel out of
+  /// contact (at the committed state or at an iterate), or a static stage without creep.
+  std::string singularHint(int wheelNode, bool atCommitted) const;
 
   int numSegments() const { return static_cast<int>(railCrd_.size()) - 1; }
   int segment() const { return seg_; }
@@ -103,6 +105,9 @@ class WRIContact {
   Eigen::Vector3d wheelRef_;
   std::vector<Eigen::Vector3d> railCrd_;
   double seatShift_ = 0.0;  ///< -datum contact: how far the wheel was lowered to touch [m]
+  double placement_ = 0.0;  ///< -datum contact: the wheel node's height above its nominal pose [m]
+  /// -datum contact: the shift at the nominal pose, the placement kept (docs/wri-element.md).
+  void seat();
   bool moving_ = false;
   double t0_ = 0.0;
   bool t0Set_ = false;

@@ -7,6 +7,7 @@
 
 #include "WRIContact.h"
 #include "wrisees/Element.h"
+#include "wrisees/Node.h"
 
 namespace wrisees {
 
@@ -36,7 +37,9 @@ class WRIElement : public Element {
   void commit() override;
   void revertToLastCommit() override { contact_.revertToLastCommit(); }
   bool useReferenceTangent(bool on) override { return contact_.useReferenceTangent(on); }
-  std::string singularHint() const override { return contact_.singularHint(); }
+  std::string singularHint(bool atCommitted) const override {
+    return contact_.singularHint(nodes_.empty() ? -1 : nodes_[0]->tag(), atCommitted);
+  }
 
   bool usingBP() const { return contact_.usingBP(); }
   long fallbackSteps() const { return contact_.fallbackSteps(); }

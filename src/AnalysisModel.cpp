@@ -445,8 +445,10 @@ void AnalysisModel::factorFull(double c1, double c2, double c3, TangentKind kind
       }
     }
     std::string hints;
+    // The state factorised: the committed one (the step's first iteration) or a Newton iterate.
+    const bool atCommitted = U.size() == Uc.size() && (U - Uc).cwiseAbs().maxCoeff() == 0.0;
     for (Element* e : elements)
-      if (std::string h = e->singularHint(); !h.empty()) hints += (hints.empty() ? " -- " : "; ") + h;
+      if (std::string h = e->singularHint(atCommitted); !h.empty()) hints += (hints.empty() ? " -- " : "; ") + h;
     if (where.empty() && solver_->rcondEstimate() > 0.0 && solver_->rcondEstimate() < 1.0)
     {
       char buf[48];
@@ -561,23 +563,42 @@ void AnalysisModel::formResidual(bool dynamic) {
 
 void AnalysisModel::checkIncremental() {
   // Every kFullResidualEvery steps the residual is assembled from the elements: the one from
-  // the committed residual and the matrices must be the same (an element claiming isLinear()
-  // while its forces are not affine in U, V, A fails here instead of giving wrong answers).
+  // the committed residual and the matrices must be the same up to round-off. Its scale is that
+  // of the terms summed (|R_c| + |P| + |R| and |K| |U| + |C| |V| + |M| |A| entry by entry): very
+  // stiff members (a rigid-beam axle, EA/L ~ 1e14) make K U a difference of large numbers.
+  // A real disagreement means an element claims isLinear() while its forces are not affine in
+  // U, V, A: every step since the last check was solved with that element's wrong residual
+  // and matrix (an all-linear model keeps one factorisation), so the committed state is already
+  // wrong — an error, not a switch to the assembled residual.
   Rcheck_ = R;
   formIncrementalResidual(true, true);
   --matrixResiduals_;
-  double scale = 0.0, worst = 0.0;
-  for (Eigen::Index i = 0; i < R.size(); ++i) {
-    scale = std::max(scale, std::abs(Rc_[i]) + std::abs(P_[i]) + std::abs(Rcheck_[i]));
-    worst = std::max(worst, std::abs(R[i] - Rcheck_[i]));
-  }
-  dRate_.noalias() = Klin_ * U;
-  scale = std::max(scale, dRate_.cwiseAbs().maxCoeff());
+  checkScale_ = Rc_.cwiseAbs() + P_.cwiseAbs() + Rcheck_.cwiseAbs();
+  auto addAbsProduct = [&](const Eigen::SparseMatrix<double>& M, const Eigen::VectorXd& x) {
+    for (int c = 0; c < M.outerSize(); ++c)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(M, c); it; ++it)
+        checkScale_[it.row()] += std::abs(it.value() * x[c]);
+  };
+  addAbsProduct(Klin_, U);
+  addAbsProduct(Clin_, V);
+  addAbsProduct(Mlin_, A);
+  double worst = 0.0, scale = checkScale_.maxCoeff();
+  Eigen::Index at = 0;
+  for (Eigen::Index i = 0; i < R.size(); ++i)
+    if (std::abs(R[i] - Rcheck_[i]) > worst) {
+      worst = std::abs(R[i] - Rcheck_[i]);
+      at = i;
+    }
   R = Rcheck_;
-  if (worst > kIncrementalTolerance * scale)
-    throw NumericalError("analysis: the linear elements' forces are not affine in U, V, A (the "
-                         "residual from their matrices differs by " + std::to_string(worst) +
-                         " from the assembled one); an element reports isLinear() wrongly");
+  if (!(worst > kIncrementalTolerance * scale)) return;
+  auto [node, dof] = map.equationOwner(static_cast<int>(at));
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "analysis: the linear elements' forces are not affine in U, V, A (the residual from their matrices "
+                "differs by %.6g from the assembled one at node %d dof %d, %.1e of the summed terms' scale %.3g); an "
+                "element reports isLinear() wrongly",
+                worst, node, dof + 1, worst / scale, scale);
+  throw NumericalError(buf);
 }
 
 void AnalysisModel::solve() {

@@ -11,6 +11,15 @@ std::unique_ptr<TimeSeries> LinearSeries::copy() const {
   return std::make_unique<LinearSeries>(*this);
 }
 
+double TrigSeries::factor(double t) const {
+  if (!(t >= t0_ && t <= t1_)) return 0.0;
+  const double twoPi = 4.0 * std::asin(1.0);
+  const double phi = shift_ - T_ / twoPi * std::asin(z_ / c_);
+  return c_ * std::sin(twoPi * (t - t0_) / T_ + phi) + z_;
+}
+
+std::unique_ptr<TimeSeries> TrigSeries::copy() const { return std::make_unique<TrigSeries>(*this); }
+
 PathSeriesUniform::PathSeriesUniform(int tag, double dt, std::vector<double> values, double c,
                                      bool useLast, double t0)
     : TimeSeries(tag), dt_(dt), v_(std::move(values)), c_(c), useLast_(useLast), t0_(t0) {}

@@ -289,9 +289,27 @@ std::unique_ptr<TimeSeries> parseSeries(Args& a, bool withTag) {
     if (type == "Constant") return std::make_unique<ConstantSeries>(tag, factor);
     return std::make_unique<LinearSeries>(tag, factor);
   }
+  if (type == "Trig" || type == "Sine" || type == "TrigSeries" || type == "SineSeries") {
+    // OpenSees: Trig tStart tEnd period <-phaseShift s> <-factor c> <-zeroShift z>
+    const double t0 = a.number("tStart"), t1 = a.number("tEnd"), period = a.number("period");
+    if (!(period > 0.0)) a.fail("period: expected a positive number, got " + std::to_string(period));
+    if (!(t1 >= t0)) a.fail("tEnd: expected at least tStart (" + std::to_string(t0) + "), got " + std::to_string(t1));
+    double shift = 0.0, zero = 0.0;
+    while (a.more()) {
+      std::string f = a.str("option");
+      if (f == "-factor") factor = a.number("-factor");
+      else if (f == "-phaseShift" || f == "-shift") shift = a.number("-phaseShift");
+      else if (f == "-zeroShift") zero = a.number("-zeroShift");
+      else a.fail("unknown option '" + f + "'; expected -factor, -phaseShift or -zeroShift");
+    }
+    // OpenSees' phase term asin(z/c) is NaN for |z| > |c| (and c = 0 with z != 0): an error here.
+    if (zero != 0.0 && !(std::fabs(zero) <= std::fabs(factor)))
+      a.fail("-zeroShift: |z| must not exceed |factor| (OpenSees' phase asin(z/c) would be NaN)");
+    return std::make_unique<TrigSeries>(tag, t0, t1, period, shift, factor, zero);
+  }
   // "Series" is OpenSees' alias of Path.
   if (type != "Path" && type != "Series")
-    a.fail("unsupported time series '" + type + "'; expected Constant, Linear, Path or Series");
+    a.fail("unsupported time series '" + type + "'; expected Constant, Linear, Trig, Path or Series");
   double dt = 0, t0 = 0;
   bool haveDt = false, useLast = false, prependZero = false, haveStart = false;
   std::vector<double> values, times, pairs;

@@ -80,7 +80,8 @@ class AnalysisModel {
   long lazyCommits() const { return lazyCommits_; }
   /// Residuals formed from the linear part's matrices (for the measurements).
   long matrixResiduals() const { return matrixResiduals_; }
-  /// The check's tolerance, relative to the largest |R_c| + |P| + |R| or |K U| entry.
+  /// The check's tolerance, relative to the largest entry of the summed terms' magnitudes
+  /// (|R_c| + |P| + |R| + |K||U| + |C||V| + |M||A|: the round-off scale of the sum).
   static constexpr double kIncrementalTolerance = 1e-8;
   /// R was formed by the low-rank shortcut (on the active set alone): exact only as far as the
   /// last solve was, so a step is not accepted on it (docs/fe-core.md §5b).
@@ -222,7 +223,7 @@ class AnalysisModel {
   long lazyCommits_ = 0;
   long matrixResiduals_ = 0;
   bool keptUsable_ = false;  ///< residualKept_ and the prescribed values unchanged since
-  Eigen::VectorXd Rc_, Rcheck_;
+  Eigen::VectorXd Rc_, Rcheck_, checkScale_;
   std::vector<int> rnlKeptEq_;     ///< the nonlinear part of R_c, by equation
   std::vector<double> rnlKeptVal_;
   Eigen::SparseMatrix<double> Klin_;

@@ -81,8 +81,9 @@ class Element {
   virtual bool useReferenceTangent(bool /*on*/) { return false; }
 
   /// Why this element may make the system singular in its current state ("" if nothing to say);
-  /// added to the singular-system error (the WRI element: the wheel is not in contact).
-  virtual std::string singularHint() const { return ""; }
+  /// added to the singular-system error (the WRI element: the wheel is not in contact, or a static
+  /// stage gives it no creep). atCommitted: the state factorised is the committed one, not an iterate.
+  virtual std::string singularHint(bool /*atCommitted*/) const { return ""; }
 
   /// Named response for recorders and eleResponse; false when the name is unknown.
   virtual bool response(const std::vector<std::string>& args, std::vector<double>& out);

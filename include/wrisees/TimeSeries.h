@@ -1,5 +1,5 @@
 // Time series: the load factor of a pattern as a function of (pseudo-)time.
-// Constant, Linear and Path follow OpenSees 3.8 semantics, see docs/commands.md.
+// Constant, Linear, Trig and Path follow OpenSees 3.8 semantics, see docs/commands.md.
 #pragma once
 #include <memory>
 #include <vector>
@@ -36,6 +36,19 @@ class LinearSeries : public TimeSeries {
 
  private:
   double c_;
+};
+
+/// c sin(2π (t − t0)/T + φ) + z on [t0, t1], zero outside, with OpenSees' phase
+/// φ = shift − T/(2π) asin(z/c) (its formula, T included, so that scripts give its numbers).
+class TrigSeries : public TimeSeries {
+ public:
+  TrigSeries(int tag, double t0, double t1, double period, double shift, double c, double zeroShift)
+      : TimeSeries(tag), t0_(t0), t1_(t1), T_(period), shift_(shift), c_(c), z_(zeroShift) {}
+  double factor(double t) const override;
+  std::unique_ptr<TimeSeries> copy() const override;
+
+ private:
+  double t0_, t1_, T_, shift_, c_, z_;
 };
 
 /// Uniform samples v_k at t0 + k*dt. Zero before t0 and from the last sample on,

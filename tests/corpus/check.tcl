@@ -8,7 +8,9 @@
 #
 # Tolerance: |a - b| <= 1e-6 * scale, scale = the largest |value| of that column of the oracle
 # (of the fast run without one), at least 1e-6 of the largest |value| in the file (so a column
-# of round-off zeros is compared against the file's own magnitude).
+# of round-off zeros is compared against the file's own magnitude). A script whose own
+# convergence test fixes its answers less tightly than that declares its tolerance and why in a
+# line `# corpus-tolerance: <tol> <reason>` (e.g. NormUnbalance 1e-3 N on a soft lateral mode).
 
 if {[lindex $argv 0] eq "-run"} {
   lassign $argv - mode script out
@@ -28,6 +30,12 @@ set name [file rootname [file tail $script]]
 set oracle [file join [file dirname [file normalize $script]] oracle $name]
 file delete -force $out
 file mkdir $out
+set tol 1e-6
+set f [open $script]
+foreach line [split [read $f] \n] {
+  if {[regexp {^# corpus-tolerance: (\S+)} $line -> t]} { set tol $t }
+}
+close $f
 set exe [info nameofexecutable]
 foreach mode {fast full} {
   if {[catch {exec $exe [info script] -run $mode $script [file join $out $mode] 2>@1} msg]} {
@@ -44,6 +52,7 @@ proc readNumbers {file} {
 
 # Compare every file of dir `want` with the one of the same name in `got`.
 proc compareDirs {label want got} {
+  global tol
   set nFiles 0; set worstRel 0.0
   foreach wf [lsort [glob -nocomplain -directory $want *]] {
     set gf [file join $got [file tail $wf]]
@@ -73,8 +82,8 @@ proc compareDirs {label want got} {
         set scale [expr {max([lindex $colScale $c], 1e-6 * $fileScale)}]
         set d [expr {abs(double($x) - double($y))}]
         if {$scale > 0} { set worstRel [expr {max($worstRel, $d / $scale)}] }
-        if {$d > 1e-6 * $scale} {
-          error "FAIL $label: [file tail $wf] line $line value [expr {$c + 1}]: $y, expected $x (|diff| $d > 1e-6 x $scale)"
+        if {$d > $tol * $scale} {
+          error "FAIL $label: [file tail $wf] line $line value [expr {$c + 1}]: $y, expected $x (|diff| $d > $tol x $scale)"
         }
         incr c
       }
@@ -82,7 +91,7 @@ proc compareDirs {label want got} {
     incr nFiles
   }
   if {$nFiles == 0} { error "FAIL $label: no output files in $want" }
-  puts stdout [format "%s: %d files, largest deviation %.2e of the column scale" $label $nFiles $worstRel]
+  puts stdout [format "%s: %d files, largest deviation %.2e of the column scale (tolerance %g)" $label $nFiles $worstRel $tol]
 }
 
 if {[file isdirectory $oracle]} {

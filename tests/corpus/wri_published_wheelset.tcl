@@ -5,6 +5,8 @@
 # push, x and yaw held by sp in a Linear pattern: a static wheel has no creep), then 20 m/s.
 # Built-in S1002/UIC60 profiles (the published ML95/UIC50 files are not shipped).
 # argv: outDir ?nSteps?
+# corpus-tolerance: 1e-4 the script's NormUnbalance 1e-3 N against the contact's lateral stiffness
+# (~3e5 N/m) fixes the lateral position of 0.19 mm only to ~3 nm (fast vs full: 1.8e-5 of it).
 set out [lindex $argv 0]
 set nSteps [expr {[llength $argv] > 1 ? [lindex $argv 1] : 1000}]
 file mkdir $out
@@ -34,11 +36,11 @@ for {set i 1} {$i < $Nnode} {incr i} {
 # wheelset: wheel nodes on the rolling circles, axle ends, centre with the mass
 set R0 0.43; set Mw 933; set Iwx 461.4; set Iwy 61.6; set Iwz 461.4
 set x0 3.0; set y0 0.7523; set y1 0.90
-node 1    $x0 $y0 $R0
-node 1001 $x0 [expr {-$y0}] $R0
-node 51   $x0 $y1 $R0
-node 1051 $x0 [expr {-$y1}] $R0
-node 2001 $x0 0.0 $R0 -mass $Mw $Mw $Mw $Iwx $Iwy $Iwz
+node 1    $x0 $y0 [expr {$R0 - 2.0e-5}]
+node 1001 $x0 [expr {-$y0}] [expr {$R0 - 2.0e-5}]
+node 51   $x0 $y1 [expr {$R0 - 2.0e-5}]
+node 1051 $x0 [expr {-$y1}] [expr {$R0 - 2.0e-5}]
+node 2001 $x0 0.0 [expr {$R0 - 2.0e-5}] -mass $Mw $Mw $Mw $Iwx $Iwy $Iwz
 fix 2001 0 0 0 0 1 0
 set ARigid 1.0e3; set GRigid 7.9e10; set ERigid 2.0e11; set IRigid 0.1
 geomTransf Linear 1 0 0 1

@@ -104,15 +104,24 @@ assertClose "contactPatches: no lead without yaw" $lead 0.0 0 1e-12
 set np [expr {int([lindex [eleResponse 1 patches] 0])}]
 foreach v [lrange $cp [expr {10 * $np}] end] { assertClose "contactPatches: zero beyond the patches" $v 0.0 0 0 }
 
-# 3. One millimetre above nominal: the default datum seats it (1.09 mm), the load converges.
+# 3. One millimetre above nominal: the default datum keeps the user's gap (the shift is the
+#    profiles' disagreement at the nominal pose, docs/wri-element.md "Vertical datum"), so the
+#    wheel is not in contact — with -datum contact as with -datum nodes.
 s1002Model 0.431 {} 0
-assertTrue "S1002 1 mm above, -datum contact: analyze" {[analyze 1] == 0}
-assertClose "S1002 1 mm above: datum shift" [lindex [eleResponse 1 datum] 0] [expr {1e-3 + $gap}] 1e-9
-# With -datum nodes the coordinates are taken as they are: nothing holds the wheel.
+assertClose "S1002 1 mm above: datum shift is the nominal one" [lindex [eleResponse 1 datum] 0] $gap 1e-9 1e-15
+assertClose "S1002 1 mm above: placement kept" [lindex [eleResponse 1 datum] 1] 1e-3 1e-9
+assertClose "S1002 1 mm above: no contact force" [lindex [eleResponse 1 contactForce] 0] 0.0 0 0
+expectError "S1002 1 mm above, -datum contact" {analyze 1} "*element WRI 1: the wheel is not in contact with its rail (gap 1 mm)*"
 s1002Model 0.431 {-datum nodes} 0
 expectError "S1002 1 mm above, -datum nodes" {analyze 1} "*element WRI 1: the wheel is not in contact with its rail (gap 1.09 mm)*"
-# A placement error beyond 5 mm is not seated silently.
-expectError "S1002 6 mm above" {s1002Model 0.436 {} 0} "*element WRI 1: the wheel node is 6.09 mm above the rail*-datum nodes*"
+# 20 um below nominal: an overlap of 20 um on top of the nominal seat, the contact force at once.
+s1002Model [expr {0.43 - 2e-5}] {} 0
+assertClose "S1002 20 um low: datum shift is the nominal one" [lindex [eleResponse 1 datum] 0] $gap 1e-9 1e-15
+assertClose "S1002 20 um low: placement kept" [lindex [eleResponse 1 datum] 1] -2e-5 1e-9
+assertClose "S1002 20 um low: penetration 20 um (in the 1:40 rail frame: x cos 1.4 deg)" [lindex [eleResponse 1 penetration] 0] 2e-5 1e-3
+assertTrue "S1002 20 um low: in contact from the start" {[lindex [eleResponse 1 contactForce] 0] > 0}
+# A placement error beyond 5 mm is not taken silently.
+expectError "S1002 6 mm above" {s1002Model 0.436 {} 0} "*element WRI 1: the wheel node is 6.00 mm above its nominal height*-datum nodes*"
 expectError "-datum bad" {
   wipe; model BasicBuilder -ndm 3 -ndf 6; node 1 0 0.75 0; node 2 1 0.75 0; node 3 0.5 0.75 0.43
   element WRI 1 3 -rail 1 2 -v 0 -side left -datum rail

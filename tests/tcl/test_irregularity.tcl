@@ -52,7 +52,7 @@ puts "wheel over a ${A} m vertical sine: largest deviation from the irregularity
 assertTrue "the path spans the sine" {$peak > 1.9 * $A}
 assertTrue "the wheel follows the irregularity to 0.05 um" {$worst < 5e-8}
 # the element's datum (seat) absorbs the irregularity at the reference station
-assertClose "seat shift includes z_irr(x0)" [expr {[eleResponse 1 datum] - 0.0}] [expr {-[zIrr $x0]}] 1e-9 1e-12
+assertClose "seat shift includes z_irr(x0)" [lindex [eleResponse 1 datum] 0] [expr {-[zIrr $x0]}] 1e-9 1e-12
 
 # running past the file: the station leaves x = 12 m at t = 5.5 s
 set f [open $::outDir/irr_short.txt w]

@@ -46,7 +46,7 @@ assertClose "seat shift, top layout" $sTop $sBuiltIn 0 1e-9
 assertClose "seat shift, node layout" $sNode $sBuiltIn 0 1e-9
 # The published layout (z from the top) read as if from the node puts the head 0.15 m low:
 expectError "wrong datum" {approach [list -railProfile file $::outDir/crown_top.txt -railFileDatum node]} \
-    "*the wheel node is 150.00 mm above the rail*"
+    "*at the nominal pose*the wheel profile is 150.00 mm above the rail profile*-railFileDatum*"
 expectError "bad -fileDatum" {approach [list -railProfile file $::outDir/crown_top.txt -railFileDatum rail]} \
     "*-railFileDatum: expected node or top, got 'rail'*"
 
