@@ -152,7 +152,8 @@ int WRIContact::locate(double time, double ux) {
   geom_.railI = railCrd_[k];
   geom_.railJ = railCrd_[k + 1];
   geom_.xStation = station_;
-  geom_.rolling = moving_;  // static stages: no rolling, so no creep (docs/wri-element.md)
+  // Static stages: no rolling, so no creep, unless -staticCreep rolling (docs/wri-element.md).
+  geom_.rolling = moving_ || opt_.staticRolling;
   return seg_;
 }
 
@@ -429,10 +430,11 @@ std::string WRIContact::singularHint(int wheelNode, bool atCommitted) const {
   if (result_.nPatches > 0) {
     // docs/wri-element.md, "Static stages": without rolling there is no creep, so the contact
     // holds the wheel only along its normals.
-    if (moving_ || opt_.setup.creep == wri::CreepLaw::None) return "";
+    if (moving_ || opt_.staticRolling || opt_.setup.creep == wri::CreepLaw::None) return "";
     return who() + ": in a static analysis the wheel does not roll, so its contact gives no creep forces and "
                    "restrains neither the longitudinal displacement (dof 1) nor the yaw (dof 6) of wheel node" + node +
-           "; if nothing else holds them, fix or prescribe them (sp) for the static stage, or add a spring";
+           "; if nothing else holds them, fix or prescribe them (sp) for the static stage, add a spring, or give "
+           "-staticCreep rolling (steady-rolling creep forces in static analyses)";
   }
   const double c = kernel_ ? kernel_->lastClearance() : 0.0;
   char gap[64] = "";

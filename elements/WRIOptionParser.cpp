@@ -184,6 +184,12 @@ WRISpec parseWRI(OptionWords& a) {
       else if (v == "nodes") o.seatOnRail = false;
       else a.fail("-datum: expected contact (the wheel node's reference position touches the rail) or nodes "
                   "(node coordinates as given), got '" + v + "'");
+    } else if (f == "-staticCreep") {
+      const std::string v = a.str("-staticCreep (none or rolling)");
+      if (v == "none") o.staticRolling = false;
+      else if (v == "rolling") o.staticRolling = true;
+      else a.fail("-staticCreep: expected none (no creep forces in static analyses) or rolling (steady rolling at -v), got '" +
+                  v + "'");
     } else if (f == "-railOffset") {
       o.railOffset = a.number("-railOffset");
       o.railOffsetGiven = true;
@@ -309,6 +315,10 @@ WRISpec parseWRI(OptionWords& a) {
     if (haveFallback) a.fail("-fallback is used with -tangent BP or -tangent auto");
   }
   if (!haveV) a.fail("missing -v V (the train speed in m/s; 0 for static use)");
+  if (o.staticRolling && !(st.V > 0))
+    a.fail("-staticCreep rolling needs -v > 0 (the rolling speed the creepages are measured against)");
+  if (o.staticRolling && st.creep == wri::CreepLaw::None)
+    a.fail("-staticCreep rolling with -creep none: there are no creep forces to apply");
   if (!haveSide) a.fail("missing -side left|right");
   if (wheelKind == "S1002") st.wheel = wri::makeS1002();
   else if (wheelKind == "conical") st.wheel = wri::makeConicalWheel(tanGamma);

@@ -38,6 +38,9 @@ struct WRIOptions {
   /// Vertical datum: the wheel node's reference position is where the wheel just touches the
   /// rail (-datum contact, default), or the node coordinates are taken as they are (-datum nodes).
   bool seatOnRail = true;
+  /// -staticCreep rolling: static analyses have steady-rolling creep forces (from -v and the
+  /// nodes' velocities as they stand) instead of none (docs/wri-element.md, "Static stages").
+  bool staticRolling = false;
   std::string recordFile;      ///< BPTS samples at every tangent evaluation (empty: off)
   std::shared_ptr<const wri::BPNetwork> bp;  ///< -tangent BP: the network (-bp file)
   /// -damping exact (BP / auto): the damping blocks come from the kernel's creep-law derivative

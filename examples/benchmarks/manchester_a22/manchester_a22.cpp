@@ -1,8 +1,10 @@
 // The Manchester contact benchmark, case, through the WRI contact kernel: 21 wheelset
 // positions x 2 wheels against CONTACT's exact results; writes docs/results/manchester-benchmark.md.
 //
-// Usage: manchester_a22 <reference_a22.csv> <out.md> [--check]
+// Usage: manchester_a22 <reference_a22.csv> <out.md> [--check] [--csv ours.csv]
 // --check: exit non-zero unless the medians meet the levels in checkLevels() (the CTest).
+// --csv: also write every case's results, one row per creep law, wheel and case (the Tcl model
+// examples/benchmarks/manchester_a22/manchester_a22.tcl is compared with them).
 // Each wheel is its own problem, as in the benchmark: lateral position, roll, yaw and pitch
 // rate prescribed, the wheel height found so that the vertical force is 10 kN.
 #include <algorithm>
@@ -189,9 +191,21 @@ std::string regime(const Ref& r) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  const char* usage = "usage: manchester_a22 <reference_a22.csv> <out.md> [--check] [--csv ours.csv]\n";
   if (argc < 3) {
-    std::fprintf(stderr, "usage: manchester_a22 <reference_a22.csv> <out.md>\n");
+    std::fprintf(stderr, "%s", usage);
     return 2;
+  }
+  bool check = false;
+  std::string csvPath;
+  for (int i = 3; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--check") check = true;
+    else if (a == "--csv" && i + 1 < argc) csvPath = argv[++i];
+    else {
+      std::fprintf(stderr, "manchester_a22: unknown argument '%s'\n%s", a.c_str(), usage);
+      return 2;
+    }
   }
   const std::vector<Ref> refs = readReference(argv[1]);
   struct Law {
@@ -303,13 +317,31 @@ int main(int argc, char** argv) {
     }
   }
   std::fclose(f);
+  if (!csvPath.empty()) {
+    FILE* c = std::fopen(csvPath.c_str(), "w");
+    if (!c) {
+      std::fprintf(stderr, "manchester_a22: cannot write '%s'\n", csvPath.c_str());
+      return 2;
+    }
+    // CONTACT's frame and units, as in the report: wheel-centre height [mm, z down], FN, FX, FS [N],
+    // creepages CKSI, CETA [-] and CPHI [rad/mm] of the first patch.
+    std::fprintf(c, "law,wheel,case,ok,zWheel,fn,fx,fs,cksi,ceta,cphi\n");
+    for (std::size_t li = 0; li < laws.size(); ++li)
+      for (std::size_t i = 0; i < refs.size(); ++i) {
+        const Ours& o = laws[li].ours[i];
+        std::fprintf(c, "%s,%s,%d,%d,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g\n", li == 0 ? "polach" : "she",
+                     refs[i].wheel.c_str(), refs[i].kase, o.ok ? 1 : 0, o.zWheel, o.fn, o.fx, o.fs, o.cksi, o.ceta,
+                     o.cphi);
+      }
+    std::fclose(c);
+  }
   int failed = 0;
   for (const Law& L : laws)
     for (const Ours& o : L.ours) failed += !o.ok;
   std::printf("manchester_a22: %zu cases x %zu creep laws, %d without equilibrium; wrote %s\n", refs.size(),
               laws.size(), failed, argv[2]);
   if (failed) return 1;
-  if (argc > 3 && std::string(argv[3]) == "--check") {
+  if (check) {
     // The levels reached with the 3D search (docs/contact-theory.md §8): positions [mm], FN and
     // FS [%], height [mm], per creep law.
     struct Level {
