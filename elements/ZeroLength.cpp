@@ -90,8 +90,13 @@ VecRef ZeroLength::resistingForce() {
 }
 
 bool ZeroLength::isLinear() const {
-  for (auto& m : mats_)
+  for (auto& m : mats_) {
     if (!m->isLinear()) return false;
+    // -doRayleigh 1 reports the Rayleigh matrix alone as C (OpenSees) while the material's own
+    // damping stays in the force: the force is then not K u + C v with the reported matrices,
+    // so the residual cannot be formed from them (docs/fe-core.md §5b).
+    if (doRayleigh_ && m->dampTangent() != 0.0) return false;
+  }
   return true;
 }
 

@@ -98,6 +98,7 @@ void AnalysisModel::setUp(const HandlerOptions& h, NumbererType n) {
   linearStale_ = xValid_ = correctionExact_ = residualSparse_ = rnlValid_ = false;
   fullMatrixCurrent_ = fullExact_ = false;
   patternAnalyzed_ = false;
+  spdAnalyzed_ = false;  // CHOLMOD's analysis is of the old pattern too
   factorValid_ = false;
   lowRankBuilt_ = false;
   condChecked_ = condWarned_ = false;

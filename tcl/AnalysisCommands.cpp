@@ -491,10 +491,22 @@ void cmdRemove(Session& s, Args& a) {
     if (a.more()) {
       int dof = a.integer("dof") - 1;
       int pattern = a.more() ? a.integer("pattern tag") : -1;
+      // As OpenSees: without a pattern tag only the constraints outside patterns (fix) are
+      // searched; where OpenSees then silently removes nothing, the error names the pattern.
       std::vector<int> hit;
-      for (auto& [t, sp] : s.domain.sps())
-        if (sp.node == first && sp.dof == dof && (pattern < 0 || sp.pattern == pattern)) hit.push_back(t);
-      if (hit.empty()) a.fail("no sp constraint on node " + std::to_string(first) + " dof " + std::to_string(dof + 1));
+      std::string inPatterns;
+      for (auto& [t, sp] : s.domain.sps()) {
+        if (sp.node != first || sp.dof != dof) continue;
+        if (sp.pattern == pattern) hit.push_back(t);
+        else if (pattern < 0) inPatterns += (inPatterns.empty() ? "" : ", ") + std::to_string(sp.pattern);
+      }
+      const std::string where = "node " + std::to_string(first) + " dof " + std::to_string(dof + 1);
+      if (hit.empty() && !inPatterns.empty())
+        a.fail(where + " has no sp outside load patterns (without a pattern tag, as in OpenSees, only those are "
+               "removed); its sp is in pattern " + inPatterns + ": give remove sp " + std::to_string(first) + " " +
+               std::to_string(dof + 1) + " <patternTag>");
+      if (hit.empty())
+        a.fail("no sp constraint on " + where + (pattern < 0 ? "" : " in pattern " + std::to_string(pattern)));
       for (int t : hit) s.domain.removeSP(t);
     } else {
       s.domain.removeSP(first);

@@ -3,13 +3,18 @@
 # in tests/corpus/oracle/<name>/ (docs/compatibility.md). Needs an OpenSees executable built
 # as docs/opensees-plugin.md §1 says (not part of CI).
 #   tools/corpus_oracles.sh /path/to/OpenSees [script.tcl ...]
-# WRI scripts (tests/corpus/wri_*.tcl) need WRI.so: run with LD_LIBRARY_PATH=build.
+# WRI scripts (tests/corpus/wri_*.tcl) need WRI.so (docs/opensees-plugin.md): they are included
+# when WRI_SO_DIR names the folder holding it (e.g. WRI_SO_DIR=build-plugin).
 set -euo pipefail
 ops=${1:?usage: tools/corpus_oracles.sh /path/to/OpenSees [script.tcl ...]}
 shift
 cd "$(dirname "$0")/.."
 scripts=("$@")
-[ ${#scripts[@]} -gt 0 ] || scripts=($(ls tests/corpus/*.tcl | grep -v '/check\.tcl$' | grep -v '/wri_'))
+if [ ${#scripts[@]} -eq 0 ]; then
+  if [ -n "${WRI_SO_DIR:-}" ]; then scripts=($(ls tests/corpus/*.tcl | grep -v '/check\.tcl$'))
+  else scripts=($(ls tests/corpus/*.tcl | grep -v '/check\.tcl$' | grep -v '/wri_')); fi
+fi
+if [ -n "${WRI_SO_DIR:-}" ]; then export LD_LIBRARY_PATH="$(cd "$WRI_SO_DIR" && pwd)${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"; fi
 for s in "${scripts[@]}"; do
   name=$(basename "$s" .tcl)
   dir=tests/corpus/oracle/$name

@@ -33,7 +33,9 @@ timeSeries Series 3 -dt 0.1 -values {0 1 2}
 pattern Plain 3 3 { load 2 1 0 0 0 0 0 }
 # remove sp of a pattern's sp left its tag in the pattern: the next analyze failed with map::at.
 pattern Plain 4 "Linear" { sp 2 2 0.001 }
-remove sp 2 2
+# Without a pattern tag OpenSees removes only constraints outside patterns (here: nothing, silently).
+expectError "remove sp of a pattern's sp without its pattern" {remove sp 2 2} "*node 2 dof 2 has no sp outside load patterns*in pattern 4: give remove sp 2 2 <patternTag>*"
+remove sp 2 2 4
 constraints Transformation; numberer RCM; system UmfPack; test NormUnbalance 1e-8 10
 algorithm Newton; integrator LoadControl 0.1; analysis Static
 assertTrue "analyze after remove sp" {[analyze 1] == 0}
