@@ -430,7 +430,11 @@ std::string WRIContact::singularHint(int wheelNode, bool atCommitted) const {
   if (result_.nPatches > 0) {
     // docs/wri-element.md, "Static stages": without rolling there is no creep, so the contact
     // holds the wheel only along its normals.
-    if (moving_ || opt_.staticRolling || opt_.setup.creep == wri::CreepLaw::None) return "";
+    if (moving_ || opt_.setup.creep == wri::CreepLaw::None) return "";
+    if (opt_.staticRolling)
+      return who() + ": in a static analysis steady-rolling creep (-staticCreep rolling) depends on the wheel's pose and "
+                     "velocities, not on its position along the rail, so nothing of it restrains the longitudinal "
+                     "displacement (dof 1) of wheel node" + node + "; fix or prescribe it (sp) for the static stage";
     return who() + ": in a static analysis the wheel does not roll, so its contact gives no creep forces and "
                    "restrains neither the longitudinal displacement (dof 1) nor the yaw (dof 6) of wheel node" + node +
            "; if nothing else holds them, fix or prescribe them (sp) for the static stage, add a spring, or give "

@@ -120,4 +120,51 @@ pattern Plain 1 1 { load 10 0 0 -1000.0 0 0 0 }
 constraints Plain; numberer RCM; system UmfPack; test NormUnbalance 1e-8 10; algorithm Newton
 integrator LoadControl 1.0; analysis Static
 expectError "gap at the committed state" {analyze 1} "*not in contact with its rail (gap 1 mm)*(at the last committed state)*"
+
+# 6. Rail pads tied to a girder by rigidLink beam, the girder's end nodes (the links' retained
+#    nodes) carrying fix, Transformation: the same answer as the pads tied by very stiff beams.
+#    (OpenSees 3.8 agrees on this model; on a larger one with rails on the pads it does not:
+#    docs/compatibility.md.)
+proc padsOnGirder {tie} {
+  wipe
+  model BasicBuilder -ndm 3 -ndf 6
+  geomTransf Linear 1 0 0 1
+  geomTransf Linear 9 1 0 0
+  for {set i 0} {$i <= 10} {incr i} { node [expr {100 + $i}] [expr {2.0 * $i}] 0.0 -0.4 }
+  fix 100 1 1 1 1 0 0; fix 110 0 1 1 1 0 0
+  for {set i 0} {$i < 10} {incr i} {
+    element elasticBeamColumn [expr {100 + $i}] [expr {100 + $i}] [expr {101 + $i}] 2.5 3.45e10 1.44e10 1.2 1.1 4.0 1
+  }
+  uniaxialMaterial Elastic 1 1.0e8
+  uniaxialMaterial Elastic 2 1.0e9
+  uniaxialMaterial Elastic 3 1.0e5
+  foreach side {1 -1} base {200 300} {
+    for {set i 0} {$i <= 10} {incr i} {
+      node [expr {$base + $i}] [expr {2.0 * $i}] [expr {$side * 0.75}] -0.2
+      node [expr {$base + 50 + $i}] [expr {2.0 * $i}] [expr {$side * 0.75}] 0.0
+      fix [expr {$base + 50 + $i}] 0 0 0 1 1 1
+      if {$tie eq "rigidLink"} {
+        rigidLink beam [expr {100 + $i}] [expr {$base + $i}]
+      } else {
+        element elasticBeamColumn [expr {1000 + $base + $i}] [expr {100 + $i}] [expr {$base + $i}] 1.0 2.0e11 8.0e10 1.0 1.0 1.0 9
+      }
+      element twoNodeLink [expr {$base + $i}] [expr {$base + $i}] [expr {$base + 50 + $i}] -mat 2 2 1 -dir 1 2 3 -orient 0 0 1 1 0 0
+    }
+  }
+  timeSeries Linear 1
+  pattern Plain 1 1 { load 253 0 0 -5.0e4 0 0 0; load 353 0 0 -5.0e4 0 0 0; load 258 2.0e3 0 -3.0e4 0 0 0 }
+  constraints Transformation; numberer RCM; system UmfPack
+  test NormDispIncr 1e-14 10; algorithm Newton; integrator LoadControl 1.0
+  analysis Static
+  if {[analyze 1] != 0} { error "pads on girder ($tie) failed" }
+  return [list [nodeDisp 105 3] [nodeDisp 100 5] [nodeDisp 110 1] [nodeDisp 253 3]]
+}
+set rl [padsOnGirder rigidLink]
+set arms [padsOnGirder arms]
+puts "pads on a girder with fixed ends: rigidLink $rl, stiff arms $arms"
+foreach a [lrange $rl 0 2] b [lrange $arms 0 2] q {"mid-span uz" "end ry" "end ux"} {
+  assertClose "rigidLink on a fixed retained node = stiff arms: $q" $a $b 1e-9
+}
+# the pad itself moves by the arms' own flexibility too (EA/L of the stiff beams): 1e-4 of it
+assertClose "rigidLink on a fixed retained node = stiff arms: pad uz" [lindex $rl 3] [lindex $arms 3] 2e-4
 done
