@@ -120,6 +120,17 @@ pattern Plain 1 1 { load 10 0 0 -1000.0 0 0 0 }
 constraints Plain; numberer RCM; system UmfPack; test NormUnbalance 1e-8 10; algorithm Newton
 integrator LoadControl 1.0; analysis Static
 expectError "gap at the committed state" {analyze 1} "*not in contact with its rail (gap 1 mm)*(at the last committed state)*"
+# 10 um into the rail and pulled up by more than the contact holds: the first iterate lifts off.
+wipe
+model BasicBuilder -ndm 3 -ndf 6
+node 1 0.0 0.75 0.0; node 2 1.0 0.75 0.0; fix 1 1 1 1 1 1 1; fix 2 1 1 1 1 1 1
+node 10 0.4 0.75 [expr {0.45 - 1.0e-5}]; fix 10 1 1 0 1 1 1
+element WRI 1 10 -rail 1 2 -v 0 -side left -wheel conical 0.0 -railProfile circle 0.3 -cant 0 -r0 0.45 -datum nodes
+timeSeries Linear 1
+pattern Plain 1 1 { load 10 0 0 2.0e4 0 0 0 }
+constraints Plain; numberer RCM; system UmfPack; test NormUnbalance 1e-8 10; algorithm Newton
+integrator LoadControl 1.0; analysis Static
+expectError "gap at an iterate" {analyze 1} "*not in contact with its rail (gap 0.0427 mm)*(at the Newton iterate that was factorised*"
 
 # 6. Rail pads tied to a girder by rigidLink beam, the girder's end nodes (the links' retained
 #    nodes) carrying fix, Transformation: the same answer as the pads tied by very stiff beams.
