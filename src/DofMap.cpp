@@ -20,6 +20,7 @@ const char* mpName(const MPConstraint& mp) {
   switch (mp.kind) {
     case MPConstraint::Kind::RigidBeam: return "rigidLink beam";
     case MPConstraint::Kind::RigidBar: return "rigidLink bar";
+    case MPConstraint::Kind::RigidDiaphragm: return "rigidDiaphragm";
     default: return "equalDOF";
   }
 }

@@ -1,6 +1,7 @@
 // model, node, mass, fix, fixX/Y/Z, equalDOF, rigidLink, geomTransf, uniaxialMaterial,
 // timeSeries, pattern, load, sp, rayleigh: OpenSees syntax (docs/commands.md).
 #include <cmath>
+#include <iostream>
 #include <fstream>
 #include <sstream>
 
@@ -148,6 +149,61 @@ void cmdEqualDOF(Session& s, Args& a) {
   }
   mp.C = Eigen::MatrixXd::Identity(mp.cDofs.size(), mp.cDofs.size());
   setResult(a, s.domain.addMP(std::move(mp)));
+}
+
+/// rigidDiaphragm perpDirn rNode cNode… (OpenSees' RigidDiaphragm, docs/commands.md): one MP per
+/// constrained node, the in-plane rigid motion of the retained node (small rotations).
+void cmdRigidDiaphragm(Session& s, Args& a) {
+  s.requireModel("rigidDiaphragm");
+  const int perp = a.integer("perpDirn (1, 2 or 3: the axis normal to the diaphragm)");
+  // OpenSees warns and adds nothing for another direction: an error here.
+  if (perp < 1 || perp > 3) a.fail("perpDirn: expected 1, 2 or 3 (the axis normal to the diaphragm), got " + std::to_string(perp));
+  const int r = a.integer("retained node tag");
+  Node& rn = requireNode(s, a, r);
+  const bool is3d = s.ndm == 3 && rn.ndf() == 6, is2d = s.ndm == 2 && rn.ndf() == 3;
+  if (!is3d && !is2d) a.fail("retained node " + std::to_string(r) + ": needs ndm 3 / ndf 6 or ndm 2 / ndf 3");
+  if (!a.more()) a.fail("missing constrained node tags");
+  std::vector<int> cs;
+  while (a.more()) cs.push_back(a.integer("constrained node tag"));
+  for (int c : cs) {
+    if (c == r) a.fail("the retained node " + std::to_string(r) + " is in the constrained node list");
+    Node& cn = requireNode(s, a, c);
+    if (cn.ndf() != rn.ndf()) a.fail("node " + std::to_string(c) + " has " + std::to_string(cn.ndf()) + " DOFs, the retained node " + std::to_string(rn.ndf()));
+    const Eigen::Vector3d d = cn.crd() - rn.crd();
+    MPConstraint mp;
+    mp.kind = MPConstraint::Kind::RigidDiaphragm;
+    mp.retained = r;
+    mp.constrained = c;
+    // The axis normal to the plane (0-based) and the offset along it OpenSees warns about.
+    const int n = perp - 1;
+    if (is3d) {
+      // In-plane translations a, b and the rotation about the normal: u_a = u_a,r − d_b θ,
+      // u_b = u_b,r + d_a θ with (a, b) cyclic after the normal.
+      static const int dofs[3][3] = {{1, 2, 3}, {0, 2, 4}, {0, 1, 5}};
+      mp.cDofs = std::vector<int>{dofs[n][0], dofs[n][1], dofs[n][2]};
+      mp.C = Eigen::MatrixXd::Identity(3, 3);
+      if (n == 2) { mp.C(0, 2) = -d[1]; mp.C(1, 2) = d[0]; }
+      if (n == 1) { mp.C(0, 2) = d[2]; mp.C(1, 2) = -d[0]; }
+      if (n == 0) { mp.C(0, 2) = -d[2]; mp.C(1, 2) = d[1]; }
+      if (d[n] != 0.0)
+        std::cerr << "WARNING rigidDiaphragm: constrained node " << c << " is not in the diaphragm's plane through node "
+                  << r << " (offset " << d[n] << " along axis " << perp << "); proceeding, as OpenSees" << std::endl;
+    } else if (n == 2) {
+      mp.cDofs = std::vector<int>{0, 1, 2};
+      mp.C = Eigen::MatrixXd::Identity(3, 3);
+      mp.C(0, 2) = -d[1];
+      mp.C(1, 2) = d[0];
+    } else {
+      // 2D with perpDirn 1 or 2: one translation tied, as OpenSees (perpDirn 1: ux, 2: uy).
+      mp.cDofs = std::vector<int>{n};
+      mp.C = Eigen::MatrixXd::Identity(1, 1);
+      if (d[1 - n] != 0.0)
+        std::cerr << "WARNING rigidDiaphragm: constrained node " << c << " is off the line through node " << r
+                  << " normal to axis " << perp << "; proceeding, as OpenSees" << std::endl;
+    }
+    mp.rDofs = mp.cDofs;
+    s.domain.addMP(std::move(mp));
+  }
 }
 
 void cmdRigidLink(Session& s, Args& a) {
@@ -484,6 +540,7 @@ void registerModelCommands(CommandRegistry& r) {
   r.add("fixZ", [](Session& s, Args& a) { cmdFixCoord(s, a, 2); });
   r.add("equalDOF", cmdEqualDOF);
   r.add("rigidLink", cmdRigidLink);
+  r.add("rigidDiaphragm", cmdRigidDiaphragm);
   r.add("geomTransf", cmdGeomTransf);
   r.add("uniaxialMaterial", cmdUniaxialMaterial);
   r.add("timeSeries", cmdTimeSeries);

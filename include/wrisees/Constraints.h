@@ -19,7 +19,7 @@ struct SPConstraint {
 
 /// u_c[cDofs[i]] = sum_j C(i,j) * u_r[rDofs[j]].
 struct MPConstraint {
-  enum class Kind { EqualDOF, RigidBeam, RigidBar };
+  enum class Kind { EqualDOF, RigidBeam, RigidBar, RigidDiaphragm };
   int tag = 0;
   int retained = 0;
   int constrained = 0;

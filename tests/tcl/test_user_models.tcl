@@ -178,4 +178,13 @@ foreach a [lrange $rl 0 2] b [lrange $arms 0 2] q {"mid-span uz" "end ry" "end u
 }
 # the pad itself moves by the arms' own flexibility too (EA/L of the stiff beams): 1e-4 of it
 assertClose "rigidLink on a fixed retained node = stiff arms: pad uz" [lindex $rl 3] [lindex $arms 3] 2e-4
+# 7. rigidDiaphragm (compared with OpenSees in tests/corpus/frame3d_rigid_diaphragms.tcl): its
+#    bad input is an error naming the argument (OpenSees warns and adds nothing).
+wipe
+model BasicBuilder -ndm 3 -ndf 6
+node 1 0 0 3; node 2 4 0 3; node 3 0 4 3
+expectError "rigidDiaphragm perpDirn 4" {rigidDiaphragm 4 1 2 3} "*rigidDiaphragm: perpDirn: expected 1, 2 or 3*got 4*"
+expectError "rigidDiaphragm retained in the list" {rigidDiaphragm 3 1 2 1} "*rigidDiaphragm: the retained node 1 is in the constrained node list*"
+expectError "rigidDiaphragm no constrained nodes" {rigidDiaphragm 3 1} "*rigidDiaphragm: missing constrained node tags*"
+expectError "rigidDiaphragm unknown node" {rigidDiaphragm 3 1 2 9} "*rigidDiaphragm*9*"
 done
