@@ -28,9 +28,16 @@ void cmdConstraints(Session& s, Args& a) {
     h.alphaMP = a.number("alphaMP");
     if (h.alphaSP <= 0 || h.alphaMP <= 0) a.fail("the penalty factors must be > 0");
   } else if (type == "Lagrange") {
-    a.fail("Lagrange is not supported; use Transformation (exact) or Penalty");
+    // docs/commands.md: the constraints are met exactly by elimination (the Transformation
+    // method), which is the solution Lagrange multipliers give; OpenSees' multiplier scales
+    // only condition its saddle-point system, so they are checked and kept out of the answer.
+    h.type = HandlerType::Transformation;
+    if (a.more()) {
+      const double alphaS = a.number("alphaS"), alphaM = a.more() ? a.number("alphaM") : 1.0;
+      if (!(alphaS > 0) || !(alphaM > 0)) a.fail("the multiplier scale factors alphaS, alphaM must be > 0");
+    }
   } else {
-    a.fail("unknown handler '" + type + "'; expected Plain, Transformation or Penalty");
+    a.fail("unknown handler '" + type + "'; expected Plain, Transformation, Penalty or Lagrange");
   }
   noMore(a);
   if (s.analysis)
