@@ -10,14 +10,65 @@ set title [expr {$argc > 1 ? [lindex $argv 1] : $dir}]
 set runIn [expr {$argc > 2 ? [lindex $argv 2] : 5.0}]
 if {![string is double -strict $runIn] || $runIn < 0} { error "safety_report.tcl: runIn must be a distance >= 0 in m, got '$runIn'" }
 if {![file isfile $dir/run_info.tcl]} { error "safety_report.tcl: '$dir' holds no run_info.tcl (not an ml95.tcl output folder)" }
-set f [open $dir/run_info.tcl]; set info [read $f]; close $f
+source [file join [file dirname [info script]] .. common records.tcl]
+
+# A Tcl dict file (run_info.tcl, run_summary.tcl) with the given keys; an error names the file
+# and what is wrong, never a bare Tcl error.
+proc readDictFile {file keys} {
+  set f [open $file]; set text [string trim [read $f]]; close $f
+  if {$text eq ""} { error "safety_report.tcl: $file is empty" }
+  if {[catch {dict size $text}]} { error "safety_report.tcl: $file is not a complete key-value list (truncated?)" }
+  foreach k $keys {
+    if {![dict exists $text $k]} { error "safety_report.tcl: $file has no '$k'" }
+  }
+  return $text
+}
+proc finiteNumber {x} { expr {[string is double -strict $x] && $x == $x && abs($x) < Inf} }
+set info [readDictFile $dir/run_info.tcl {speed mu staticLoads wheels flangeAngle dt irregularity tangent}]
 dict with info {}
+foreach {key lo} {speed 0 dt 0 mu 0} {
+  set v [set $key]
+  if {![finiteNumber $v] || $v <= $lo} { error "safety_report.tcl: $dir/run_info.tcl: $key must be a finite number > $lo, got '$v'" }
+}
+if {[llength $staticLoads] != 8 || [llength $wheels] != 8} {
+  error "safety_report.tcl: $dir/run_info.tcl: staticLoads and wheels need 8 entries (the ML95's wheels), got [llength $staticLoads] and [llength $wheels]"
+}
+foreach q $staticLoads {
+  if {![finiteNumber $q] || $q <= 0} { error "safety_report.tcl: $dir/run_info.tcl: staticLoads must be finite wheel loads > 0, got '$q'" }
+}
+if {![finiteNumber $flangeAngle] || $flangeAngle <= 0 || $flangeAngle >= acos(-1) / 2} {
+  error "safety_report.tcl: $dir/run_info.tcl: flangeAngle must be an angle in (0, pi/2) rad, got '$flangeAngle'"
+}
+# Did the run reach its end? ml95.tcl writes run_summary.tcl last; a run that stopped early says
+# so there, a killed one has none. A verdict over such a run is marked INCOMPLETE in every row.
+set incomplete ""
+if {![file isfile $dir/run_summary.tcl]} {
+  set incomplete "no run_summary.tcl: the run did not reach its end (killed, or still running)"
+} else {
+  set summary [readDictFile $dir/run_summary.tcl {steps requested failedStep}]
+  if {[dict get $summary failedStep] != 0} {
+    set incomplete "the run stopped: step [dict get $summary failedStep] of [dict get $summary requested] did not converge"
+  } elseif {[dict get $summary steps] < [dict get $summary requested]} {
+    set incomplete "the run did [dict get $summary steps] of [dict get $summary requested] steps"
+  }
+}
 set pi [expr {acos(-1)}]
 
-source [file join [file dirname [info script]] .. common records.tcl]
+# The rows of a recorder file, every value a finite number and every row as wide as the first.
 proc needRows {file} {
   if {![file isfile $file]} { error "safety_report.tcl: missing $file" }
-  return [readRows $file]
+  set rows [readRows $file]
+  if {[llength $rows] == 0} { error "safety_report.tcl: $file has no rows" }
+  set width [llength [lindex $rows 0]]
+  set line 0
+  foreach r $rows {
+    incr line
+    if {[llength $r] != $width} { error "safety_report.tcl: $file row $line has [llength $r] values, the first row $width" }
+    foreach v $r {
+      if {![finiteNumber $v]} { error "safety_report.tcl: $file row $line: '$v' is not a finite number" }
+    }
+  }
+  return $rows
 }
 # Rows at the whole steps only (a sub-stepped retry also records its sub-step times), after the
 # run-in.
@@ -107,22 +158,36 @@ proc sperling {xs dt dir} {
   }
   return [expr {$s > 0 ? 0.896 * $s ** 0.1 : 0.0}]
 }
-proc pf {ok} { return [expr {$ok ? "pass" : "**FAIL**"}] }
+# The verdict of a row: over an incomplete run (or a record too short for the row) no pass/fail.
+proc pf {ok {short ""}} {
+  global incomplete
+  if {$incomplete ne ""} { return "**INCOMPLETE**" }
+  if {$short ne ""} { return "**INCOMPLETE** ($short)" }
+  return [expr {$ok ? "pass" : "**FAIL**"}]
+}
 
 set qp [onSteps [needRows $dir/QP.out] $dt]
 set wf [onSteps [needRows $dir/wheel_force.out] $dt]
 set acc [onSteps [needRows $dir/car_accel.out] $dt]
 set deck [onSteps [needRows $dir/deck_accel.out] $dt]
 set n [llength $qp]
-if {$n < 10} { error "safety_report.tcl: only $n recorded steps in $dir" }
+if {$n < 10} { error "safety_report.tcl: only $n recorded steps in $dir after the run-in" }
+if {[llength [lindex $deck 0]] < 2} { error "safety_report.tcl: $dir/deck_accel.out has no span columns (only the time)" }
 set win [expr {max(1, int(round(2.0 / ($speed * $dt))))}]
+# A record shorter than the 2 m window has no 2 m mean: those rows say so instead of a verdict.
+set shortRecord ""
+if {$n < $win} { set shortRecord "record [format %.2f [expr {$n * $dt * $speed}]] m < the 2 m window" }
 set step [expr {max(1, int(round(0.5 / ($speed * $dt))))}]
 set tanB [expr {tan($flangeAngle)}]
 set nadal [expr {($tanB - $mu) / (1 + $mu * $tanB)}]
 
 set md [open $dir/safety.md w]
 puts $md "# Running safety, comfort and deck: $title\n"
-puts $md "Run: $tangent, [format %g $speed] m/s, $n steps of [format %g $dt] s evaluated ([format %.1f [expr {$n * $dt * $speed}]] m after a run-in of [format %g $runIn] m), μ = $mu, irregularity [expr {$irregularity eq "" ? "none" : "`[file tail $irregularity]`"}]. Definitions, sources and what is simplified: docs/safety.md. Sliding means: 2 m in 0.5 m steps ($win and $step samples at this speed). Records this short give maxima, not EN 14363's percentiles over 100 m+ sections.\n"
+if {$incomplete ne ""} {
+  puts $md "**INCOMPLETE RUN — no verdict.** [string toupper [string index $incomplete 0]][string range $incomplete 1 end]. The values below are those of the steps recorded before it ended; every verdict is marked INCOMPLETE.\n"
+}
+set ran [expr {[info exists summary] ? "; the run did [dict get $summary steps] of [dict get $summary requested] steps" : "; no run_summary.tcl"}]
+puts $md "Run: $tangent, [format %g $speed] m/s, $n steps of [format %g $dt] s evaluated$ran ([format %.1f [expr {$n * $dt * $speed}]] m after a run-in of [format %g $runIn] m), μ = $mu, irregularity [expr {$irregularity eq "" ? "none" : "`[file tail $irregularity]`"}]. Definitions, sources and what is simplified: docs/safety.md. Sliding means: 2 m in 0.5 m steps ($win and $step samples at this speed). Records this short give maxima, not EN 14363's percentiles over 100 m+ sections.\n"
 puts $md "| quantity | wheel / wheelset | value | limit | verdict |\n|---|---|---|---|---|"
 set data [open $dir/safety_yq.dat w]
 set worstYQ 0.0
@@ -135,7 +200,7 @@ for {set w 0} {$w < 8} {incr w} {
   set yqPeak [tcl::mathfunc::max {*}[lmap v $yq {expr {abs($v)}}]]
   set unload [tcl::mathfunc::max {*}[lmap p $P {expr {(double($q0) - $p) / $q0}}]]
   set worstYQ [expr {max($worstYQ, $yqMean)}]
-  puts $md "| Y/Q, 2 m mean | $name | [format %.3f $yqMean] (peak [format %.3f $yqPeak]) | 0.8 (EN 14363); Nadal [format %.3f $nadal] | [pf [expr {$yqMean <= min(0.8, $nadal)}]] |"
+  puts $md "| Y/Q, 2 m mean | $name | [format %.3f $yqMean] (peak [format %.3f $yqPeak]) | 0.8 (EN 14363); Nadal [format %.3f $nadal] | [pf [expr {$yqMean <= min(0.8, $nadal)}] $shortRecord] |"
   puts $md "| ΔQ/Q₀ (unloading) | $name | [format %.3f $unload] (Q₀ [format %.0f $q0] N) | 0.6 | [pf [expr {$unload <= 0.6}]] |"
 }
 # the Y/Q histories of wheelset 1 for the plot
@@ -147,7 +212,7 @@ for {set k 0} {$k < 4} {incr k} {
   lassign [slidingMeanMax $sy $win $step] syMean
   set axle [expr {([lindex $staticLoads [expr {2 * $k}]] + [lindex $staticLoads [expr {2 * $k + 1}]]) / 1000.0}]
   set lim [expr {10.0 + $axle / 3.0}]
-  puts $md "| track shift force ΣY, 2 m mean | wheelset [expr {$k + 1}] | [format %.2f [expr {$syMean / 1000}]] kN | α(10 + 2Q₀/3) = [format %.2f $lim] kN (α = 1, 2Q₀ = [format %.1f $axle] kN) | [pf [expr {$syMean / 1000 <= $lim}]] |"
+  puts $md "| track shift force ΣY, 2 m mean | wheelset [expr {$k + 1}] | [format %.2f [expr {$syMean / 1000}]] kN | α(10 + 2Q₀/3) = [format %.2f $lim] kN (α = 1, 2Q₀ = [format %.1f $axle] kN) | [pf [expr {$syMean / 1000 <= $lim}] $shortRecord] |"
 }
 set ay [lmap r $acc {lindex $r 1}]
 set az [lmap r $acc {lindex $r 2}]
@@ -189,4 +254,8 @@ if {[auto_execok gnuplot] ne ""} {
   puts $md "\n!\[safety\](safety.png)"
 }
 close $md
+if {$incomplete ne ""} {
+  puts stderr "safety_report: $dir/safety.md written, INCOMPLETE: $incomplete"
+  exit 3
+}
 puts "safety_report: $dir/safety.md (worst Y/Q 2 m mean [format %.3f $worstYQ], car body b_v [format %.3f $azPeak] m/s², Wz [format %.2f $wzV] / [format %.2f $wzL])"
