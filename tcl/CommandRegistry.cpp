@@ -62,6 +62,7 @@ CommandRegistry& theRegistry() {
     registerWRICommands(r);
     registerBPTSCommands(r);
     registerTrackCommands(r);
+    registerSignalCommands(r);
     filled = true;
   }
   return r;

@@ -38,6 +38,7 @@ void registerAnalysisCommands(CommandRegistry& r);
 void registerOutputCommands(CommandRegistry& r);
 void registerWRICommands(CommandRegistry& r);
 void registerBPTSCommands(CommandRegistry& r);
+void registerSignalCommands(CommandRegistry& r);
 void registerTrackCommands(CommandRegistry& r);
 
 CommandRegistry& commandRegistry();

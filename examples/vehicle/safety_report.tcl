@@ -101,42 +101,11 @@ proc slidingMeanMax {xs win step} {
   }
   return [list $best $at]
 }
-# Discrete Fourier coefficients X_k, k = 0..kmax, of xs (direct sums; kmax is small).
-proc dft {xs kmax} {
-  global pi
-  set n [llength $xs]
-  set out {}
-  for {set k 0} {$k <= $kmax} {incr k} {
-    set re 0.0; set im 0.0
-    set w [expr {2 * $pi * $k / $n}]
-    set i 0
-    foreach x $xs {
-      set re [expr {$re + $x * cos($w * $i)}]
-      set im [expr {$im - $x * sin($w * $i)}]
-      incr i
-    }
-    lappend out [list $re $im]
-  }
-  return $out
-}
+# Spectra by FFT (wrisees' signalDFT / signalLowPass, include/wrisees/Spectrum.h): the direct
+# sums in Tcl took ~9 min for a 30 s record.
+proc dft {xs kmax} { signalDFT $xs $kmax }
 # Low-pass by truncating the DFT above fc (the record's own spectrum, no phase shift).
-proc lowPass {xs dt fc} {
-  global pi
-  set n [llength $xs]
-  set kmax [expr {int(floor($fc * $n * $dt))}]
-  set X [dft $xs $kmax]
-  set out {}
-  for {set i 0} {$i < $n} {incr i} {
-    set v [expr {[lindex $X 0 0] / $n}]
-    for {set k 1} {$k <= $kmax} {incr k} {
-      lassign [lindex $X $k] re im
-      set a [expr {2 * $pi * $k * $i / $n}]
-      set v [expr {$v + 2.0 / $n * ($re * cos($a) - $im * sin($a))}]
-    }
-    lappend out $v
-  }
-  return $out
-}
+proc lowPass {xs dt fc} { signalLowPass $xs $dt $fc }
 # Sperling's ride index: Wz = 0.896 (sum_k A_k^3 F(f_k) / f_k)^0.1, A_k the amplitude of the
 # line at f_k in cm/s^2, 0.5-30 Hz (docs/safety.md).
 proc sperling {xs dt dir} {
