@@ -1,5 +1,9 @@
 #include "NumberRows.h"
 
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -30,13 +34,15 @@ std::vector<NumberRow> readNumberRows(const std::string& path, const std::string
     row.line = lineNo;
     std::string tok;
     while (ss >> tok) {
-      std::size_t used = 0;
-      double v = 0;
-      try {
-        v = std::stod(tok, &used);
-      } catch (...) {
-        used = 0;
-      }
+      // strtod, not stod: stod refuses an underflow (1e-310, a subnormal, is a number), and an
+      // overflow (1e999) gets its own message.
+      errno = 0;
+      char* end = nullptr;
+      const double v = std::strtod(tok.c_str(), &end);
+      const std::size_t used = static_cast<std::size_t>(end - tok.c_str());
+      if (used == tok.size() && used > 0 && errno == ERANGE && std::fabs(v) == HUGE_VAL)
+        throw std::invalid_argument(what + " '" + path + "' line " + std::to_string(lineNo) + ": '" + tok +
+                                    "' is beyond the range of a double");
       if (used != tok.size() || used == 0) {
         if (allowHeader && rows.empty() && row.values.empty()) break;  // a header line
         throw std::invalid_argument(what + " '" + path + "' line " + std::to_string(lineNo) + ": '" + tok +

@@ -2,28 +2,63 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "NumberRows.h"
 
 namespace wri {
 
-RailIrregularity::RailIrregularity(std::vector<double> x, std::vector<double> z, std::vector<double> y) {
+RailIrregularity::RailIrregularity(std::vector<double> x, std::vector<double> z, std::vector<double> y,
+                                   const std::vector<int>& lines) {
   const std::size_t n = x.size();
+  auto at = [&](std::size_t i) {
+    return i < lines.size() ? "line " + std::to_string(lines[i]) : "point " + std::to_string(i + 1);
+  };
   if (z.size() != n || y.size() != n) throw std::invalid_argument("x, z and y differ in length");
   if (n != 2 && n < 4)
     throw std::invalid_argument("needs at least 4 points (or 2: a straight line), got " + std::to_string(n));
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(x[i]) || !std::isfinite(z[i]) || !std::isfinite(y[i]))
-      throw std::invalid_argument("point " + std::to_string(i + 1) + " is not a finite number");
+      throw std::invalid_argument(at(i) + " is not a finite number");
     if (i > 0 && !(x[i] > x[i - 1]))
-      throw std::invalid_argument("x must increase strictly: point " + std::to_string(i + 1) + " (x = " +
+      throw std::invalid_argument("x must increase strictly: " + at(i) + " (x = " +
                                   std::to_string(x[i]) + ") does not follow x = " + std::to_string(x[i - 1]));
     maxAbs_ = std::max({maxAbs_, std::fabs(z[i]), std::fabs(y[i])});
   }
   if (maxAbs_ > kMaxIrregularity)
     throw std::invalid_argument("a deviation of " + std::to_string(maxAbs_) + " m is more than " +
                                 std::to_string(kMaxIrregularity) + " m: the file must be in metres");
+  // docs/irregularity.md, "Files": what a wheel can follow and a C2 spline can represent.
+  char msg[360];
+  // Slopes first (a step shows as one), then the polygon's curvature at the inner points.
+  for (int pass = 0; pass < 2; ++pass)
+    for (std::size_t i = 1; i < n; ++i) {
+      const double h = x[i] - x[i - 1];
+      for (int c = 0; c < 2; ++c) {
+        const std::vector<double>& v = c == 0 ? z : y;
+        const double slope = (v[i] - v[i - 1]) / h;
+        if (pass == 0 && std::fabs(slope) > kMaxIrregularitySlope) {
+          std::snprintf(msg, sizeof msg,
+                        "%s: %s changes by %.3g mm over %.3g mm (x = %.6g to %.6g m), a slope of %.3g, more than %.2g: "
+                        "no track a wheel follows (a step?), and a spline through it would swing far past the data",
+                        at(i).c_str(), c == 0 ? "z" : "y", 1e3 * (v[i] - v[i - 1]), 1e3 * h, x[i - 1], x[i], slope,
+                        kMaxIrregularitySlope);
+          throw std::invalid_argument(msg);
+        }
+        if (pass == 1 && i + 1 < n) {
+          const double h1 = x[i + 1] - x[i];
+          const double kappa = 2.0 * ((v[i + 1] - v[i]) / h1 - slope) / (h + h1);
+          if (std::fabs(kappa) > kMaxIrregularityCurvature) {
+            std::snprintf(msg, sizeof msg,
+                          "%s: %s bends with a curvature of %.3g 1/m (a radius of %.3g m) at x = %.6g m, more than %.2g "
+                          "1/m: a wheel bridges a kink that sharp, which an offset of the running surface does not model",
+                          at(i).c_str(), c == 0 ? "z" : "y", kappa, 1.0 / std::fabs(kappa), x[i], kMaxIrregularityCurvature);
+            throw std::invalid_argument(msg);
+          }
+        }
+      }
+    }
   x0_ = x.front();
   x1_ = x.back();
   if (n == 2) {
@@ -59,6 +94,7 @@ RailIrregularity::Value RailIrregularity::eval(double x) const {
 
 std::shared_ptr<RailIrregularity> loadIrregularityFile(const std::string& path) {
   std::vector<double> x, z, y;
+  std::vector<int> lines;
   std::size_t columns = 0;
   for (const NumberRow& row : readNumberRows(path, "irregularity file", false)) {
     const std::vector<double>& v = row.values;
@@ -77,9 +113,10 @@ std::shared_ptr<RailIrregularity> loadIrregularityFile(const std::string& path) 
     x.push_back(v[0]);
     z.push_back(v[1]);
     y.push_back(v[2]);
+    lines.push_back(row.line);
   }
   try {
-    return std::make_shared<RailIrregularity>(std::move(x), std::move(z), std::move(y));
+    return std::make_shared<RailIrregularity>(std::move(x), std::move(z), std::move(y), lines);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument("irregularity file '" + path + "': " + e.what());
   }

@@ -11,13 +11,22 @@ namespace wri {
 
 /// Largest deviation accepted [m]: a file with more is most likely in millimetres.
 constexpr double kMaxIrregularity = 0.05;
+/// Largest slope |dz/dx|, |dy/dx| between consecutive points, and largest curvature of the
+/// polygon through them [1/m] (a radius of 0.5 m, about a wheel's): the contact takes an
+/// irregularity as an offset of a level running surface (docs/contact-theory.md §2.1), right for
+/// the small slopes of real track (EN 13848 tolerances stay below 1 %); a step or kink beyond
+/// these is no track a wheel follows, and a C2 spline through it swings far past the data.
+constexpr double kMaxIrregularitySlope = 0.05;
+constexpr double kMaxIrregularityCurvature = 2.0;
 
 class RailIrregularity {
  public:
   /// x strictly increasing [m]; z (up) and y (global +y) deviations [m]. Two points: a
   /// straight line; four or more: cubic splines (end curvature from the last three points).
-  /// Throws std::invalid_argument naming the point for anything else.
-  RailIrregularity(std::vector<double> x, std::vector<double> z, std::vector<double> y);
+  /// Throws std::invalid_argument naming the point (its file line when `lines` gives them) for
+  /// anything else, slopes and curvatures beyond the limits above included.
+  RailIrregularity(std::vector<double> x, std::vector<double> z, std::vector<double> y,
+                   const std::vector<int>& lines = {});
 
   struct Value {
     double z = 0, z1 = 0, z2 = 0;  ///< vertical deviation and its x-derivatives

@@ -1,5 +1,10 @@
 #include "TrackSpectra.h"
 
+#include <cerrno>
+#include <cstdlib>
+
+#include "RailIrregularity.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -135,10 +140,15 @@ IrregularityRequest parseIrregularityRequest(const std::vector<std::string>& w) 
       r.lambdaMin = number(w, i, "-lambda min");
       r.lambdaMax = number(w, i, "-lambda max");
     } else if (f == "-seed") {
-      const double s = number(w, i, "-seed");
-      if (s < 0 || s != std::floor(s) || s > 9.007199254740992e15)
-        throw std::invalid_argument("-seed: expected a non-negative integer");
-      r.seed = static_cast<std::uint64_t>(s);
+      // A 64-bit integer, parsed exactly (through a double, 2^53 + 1 became 2^53).
+      if (i + 1 >= w.size()) throw std::invalid_argument("-seed: missing value");
+      const std::string& v = w[++i];
+      const bool digits = !v.empty() && v.size() <= 20 && v.find_first_not_of("0123456789") == std::string::npos;
+      errno = 0;
+      const unsigned long long seed = digits ? std::strtoull(v.c_str(), nullptr, 10) : 0;
+      if (!digits || errno == ERANGE)
+        throw std::invalid_argument("-seed: expected an integer from 0 to 18446744073709551615, got '" + v + "'");
+      r.seed = static_cast<std::uint64_t>(seed);
     } else if (f == "-terms") {
       const double n = number(w, i, "-terms");
       if (n != std::floor(n) || n < 10 || n > 1e6)
@@ -164,6 +174,16 @@ IrregularityRequest parseIrregularityRequest(const std::vector<std::string>& w) 
   if (r.lambdaMin < 4 * r.dx)
     throw std::invalid_argument("-lambda min " + std::to_string(r.lambdaMin) + " m is shorter than 4 -dx (" +
                                 std::to_string(4 * r.dx) + " m): the file could not resolve it");
+  // The synthesis costs (points x terms x 4) sums; a request of hours is refused, not run.
+  const double points = std::floor(r.length / r.dx + 1e-9) + 1, work = points * r.terms;
+  if (work > kMaxSynthesisWork) {
+    char msg[300];
+    std::snprintf(msg, sizeof msg,
+                  "%.3g points x %d terms = %.3g sums per component, more than %.3g (about a minute here): give fewer "
+                  "-terms (a few thousand resolve any spectrum) or a shorter -length",
+                  points, r.terms, work, kMaxSynthesisWork);
+    throw std::invalid_argument(msg);
+  }
   return r;
 }
 
@@ -200,6 +220,14 @@ IrregularitySample synthesize(const IrregularityRequest& r) {
       }
     }
   }
+  bool any = false;
+  for (int c = 0; c < 4 && !any; ++c)
+    for (double v : s.r[c])
+      if (v != 0.0) { any = true; break; }
+  if (!any)
+    throw std::invalid_argument("-psd " + r.psd.name + ": the spectrum is zero at every wavelength from " +
+                                std::to_string(r.lambdaMin) + " to " + std::to_string(r.lambdaMax) +
+                                " m (a table outside the -lambda band?): the track would be perfectly smooth");
   s.zL.resize(n);
   s.zR.resize(n);
   s.yL.resize(n);
@@ -238,6 +266,18 @@ std::array<std::string, 2> writeIrregularityFiles(const IrregularityRequest& r, 
     const auto& y = side == 0 ? s.yL : s.yR;
     for (std::size_t i = 0; i < s.x.size(); ++i) std::fprintf(f, "%.6f %.9e %.9e\n", s.x[i], z[i], y[i]);
     if (std::fclose(f) != 0) throw std::invalid_argument("-out: error writing '" + paths[side] + "'");
+  }
+  // What the element cannot read is not left behind as if it were a track: read the files back
+  // with the element's own reader (x to 1 um, -x0 1e17 leaves no distinct x; deviations and
+  // slopes within its limits, docs/irregularity.md).
+  for (const std::string& p : paths) {
+    try {
+      loadIrregularityFile(p);
+    } catch (const std::invalid_argument& e) {
+      for (const std::string& q : paths) std::remove(q.c_str());
+      throw std::invalid_argument(std::string("the generated track is not one the WRI element can use (files removed): ") +
+                                  e.what());
+    }
   }
   return paths;
 }

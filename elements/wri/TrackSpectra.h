@@ -30,6 +30,9 @@ TrackPSD namedPSD(const std::string& name);
 /// A PSD table file: rows `Omega Sv Sa Sc Sg` (rad/m, m^2/(rad/m)), Omega increasing, S >= 0.
 TrackPSD tablePSD(const std::string& path);
 
+/// Largest points x terms a synthesis takes (each a few flops per component: ~a minute here).
+constexpr double kMaxSynthesisWork = 1e10;
+
 struct IrregularityRequest {
   TrackPSD psd;
   double x0 = 0.0, length = 0.0, dx = 0.25;  ///< [m]

@@ -72,8 +72,11 @@ proc wri {file} {
   element WRI 1 10 -rail 1 2 -v 2.0 -side left -wheel conical 0.0 -cant 0 -r0 0.45 -railProfile circle 0.3 -irregularity $file
 }
 foreach {name text pattern} {
-  unsorted "0 0 0\n2 0 0\n1 0 0\n3 0 0\n" "*-irregularity: irregularity file '*': x must increase strictly: point 3 (x = 1.0*"
-  nan "0 0 0\n1 nan 0\n2 0 0\n3 0 0\n" "*-irregularity: irregularity file '*': point 2 is not a finite number*"
+  unsorted "0 0 0\n2 0 0\n1 0 0\n3 0 0\n" "*-irregularity: irregularity file '*': x must increase strictly: line 3 (x = 1.0*"
+  nan "0 0 0\n1 nan 0\n2 0 0\n3 0 0\n" "*-irregularity: irregularity file '*': line 2 is not a finite number*"
+  step "0 0 0\n1 0 0\n1.001 0.04 0\n2 0.04 0\n3 0.04 0\n" "*-irregularity: irregularity file '*': line 3: z changes by 40 mm over 1 mm (x = 1 to 1.001 m), a slope of 40, more than 0.05*a spline through it would swing*"
+  kink "0 0 0\n0.58 0 0\n0.6 0 0.0008\n0.62 0 0\n1.2 0 0\n" "*-irregularity: irregularity file '*': line 3: y bends with a curvature of -4 1/m (a radius of 0.25 m) at x = 0.6 m, more than 2 1/m*"
+  huge "0 0 0\n1 1e999 0\n2 0 0\n3 0 0\n" "*-irregularity: irregularity file '*' line 2: '1e999' is beyond the range of a double*"
   few "0 0 0\n1 0 0\n2 0 0\n" "*-irregularity: *needs at least 4 points (or 2: a straight line), got 3*"
   mm "0 0 0\n1 1.5 0\n2 0 0\n3 0 0\n" "*-irregularity: *a deviation of 1.5* m is more than 0.05* m: the file must be in metres*"
   columns "0 0\n1 0\n" "*-irregularity: *line 1: expected 3 columns (x z y) or 4 (x z y 0), got 2*"
@@ -81,6 +84,15 @@ foreach {name text pattern} {
   set f [open $::outDir/irr_$name.txt w]; puts -nonewline $f [subst -nocommands -novariables $text]; close $f
   expectError "irregularity file: $name" {wri $::outDir/irr_$name.txt} $pattern
 }
+# A subnormal is a number; a constant 6 mm offset is legal data (the datum follows the rail's
+# surface at the start station, docs/wri-element.md "Vertical datum"), not a placement error.
+set f [open $::outDir/irr_sub.txt w]; puts $f "0 0 0\n1 1e-310 0\n2 0 0\n3 0 0"; close $f
+wri $::outDir/irr_sub.txt
+assertClose "subnormal accepted: no shift" [lindex [eleResponse 1 datum] 0] 0.0 0 1e-15
+set f [open $::outDir/irr_6mm.txt w]; puts $f "0 0.006 0\n10 0.006 0\n20 0.006 0\n30 0.006 0"; close $f
+wri $::outDir/irr_6mm.txt
+assertClose "constant 6 mm offset: the seat follows the surface" [lindex [eleResponse 1 datum] 0] -0.006 1e-9
+assertClose "constant 6 mm offset: the placement is nominal" [lindex [eleResponse 1 datum] 1] 0.0 0 0
 # --- generator ---
 set gen [trackIrregularity -psd germanLow -length 60 -dx 0.25 -lambda 2 50 -seed 3 -out $::outDir/gen_tcl]
 assertTrue "generator result" {[dict get $gen points] == 241 && [llength [dict get $gen files]] == 2}
@@ -118,5 +130,26 @@ expectError "generator: no length" {trackIrregularity -psd fra5 -out $::outDir/x
 expectError "generator: band below the step" {trackIrregularity -psd fra5 -length 10 -dx 1 -lambda 1 20 -out $::outDir/x} \
     "*-lambda min 1.0* m is shorter than 4 -dx*"
 expectError "generator: unwritable output" {trackIrregularity -psd fra5 -length 10 -out /no/such/dir/x} "*-out: cannot write '/no/such/dir/x.left'*"
+# The generator refuses what the element cannot read (and leaves no files behind).
+expectError "generator: -x0 1e17 (no distinct x)" {trackIrregularity -psd germanLow -length 60 -x0 1e17 -out $::outDir/g_x0} \
+    "*the generated track is not one the WRI element can use (files removed)*x must increase strictly*"
+assertTrue "generator: no file left after a refusal" {![file exists $::outDir/g_x0.left] && ![file exists $::outDir/g_x0.right]}
+expectError "generator: -length 0.5 (3 rows)" {trackIrregularity -psd germanLow -length 0.5 -dx 0.25 -lambda 1 2 -out $::outDir/g_short} \
+    "*not one the WRI element can use*needs at least 4 points*"
+expectError "generator: fra1 up to 5000 m (0.4 m deviations)" {trackIrregularity -psd fra1 -lambda 1 5000 -length 228 -out $::outDir/g_long} \
+    "*not one the WRI element can use*a deviation of 0.3* m is more than 0.05*"
+expectError "generator: cost beyond a minute" {trackIrregularity -psd germanLow -length 1e5 -terms 1e6 -out $::outDir/g_cost} \
+    "*4e+05 points x 1000000 terms = 4e+11 sums per component, more than 1e+10*fewer -terms*"
+# a PSD table whose wavelengths lie outside the band: not an all-zero track
+set f [open $::outDir/psd_off.txt w]; puts $f "100 1e-6 1e-6 1e-6 1e-6\n200 1e-6 1e-6 1e-6 1e-6"; close $f
+expectError "generator: PSD table outside the band" {trackIrregularity -psd file $::outDir/psd_off.txt -length 30 -lambda 1 20 -out $::outDir/g_off} \
+    "*the spectrum is zero at every wavelength from 1.0* to 20.0* m*"
+# seeds are 64-bit integers, parsed exactly: 2^53 and 2^53 + 1 give two tracks
+trackIrregularity -psd germanLow -length 20 -seed 9007199254740992 -out $::outDir/g_s0
+trackIrregularity -psd germanLow -length 20 -seed 9007199254740993 -out $::outDir/g_s1
+assertTrue "generator: seed 2^53 + 1 is its own seed" {[slurp $::outDir/g_s0.left] ne [slurp $::outDir/g_s1.left]}
+trackIrregularity -psd germanLow -length 20 -seed 18446744073709551615 -out $::outDir/g_smax
+expectError "generator: seed 2^64" {trackIrregularity -psd germanLow -length 20 -seed 18446744073709551616 -out $::outDir/g_s2} \
+    "*-seed: expected an integer from 0 to 18446744073709551615, got '18446744073709551616'*"
 expectError "missing irregularity file" {wri $::outDir/no_such_irregularity.txt} "*-irregularity: cannot open irregularity file*no_such_irregularity.txt*"
 done
