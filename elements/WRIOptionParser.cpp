@@ -130,8 +130,16 @@ WRISpec parseWRI(OptionWords& a) {
   double tanGamma = 0, railRadius = 0;
   bool flipY = false, haveTrainAfter = false, haveFallback = false, haveDamping = false;
   std::string bpPath;
+  // A repeated option used to take its last value silently (-mu twice, or a vehicle script's
+  // -wri {-v 10} contradicting its own speed): an error.
+  std::vector<std::string> given;
   while (a.more()) {
     const std::string f = a.str("option");
+    if (!f.empty() && f[0] == '-') {
+      if (std::find(given.begin(), given.end(), f) != given.end())
+        a.fail(f + " is given twice (a second value would silently replace the first)");
+      given.push_back(f);
+    }
     if (f == "-rail") {
       rails = a.integerList("-rail node tags");
     } else if (f == "-v") {
@@ -256,10 +264,14 @@ WRISpec parseWRI(OptionWords& a) {
       if (!(o.perturbStep > 0)) a.fail("-perturbStep must be > 0");
     } else if (f == "-wheelFileDatum") {
       wheelDatum = a.str("-wheelFileDatum (centre or tread)");
+      if (wheelDatum != "centre" && wheelDatum != "tread")
+        a.fail("-wheelFileDatum: expected centre or tread, got '" + wheelDatum + "'");
     } else if (f == "-railFileDatum") {
       railDatum = a.str("-railFileDatum (node or top)");
+      if (railDatum != "node" && railDatum != "top") a.fail("-railFileDatum: expected node or top, got '" + railDatum + "'");
     } else if (f == "-fileUnits") {
       units = a.str("-fileUnits (mm or m)");
+      if (units != "mm" && units != "m") a.fail("-fileUnits: expected mm or m, got '" + units + "'");
     } else if (f == "-bp") {
       bpPath = a.str("-bp network file");
     } else if (f == "-record") {
@@ -320,6 +332,13 @@ WRISpec parseWRI(OptionWords& a) {
   if (o.staticRolling && st.creep == wri::CreepLaw::None)
     a.fail("-staticCreep rolling with -creep none: there are no creep forces to apply");
   if (!haveSide) a.fail("missing -side left|right");
+  // Options for profile files are errors without one (they used to be accepted and ignored).
+  const bool anyFile = !wheelFile.empty() || !railFile.empty();
+  for (const char* opt : {"-fileUnits", "-fileFlipY"})
+    if (!anyFile && std::find(given.begin(), given.end(), opt) != given.end())
+      a.fail(std::string(opt) + " applies to profile files (-wheel file, -railProfile file), which are not given");
+  if (wheelFile.empty() && !wheelDatum.empty()) a.fail("-wheelFileDatum applies to -wheel file, which is not given");
+  if (railFile.empty() && !railDatum.empty()) a.fail("-railFileDatum applies to -railProfile file, which is not given");
   if (wheelKind == "S1002") st.wheel = wri::makeS1002();
   else if (wheelKind == "conical") st.wheel = wri::makeConicalWheel(tanGamma);
   else st.wheel = profileFromFile(a, wheelFile, true, st.r0, st.railTop, units, flipY, wheelDatum);

@@ -407,7 +407,7 @@ void cmdProgress(Session& s, Args& a) {
   while (a.more()) {
     std::string f = a.str("option");
     if (f == "-total") {
-      total = a.integer("-total");
+      total = static_cast<long>(a.integer64("-total"));
       if (total < 0) a.fail("-total must be >= 0 (0: unknown)");
     } else if (f == "-label") label = a.str("-label");
     else if (f == "-force") force = true;

@@ -1,5 +1,7 @@
 #include "Args.h"
 
+#include <limits>
+
 #include <cmath>
 
 namespace wrisees {
@@ -29,13 +31,25 @@ std::string Args::str(const char* what) {
 }
 
 int Args::integer(const char* what) {
+  // Read wide, so that a value beyond 32 bits is an error, not wrapped (Tcl's GetInt takes
+  // 3000000000 as -1294967296).
+  const long long v = integer64(what);
+  if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max()) {
+    --pos_;
+    fail(std::string(what) + ": expected an integer from " + std::to_string(std::numeric_limits<int>::min()) + " to " +
+         std::to_string(std::numeric_limits<int>::max()) + ", got '" + Tcl_GetString(objv_[pos_]) + "'");
+  }
+  return static_cast<int>(v);
+}
+
+long long Args::integer64(const char* what) {
   if (!more()) fail(std::string("missing ") + what + " (an integer)");
-  int v;
+  Tcl_WideInt v;
   Tcl_Obj* o = objv_[pos_];
-  if (Tcl_GetIntFromObj(nullptr, o, &v) != TCL_OK)
+  if (Tcl_GetWideIntFromObj(nullptr, o, &v) != TCL_OK)
     fail(std::string(what) + ": expected an integer, got '" + Tcl_GetString(o) + "'");
   ++pos_;
-  return v;
+  return static_cast<long long>(v);
 }
 
 double Args::number(const char* what) {

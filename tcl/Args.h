@@ -36,6 +36,7 @@ class Args final : public OptionWords {
 
   std::string str(const char* what) override;
   int integer(const char* what) override;
+  long long integer64(const char* what);  ///< a 64-bit integer (counts that may pass 2^31)
   double number(const char* what) override;
   /// The next word if it is a number (does not consume otherwise).
   bool nextIsNumber() const;

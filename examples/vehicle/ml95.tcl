@@ -3,7 +3,8 @@
 #
 #   wrisees examples/vehicle/ml95.tcl ?speed? ?tangent? ?nSteps? ?outDir? ?options?
 #
-# speed    m/s (default 30; the paper runs 30 and 50)
+# speed    m/s (default 30; the paper runs 30 and 50), 0.05 to 150 (below ~1 m/s every step
+#          needs the line-search retry: the creep law saturates within tiny slips)
 # tangent  CTS (default) | perturb | BP | auto
 # nSteps   transient steps of 1 ms (default 3000, the paper's); "crossing": until the leading
 #          wheelset is 3 m before the bridge end
@@ -15,21 +16,25 @@
 #                         example's ML95 wheel and UIC50 rail, four columns `index y z flag` in
 #                         metres); the rail is then canted 1:20 (-cant) and the rail file's z
 #                         read from the rail top (-railFileDatum top). Default S1002 / UIC60 1:40.
-#   -cant n               rail inclination 1:n with -profiles (default 20)
+#   -cant n               rail inclination 1:n with -profiles (default 20; an error without them)
 #   -bp prefix            networks for tangent BP: prefix.left and prefix.right serve every
 #                         left / right wheel (the paper's reuse of the wheelset's networks),
 #                         or prefix.w<k>.left|right per wheelset if those files exist;
 #                         with auto: the prefix the trained networks are written to
 #   -record prefix        record BPTS samples of every wheel to prefix.w<k>.left|right
 #   -fallback n|off       BP: redo a step with the CTS after n BP iterations (default 25)
-#   -wri {options}        more WRI options for all 8 wheels (e.g. {-creep kalker})
+#   -wri {options}        more WRI options for all 8 wheels (e.g. {-creep kalker}); not those the
+#                         script sets (-v, -mu, -tangent, ...: give them as its arguments)
 #   -irregularity prefix  rail irregularity files prefix.left and prefix.right (rows x z y in m,
 #                         e.g. from trackIrregularity; docs/irregularity.md), covering every
 #                         station of the run
 #   -predictor kept       Newmark's predictor: kept (U of the last step, as OpenSees) or
 #                         extrapolated (docs/fe-core.md §4; same converged steps, fewer iterations)
 #   -ySecondary 1.0       lateral semi-spacing of the secondary spring-dampers [m]
-#   -railElement 0.6      rail element length [m]
+#   -railElement 0.6      rail element length [m], 0.2 to 2.0: also the fastener spacing (one per
+#                         rail node); below 0.2 m the static stage's 1 mN tolerance is under the
+#                         round-off floor of the model's residual (1.4 mN at 0.1 m), above 2 m the
+#                         rail's cubic shape functions make most steps need a line search
 #
 # Model (values and their sources in docs/vehicle.md):
 #  * Bridge and track: examples/bridge/seven_span_model.tcl (Tables 1-2; Table 6's rail E and
@@ -61,17 +66,25 @@ source [file join [file dirname [info script]] .. bridge seven_span_model.tcl]
 source [file join [file dirname [info script]] .. common transient_driver.tcl]
 
 proc ml95Fail {msg} { error "ml95.tcl: $msg" }
-set speed   [expr {$argc > 0 ? [lindex $argv 0] : 30.0}]
+# (not expr's ?: — it would evaluate a NaN argument and fail with a bare "domain error")
+set speed 30.0
+if {$argc > 0} { set speed [lindex $argv 0] }
 set tangent [expr {$argc > 1 ? [lindex $argv 1] : "CTS"}]
 set nSteps  [expr {$argc > 2 ? [lindex $argv 2] : 3000}]
-set outDir  [expr {$argc > 3 ? [lindex $argv 3] : "results/ml95_[expr {int($speed)}]_$tangent"}]
+set outDir  [expr {$argc > 3 ? [lindex $argv 3] : ""}]
 set opts    [expr {$argc > 4 ? [lindex $argv 4] : {}}]
 if {$argc > 5} { ml95Fail "at most 5 arguments (speed tangent nSteps outDir options), got $argc" }
 
 # --- every option is checked before anything is built ---
-if {![string is double -strict $speed] || $speed <= 0 || $speed > 150} {
-  ml95Fail "speed must be a number of m/s in (0, 150], got '$speed'"
+proc ml95Finite {v} {
+  if {![string is double -strict $v]} { return 0 }
+  if {[catch {expr {abs($v) < Inf}} ok]} { return 0 }  ;# NaN
+  return $ok
 }
+if {![ml95Finite $speed] || $speed < 0.05 || $speed > 150} {
+  ml95Fail "speed must be a number of m/s in \[0.05, 150\], got '$speed'"
+}
+if {$outDir eq ""} { set outDir "results/ml95_[expr {int($speed)}]_$tangent" }
 if {$tangent ni {CTS perturb BP auto}} {
   ml95Fail "tangent must be CTS, perturb, BP or auto, got '$tangent'"
 }
@@ -81,23 +94,35 @@ if {$nSteps ne "crossing" && (![string is integer -strict $nSteps] || $nSteps < 
 if {[llength $opts] % 2} { ml95Fail "options must be option/value pairs, got '$opts'" }
 array set o {-mu 0.3 -misalignment 1.0e-3 -profiles {} -cant 20 -bp {} -record {} -fallback 25
              -wri {} -ySecondary 1.0 -railElement 0.6 -irregularity {} -predictor kept}
+set given {}
 foreach {k v} $opts {
   if {![info exists o($k)]} {
     ml95Fail "unknown option '$k' (expected one of [join [lsort [array names o]] {, }])"
   }
+  if {$k in $given} { ml95Fail "$k is given twice" }
+  lappend given $k
   set o($k) $v
 }
 proc ml95Number {name lo hi} {
   upvar o o
   set v $o($name)
-  if {![string is double -strict $v] || $v < $lo || $v > $hi} {
+  if {![ml95Finite $v] || $v < $lo || $v > $hi} {
     ml95Fail "$name must be a number in \[$lo, $hi\], got '$v'"
   }
 }
 ml95Number -mu 0.01 1.0
 ml95Number -misalignment -0.01 0.01
 ml95Number -ySecondary 0.2 1.5
-ml95Number -railElement 0.05 5.0
+ml95Number -railElement 0.2 2.0
+if {"-cant" in $given && $o(-profiles) eq ""} { ml95Fail "-cant applies with -profiles (the built-in UIC60 is inclined 1:40)" }
+# -wri must not contradict the script's own arguments (it used to roll the wheels at -wri's -v
+# while the console and run_info said the speed argument).
+foreach {w by} {-v "the speed argument" -mu "-mu" -tangent "the tangent argument" -creep "the script (polach)"
+                -E "the script" -nu "the script" -side "the model" -rail "the model" -r0 "the model"
+                -bp "-bp" -record "-record" -fallback "-fallback" -irregularity "-irregularity"
+                -wheel "-profiles" -railProfile "-profiles" -cant "-cant" -railFileDatum "-profiles"} {
+  if {$w in $o(-wri)} { ml95Fail "-wri: $w is set by $by; give it there" }
+}
 if {$o(-fallback) ne "off" && (![string is integer -strict $o(-fallback)] || $o(-fallback) < 1)} {
   ml95Fail "-fallback must be a positive number of iterations or 'off', got '$o(-fallback)'"
 }

@@ -53,6 +53,11 @@ proc buildML95 {x0 zRail {rails {}} {wriOptions {}} {perWheel {}}} {
       spinInertia spinInertia r0 r0 yWheel yWheel yJournal yJournal ySecondary ySecondary \
       hBogie hBogie hCar hCar hSecondary hSecondary halfWheelbase halfWheelbase \
       halfPivots halfPivots
+  foreach {name v} [list x0 $x0 zRail $zRail ySecondary $ySecondary] {
+    if {![string is double -strict $v] || [catch {expr {abs($v) < 1e6}} ok] || !$ok} {
+      error "buildML95: $name must be a finite number (m), got '$v'"
+    }
+  }
   array unset ml95
   set rigid [expr {[llength $rails] == 0}]
   foreach i {0 1 2} d {x y z} {

@@ -167,7 +167,6 @@ TEST_F(WRIOptionParser, OneTangentChoice) {
       {"-tangent perturbForward", WRITangent::PerturbForward, wri::TangentMode::PerturbForward},
       {"-tangent auto -trainAfter 5", WRITangent::Auto, wri::TangentMode::CTS},
       {"-tangent auto -trainAfter 5 -reference perturb", WRITangent::Auto, wri::TangentMode::PerturbCentral},
-      {"-tangent perturb -tangent CTS", WRITangent::CTS, wri::TangentMode::CTS},  // the last word counts
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.words);
@@ -184,4 +183,19 @@ TEST_F(WRIOptionParser, OneTangentChoice) {
     EXPECT_FALSE(r.ok) << w;
     EXPECT_NE(r.error.find("-reference is used with -tangent BP or -tangent auto"), std::string::npos) << r.error;
   }
+  // A repeated option is an error (it used to take the last value silently).
+  const Outcome twice = viaStrings(interp_, base + "-tangent perturb -tangent CTS");
+  EXPECT_FALSE(twice.ok);
+  EXPECT_NE(twice.error.find("-tangent is given twice"), std::string::npos) << twice.error;
+  const Outcome mu = viaStrings(interp_, base + "-mu 0.3 -mu 0.25");
+  EXPECT_NE(mu.error.find("-mu is given twice"), std::string::npos) << mu.error;
+  // Options for profile files without one: errors, and their values are checked anyway.
+  for (const char* w : {"-fileFlipY", "-fileUnits mm", "-wheelFileDatum tread", "-railFileDatum top"}) {
+    const Outcome r = viaStrings(interp_, base + w);
+    EXPECT_FALSE(r.ok) << w;
+    EXPECT_NE(r.error.find("not given"), std::string::npos) << r.error;
+  }
+  EXPECT_NE(viaStrings(interp_, base + "-fileUnits furlongs").error.find("-fileUnits: expected mm or m, got 'furlongs'"),
+            std::string::npos);
+  EXPECT_NE(viaStrings(interp_, base + "-wheelFileDatum sideways").error.find("expected centre or tread"), std::string::npos);
 }

@@ -92,7 +92,15 @@ foreach file {wheelset1_left_disp.out car_disp.out} {
 
 # (c) every error comes before the model is built: no model line in the output
 foreach {what args pattern} {
-  "speed zero" {0} "*speed must be a number of m/s in (0, 150], got '0'*"
+  "speed zero" {0} "*speed must be a number of m/s in \\\[0.05, 150\\\], got '0'*"
+  "speed NaN" {NaN} "*speed must be a number of m/s in*got 'NaN'*"
+  "speed 1e-300" {1e-300} "*speed must be a number of m/s in*got '1e-300'*"
+  "misalignment NaN" {30 CTS 10 x {-misalignment NaN}} "*-misalignment must be a number in*got 'NaN'*"
+  "rail element 0.1" {30 CTS 10 x {-railElement 0.1}} "*-railElement must be a number in \\\[0.2, 2.0\\\], got '0.1'*"
+  "-cant without -profiles" {30 CTS 10 x {-cant 0.001}} "*-cant applies with -profiles*"
+  "-wri contradicting the speed" {30 CTS 10 x {-wri {-v 10}}} "*-wri: -v is set by the speed argument*"
+  "-wri contradicting -mu" {30 CTS 10 x {-wri {-mu 0.2}}} "*-wri: -mu is set by -mu*"
+  "an option twice" {30 CTS 10 x {-mu 0.3 -mu 0.2}} "*-mu is given twice*"
   "negative speed" {-30} "*speed must be*got '-30'*"
   "unknown tangent" {30 Secant} "*tangent must be CTS, perturb, BP or auto, got 'Secant'*"
   "bad step count" {30 CTS 1.5} "*nSteps must be a positive integer or 'crossing', got '1.5'*"
