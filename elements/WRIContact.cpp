@@ -262,7 +262,13 @@ void WRIContact::ensureTangent() {
     smp.dRr_du = tan_.dRr_du;
     smp.dRw_dv = tan_.dRw_dv;
     smp.dRr_dv = tan_.dRr_dv;
-    if (recorder_) recorder_->write(smp);
+    if (recorder_) {
+      try {
+        recorder_->write(smp);
+      } catch (const std::exception& e) {
+        throw InputError(who() + ": -record: " + e.what());
+      }
+    }
     if (collect) memory_.push_back(smp);
   }
 }

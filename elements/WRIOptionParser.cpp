@@ -320,6 +320,12 @@ WRISpec parseWRI(OptionWords& a) {
     if (o.exactDamping) o.train.stiffnessOnly = true;  // the network need not learn what is exact
     else if (o.train.stiffnessOnly) a.fail("-train: -outputs K needs -damping exact");
     o.bpOut = bpPath;  // where the trained network is written (optional)
+    // Checked now: an unwritable path used to be found only after the whole run and training.
+    if (!bpPath.empty()) {
+      std::FILE* probe = std::fopen(bpPath.c_str(), "a");
+      if (!probe) a.fail("-bp: cannot write the trained network to '" + bpPath + "'");
+      std::fclose(probe);
+    }
     if (!haveFallback) o.fallbackIter = 0;  // redo failed BP steps with the reference tangent
   } else {
     if (!bpPath.empty()) a.fail("-bp is used with -tangent BP or -tangent auto");

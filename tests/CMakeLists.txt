@@ -23,6 +23,9 @@ foreach(script ${TCL_TESTS})
 endforeach()
 # The fuzz script is also run on the sanitizer build by .ci/run (ctest -L fuzz).
 set_tests_properties(tcl.test_fuzz PROPERTIES LABELS fuzz)
+# Careless and hostile input to what users run (bad files, unfinished runs, absurd options).
+set_tests_properties(tcl.test_hardening tcl.test_safety_report tcl.test_irregularity tcl.test_bpts_inputs
+                     tcl.test_tool_inputs tcl.test_user_models tcl.test_ml95_vehicle PROPERTIES LABELS hardening)
 
 # The differential corpus (docs/compatibility.md): user-style scripts run with the fast paths and
 # with -fullFactor, each compared with OpenSees' committed outputs (tests/corpus/oracle/) and with

@@ -156,15 +156,28 @@ BPNetwork trainFromSamples(const std::vector<Sample>& recorded, int inputs,
   int outside = 0;
   if (o.maxContactAngle > 0) {
     for (const Sample& s : recorded) {
-      if (s.contactAngle < 0)
+      // -1 is "unknown" (v1/v2 files); any other negative angle is a damaged file.
+      if (s.contactAngle == -1.0)
         throw std::runtime_error("-maxContactAngle needs the contact angle of version-3 samples (re-record them)");
+      if (s.contactAngle < 0)
+        throw std::runtime_error("a sample has the contact angle " + std::to_string(s.contactAngle) +
+                                 " rad: recorded angles are magnitudes (>= 0), so the sample file is damaged");
       if (s.contactAngle <= o.maxContactAngle) inDomain.push_back(s);
       else ++outside;
     }
   }
   const std::vector<Sample>& samples = o.maxContactAngle > 0 ? inDomain : recorded;
   const int n = static_cast<int>(samples.size());
-  if (n < 10) throw std::runtime_error("only " + std::to_string(n) + " samples; at least 10 are needed");
+  if (n < 10) {
+    std::string why = "only " + std::to_string(n) + " samples; at least 10 are needed";
+    if (o.maxContactAngle > 0) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, " (-maxContactAngle %g rad left out %d of the %zu recorded: their patches are steeper)",
+                    o.maxContactAngle, outside, recorded.size());
+      why += buf;
+    }
+    throw std::runtime_error(why);
+  }
   Eigen::MatrixXd X, Y;
   buildTrainingSet(samples, inputs, X, Y);
   const int half = static_cast<int>(Y.cols()) / 2;
@@ -288,7 +301,9 @@ TrainRequest parseTrainRequest(const std::vector<std::string>& words, bool needF
     if (inputsGiven) throw std::invalid_argument("-inputs is for the nodal layout; -layout virtual has 24 inputs");
     r.inputs = kVirtualInputs;
   }
-  if (o.hidden < 1) throw std::invalid_argument("-hidden must be >= 1");
+  // The weights are hidden x (inputs + outputs); beyond 10 000 neurons that is gigabytes (it used
+  // to end in std::bad_alloc), and far more than the paper's 20 ever need.
+  if (o.hidden < 1 || o.hidden > 10000) throw std::invalid_argument("-hidden must be from 1 to 10000");
   const int half = layoutVirtual ? 144 : 216;
   if (o.groups < 1 || half % o.groups != 0)
     throw std::invalid_argument("-groups must divide " + std::to_string(half) + " (e.g. 12)");

@@ -1,4 +1,5 @@
 #include "SampleFile.h"
+#include <cerrno>
 
 #include "BoundedFile.h"
 
@@ -27,16 +28,20 @@ SampleWriter::SampleWriter(const std::string& path, TangentMode mode, int side) 
 
 SampleWriter::~SampleWriter() {
   if (f_) {
-    writeHeader();  // final count
+    try {
+      writeHeader();  // final count (a failure was reported by the write that met it)
+    } catch (const std::exception&) {
+    }
     std::fclose(f_);
   }
 }
 
 void SampleWriter::writeHeader() {
-  std::fseek(f_, 0, SEEK_SET);
-  std::fwrite(kMagic, 1, 8, f_);
-  std::fwrite(&header_, sizeof header_, 1, f_);
-  std::fseek(f_, 0, SEEK_END);
+  // Every write checked and flushed: a full disk used to lose the samples without a word.
+  const bool ok = std::fseek(f_, 0, SEEK_SET) == 0 && std::fwrite(kMagic, 1, 8, f_) == 8 &&
+                  std::fwrite(&header_, sizeof header_, 1, f_) == 1 && std::fflush(f_) == 0 &&
+                  std::fseek(f_, 0, SEEK_END) == 0;
+  if (!ok) throw std::runtime_error("sample file '" + path_ + "': writing failed (" + std::strerror(errno) + ")");
 }
 
 void SampleWriter::write(const Sample& s) {
@@ -52,7 +57,10 @@ void SampleWriter::write(const Sample& s) {
   for (const Mat6x18* m : {&s.dRw_du, &s.dRr_du, &s.dRw_dv, &s.dRr_dv})
     for (int i = 0; i < 6; ++i)
       for (int j = 0; j < 18; ++j) rec[k++] = (*m)(i, j);  // row-major
-  std::fwrite(rec, sizeof(double), kRecordDoubles, f_);
+  errno = 0;
+  if (std::fwrite(rec, sizeof(double), kRecordDoubles, f_) != static_cast<std::size_t>(kRecordDoubles) ||
+      std::fflush(f_) != 0)
+    throw std::runtime_error("sample file '" + path_ + "': writing failed (" + std::strerror(errno) + ")");
   ++header_.count;
   writeHeader();  // keep the count right even if the process ends without closing
 }

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "BoundedFile.h"
 #include "ContactKernel.h"
 
 using namespace wri;
@@ -31,6 +32,13 @@ struct Ref {
 };
 
 std::vector<Ref> readReference(const std::string& path) {
+  // A regular file of bounded size (a directory read as empty, /dev/zero until memory ran out).
+  try {
+    checkInputFile(path, "reference", 16u << 20);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "manchester_a22: %s\n", e.what());
+    std::exit(2);
+  }
   std::ifstream in(path);
   if (!in) {
     std::fprintf(stderr, "manchester_a22: cannot read '%s'\n", path.c_str());
@@ -50,7 +58,17 @@ std::vector<Ref> readReference(const std::string& path) {
       std::fprintf(stderr, "manchester_a22: bad row in '%s': %s\n", path.c_str(), line.c_str());
       std::exit(2);
     }
+    // Only the benchmark's two wheels ("middle" used to be taken as the right one).
+    if (r.wheel != "left" && r.wheel != "right") {
+      std::fprintf(stderr, "manchester_a22: '%s': wheel '%s' in row '%s': expected left or right\n", path.c_str(),
+                   r.wheel.c_str(), line.c_str());
+      std::exit(2);
+    }
     out.push_back(r);
+  }
+  if (out.empty()) {
+    std::fprintf(stderr, "manchester_a22: '%s' holds no reference rows\n", path.c_str());
+    std::exit(2);
   }
   return out;
 }
