@@ -172,6 +172,38 @@ void Domain::applyLoads(double t) {
       }
       if (l.cached) l.cached->load += lambda * l.values;
     }
+    for (MovingLoad& m : p->moving) {
+      if (m.cachedVersion != version_) {
+        m.cached.clear();
+        for (int tag : m.nodes) m.cached.push_back(node(tag));
+        m.cachedVersion = version_;
+      }
+      const double head = m.x0 + m.v * (t - m.t0);
+      const std::size_t last = m.s.size() - 1;
+      const double hIn = m.s[1] - m.s[0], hOut = m.s[last] - m.s[last - 1];
+      for (std::size_t a = 0; a < m.offset.size(); ++a) {
+        const double sa = head - m.offset[a];
+        // Entering and leaving over one element: the end node's hat reaches one segment beyond
+        // it (what the per-node hat-shaped Path series do), so no axle load appears as a step.
+        if (sa < m.s.front()) {
+          const double w = 1.0 - (m.s.front() - sa) / hIn;
+          if (w > 0 && m.cached[0]) m.cached[0]->load += w * lambda * m.load[a] * m.direction;
+          continue;
+        }
+        if (sa > m.s.back()) {
+          const double w = 1.0 - (sa - m.s.back()) / hOut;
+          if (w > 0 && m.cached[last]) m.cached[last]->load += w * lambda * m.load[a] * m.direction;
+          continue;
+        }
+        // the segment holding the axle (the last one for an axle on the last node)
+        std::size_t k = static_cast<std::size_t>(std::upper_bound(m.s.begin(), m.s.end(), sa) - m.s.begin());
+        k = k == 0 ? 0 : std::min(k - 1, m.s.size() - 2);
+        const double w = (sa - m.s[k]) / (m.s[k + 1] - m.s[k]);
+        const double P = lambda * m.load[a];
+        if (m.cached[k]) m.cached[k]->load += (1.0 - w) * P * m.direction;
+        if (m.cached[k + 1]) m.cached[k + 1]->load += w * P * m.direction;
+      }
+    }
     for (int spTag : p->spTags) {
       SPConstraint& sp = sps_.at(spTag);
       sp.currentValue = sp.isConst ? sp.value : lambda * sp.value;

@@ -63,6 +63,7 @@ CommandRegistry& theRegistry() {
     registerBPTSCommands(r);
     registerTrackCommands(r);
     registerSignalCommands(r);
+    registerTrainCommands(r);
     filled = true;
   }
   return r;

@@ -39,6 +39,7 @@ void registerOutputCommands(CommandRegistry& r);
 void registerWRICommands(CommandRegistry& r);
 void registerBPTSCommands(CommandRegistry& r);
 void registerSignalCommands(CommandRegistry& r);
+void registerTrainCommands(CommandRegistry& r);
 void registerTrackCommands(CommandRegistry& r);
 
 CommandRegistry& commandRegistry();

@@ -70,22 +70,7 @@ set axles {0.0 2.5 17.5 20.0}
 set tau [expr {$le / $V}]
 set tTotal [expr {($nRail * $le + [lindex $axles end]) / $V}]
 if {$nSteps < 0} { set nSteps [expr {int(ceil($tTotal / 0.001))}] }
-set pat 1
-for {set i 0} {$i <= $nRail} {incr i} {
-  set x [expr {$i * $le}]
-  set times {}; set values {}
-  foreach d $axles {
-    set t [expr {($x + $d) / $V}]
-    lappend times [expr {$t - $tau}] $t [expr {$t + $tau}]
-    lappend values 0.0 1.0 0.0
-  }
-  foreach base {10000 20000} {
-    pattern Plain $pat [list Path -time $times -values $values] {
-      load [expr {$base + $i}] 0 0 [expr {-$P}] 0 0 0
-    }
-    incr pat
-  }
-}
+sevenSpanPathLoads $axles $V $P
 
 recorder Node -file $outDir/midspan_uz.out -time -node {*}$midNodes -dof 3 disp
 

@@ -133,3 +133,27 @@ proc buildSevenSpan {le0 {spans 7}} {
     lappend rightRail [expr {20000 + $i}]
   }
 }
+
+# Moving constant wheel loads P (N) at speed V (m/s), axles at the offsets behind the first, as
+# one hat-shaped Path series per rail node (linear interpolation between nodes; the way such
+# crossings are usually scripted; trainLoad does the same, docs/trains.md). Patterns 1, 2, ….
+proc sevenSpanPathLoads {axles V P} {
+  global nRail le
+  set tau [expr {$le / $V}]
+  set pat 1
+  for {set i 0} {$i <= $nRail} {incr i} {
+    set x [expr {$i * $le}]
+    set times {}; set values {}
+    foreach d $axles {
+      set t [expr {($x + $d) / $V}]
+      lappend times [expr {$t - $tau}] $t [expr {$t + $tau}]
+      lappend values 0.0 1.0 0.0
+    }
+    foreach base {10000 20000} {
+      pattern Plain $pat [list Path -time $times -values $values] {
+        load [expr {$base + $i}] 0 0 [expr {-$P}] 0 0 0
+      }
+      incr pat
+    }
+  }
+}

@@ -17,6 +17,22 @@ struct NodalLoad {
   int cachedVersion = -1;
 };
 
+/// A train's axle loads moving along a line of nodes (docs/trains.md): at time t axle a stands
+/// at s_a = x0 + v (t − t0) − offset_a along the line and its load, times the pattern's factor,
+/// goes to the two nodes around it by the lever rule (what one hat-shaped Path series per node
+/// gives), entering and leaving over one element length beyond each end node (the end node's
+/// hat), as those series do; further off the line an axle loads nothing.
+struct MovingLoad {
+  std::vector<int> nodes;      ///< along the line, in order
+  std::vector<double> s;       ///< their positions along it [m], increasing
+  std::vector<double> offset;  ///< each axle's distance behind the first [m]
+  std::vector<double> load;    ///< each axle's load [N]
+  Eigen::VectorXd direction;   ///< per unit load, at the node (ndf values)
+  double v = 0.0, x0 = 0.0, t0 = 0.0;
+  std::vector<class Node*> cached;
+  int cachedVersion = -1;
+};
+
 class LoadPattern {
  public:
   LoadPattern(int tag, std::unique_ptr<TimeSeries> series, double fact);
@@ -29,6 +45,7 @@ class LoadPattern {
   double lastFactor() const { return lastFactor_; }
 
   std::vector<NodalLoad> loads;
+  std::vector<MovingLoad> moving;  ///< trains moving along lines of nodes (trainLoad)
   std::vector<int> spTags;  ///< sp constraints owned by this pattern (tags in the domain)
 
  private:
