@@ -16,7 +16,8 @@ set pool {0 1 -1 2 3 6 12 100 0.5 -0.5 1e308 -1e308 1e-320 inf -inf nan NaN 9999
   Static Transient NormUnbalance NormDispIncr disp vel accel reaction force eigen "eigen 1"
   contactForce 1 1 1 %s %n %d %.3f beam BasicBuilder -ndm -ndf -values -dt -filePath /dev/zero
   /nonexistent/x -fullFactor off -total -label -psd germanLow fra3 -length -lambda -seed -out
-  -irregularity -predictor extrapolated}
+  -irregularity -predictor extrapolated -staticCreep rolling -datum contact nodes HSLM-A1 HSLM-A10
+  HSLM-A11 -train -speed -nodes -x0 -t0 -factor Trig Lagrange}
 lappend pool $::outDir/fuzz.out
 # Counts that would make a call run for long are drawn from a small pool only.
 set smallCounts {0 1 2 -1 abc 0.5 inf}
@@ -45,7 +46,8 @@ set commands {algorithm analysis analysisStats constraints eleResponse element e
   fixX fixY fixZ geomTransf getEleTags getNodeTags getTime integrator loadConst mass model node
   nodeAccel nodeCoord nodeDisp nodeEigenvector nodeMass nodeReaction nodeVel numberer pattern
   print progress rayleigh reactions recorder remove rigidLink setTime sp system test testIter
-  testNorms timeSeries uniaxialMaterial wipeAnalysis trackIrregularity}
+  testNorms timeSeries uniaxialMaterial wipeAnalysis trackIrregularity rigidDiaphragm trainAxles
+  trainLoad signalLowPass signalDFT}
 set elementTypes {elasticBeamColumn elasticBeam twoNodeLink zeroLength WRI}
 set calls 0; set errors 0; set vague {}
 proc try {cmd words} {
