@@ -1,0 +1,28 @@
+# The study's manifest (docs/study.md): one row per train and speed, written whole.
+#   wrisees manifest.tcl outDir fromKmh toKmh stepKmh train…
+proc manifestFail {msg} { error "study: $msg" }
+if {$argc < 5} { manifestFail "manifest.tcl outDir from to step train…" }
+set trains [lassign $argv out from to step]
+foreach {name v} [list from $from to $to step $step] {
+  if {![string is double -strict $v] || [catch {expr {abs($v) < Inf}} ok] || !$ok} { manifestFail "--speeds: $name must be a finite number of km/h, got '$v'" }
+}
+if {!($from > 0)} { manifestFail "--speeds: FROM must be > 0 km/h, got $from" }
+if {!($step > 0)} { manifestFail "--speeds: STEP must be > 0 km/h, got $step" }
+if {$to < $from} { manifestFail "--speeds: TO ($to) is below FROM ($from): no speeds" }
+set speeds {}
+for {set k 0} {$from + $k * $step <= $to + 1e-9} {incr k} { lappend speeds [expr {$from + $k * $step}] }
+if {[llength $speeds] > 10000} { manifestFail "--speeds give [llength $speeds] speeds, more than 10000" }
+if {[llength $trains] == 0} { manifestFail "--trains: no trains" }
+set rows {}; set n 0
+foreach t $trains {
+  if {[catch {trainAxles $t} msg]} { manifestFail "--trains: $msg" }
+  foreach v $speeds {
+    incr n
+    lappend rows [join [list $n $t [format %g $v] "[file tail $t]_[format %g $v]"] \t]
+  }
+}
+set f [open $out/manifest.tsv.tmp w]
+puts $f [join [list row train speedKmh dir] \t]
+puts $f [join $rows \n]
+close $f
+file rename -force $out/manifest.tsv.tmp $out/manifest.tsv

@@ -1,0 +1,55 @@
+# The EN 1991-2 study driver (examples/study/en1991_2/study, docs/study.md): a small sweep run
+# serially and with GNU parallel gives the same envelope bit for bit, the envelope is the rows'
+# own maxima, a killed row makes the aggregator refuse a verdict, a re-run redoes only that row,
+# and bad input is an error.
+source testlib.tcl
+set study [file normalize ../../examples/study/en1991_2/study]
+set env(WRISEES) [info nameofexecutable]
+proc runStudy {args} {
+  global study
+  set rc [catch {exec bash $study {*}$args 2>@1} msg opts]
+  return [list [expr {$rc ? [lindex [dict get $opts -errorcode] end] : 0}] $msg]
+}
+proc slurp {f} { set h [open $f]; set t [read $h]; close $h; return $t }
+set common [list --trains "HSLM-A1 HSLM-A10" --speeds 385 395 10 --tail 0.1]
+foreach engine {serial parallel} {
+  file delete -force $::outDir/study_$engine
+  lassign [runStudy {*}$common --engine $engine --out $::outDir/study_$engine] code msg
+  assertClose "$engine sweep: exit 0" $code 0 0 0
+}
+assertTrue "serial and parallel: the same envelope bit for bit" \
+    {[slurp $::outDir/study_serial/envelope.tsv] eq [slurp $::outDir/study_parallel/envelope.tsv]}
+# the envelope at 395 km/h is the larger of the two trains' own peaks there
+set peaks {}
+foreach t {HSLM-A1 HSLM-A10} {
+  set r [string trim [slurp $::outDir/study_serial/${t}_395/result.tcl]]
+  lappend peaks [tcl::mathfunc::max {*}[dict get $r peakAccel]]
+}
+set row [lsearch -inline [split [slurp $::outDir/study_serial/envelope.tsv] \n] "395\t*"]
+assertClose "the envelope is the rows' maximum" [lindex [split $row \t] 1] [tcl::mathfunc::max {*}$peaks] 0 0
+# a row killed (no done): no verdict, the row named; with --allow-incomplete the table says so
+set d $::outDir/study_serial
+file delete -force $d/HSLM-A10_385
+set keep [file mtime $d/HSLM-A1_385/result.tcl]
+set agg [file normalize ../../examples/study/en1991_2/aggregate.tcl]
+set rc [catch {exec [info nameofexecutable] $agg $d 2>@1} msg opts]
+assertTrue "incomplete sweep: refused" {$rc == 1 && [string match "*1 of 4 rows have no result: 3 (HSLM-A10 at 385 km/h)*no verdict*" $msg]}
+catch {exec [info nameofexecutable] $agg $d --allow-incomplete 2>@1}
+assertTrue "--allow-incomplete: the table says INCOMPLETE" {[string match "*INCOMPLETE SWEEP*" [slurp $d/envelope.md]]}
+after 1100
+lassign [runStudy {*}$common --engine serial --out $d] code msg
+assertClose "re-run: completes" $code 0 0 0
+assertTrue "re-run: only the missing row was run" {[string match "*4 rows*1 to run*" $msg] && [file mtime $d/HSLM-A1_385/result.tcl] == $keep}
+# bad input
+foreach {what argv pattern} {
+  "unknown train" {--trains ICE9 --speeds 300 310 10} "*--trains:*ICE9*"
+  "speed 0" {--speeds 0 100 10} "*FROM must be > 0*"
+  "no speeds" {--speeds 300 200 10} "*TO (200) is below FROM (300): no speeds*"
+  "unknown engine" {--engine cloud} "*--engine must be serial or parallel*"
+  "unwritable output" {--out /proc/no_such_dir} "*cannot create*"
+} {
+  lassign [runStudy {*}$argv --out [expr {$what eq "unwritable output" ? "/proc/no_such_dir" : "$::outDir/study_bad"}]] code msg
+  assertTrue "$what: non-zero exit" {$code != 0}
+  assertTrue "$what: message ($msg)" {[string match $pattern $msg]}
+}
+done
