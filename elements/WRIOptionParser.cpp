@@ -1,5 +1,7 @@
 #include "WRIOptionParser.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -321,10 +323,15 @@ WRISpec parseWRI(OptionWords& a) {
     else if (o.train.stiffnessOnly) a.fail("-train: -outputs K needs -damping exact");
     o.bpOut = bpPath;  // where the trained network is written (optional)
     // Checked now: an unwritable path used to be found only after the whole run and training.
+    // (Without creating the file: an empty network file left by a run that fails would be read later.)
     if (!bpPath.empty()) {
-      std::FILE* probe = std::fopen(bpPath.c_str(), "a");
-      if (!probe) a.fail("-bp: cannot write the trained network to '" + bpPath + "'");
-      std::fclose(probe);
+      namespace fs = std::filesystem;
+      const fs::path p(bpPath);
+      const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
+      std::error_code ec;
+      const bool ok = fs::exists(p, ec) ? ::access(bpPath.c_str(), W_OK) == 0
+                                        : fs::is_directory(dir, ec) && ::access(dir.c_str(), W_OK) == 0;
+      if (!ok) a.fail("-bp: cannot write the trained network to '" + bpPath + "'");
     }
     if (!haveFallback) o.fallbackIter = 0;  // redo failed BP steps with the reference tangent
   } else {

@@ -583,13 +583,8 @@ void AnalysisModel::checkIncremental() {
   addAbsProduct(Klin_, U);
   addAbsProduct(Clin_, V);
   addAbsProduct(Mlin_, A);
-  double worst = 0.0, scale = checkScale_.maxCoeff();
   Eigen::Index at = 0;
-  for (Eigen::Index i = 0; i < R.size(); ++i)
-    if (std::abs(R[i] - Rcheck_[i]) > worst) {
-      worst = std::abs(R[i] - Rcheck_[i]);
-      at = i;
-    }
+  const double scale = checkScale_.maxCoeff(), worst = (R - Rcheck_).cwiseAbs().maxCoeff(&at);
   R = Rcheck_;
   if (!(worst > kIncrementalTolerance * scale)) return;
   auto [node, dof] = map.equationOwner(static_cast<int>(at));

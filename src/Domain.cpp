@@ -180,28 +180,26 @@ void Domain::applyLoads(double t) {
       }
       const double head = m.x0 + m.v * (t - m.t0);
       const std::size_t last = m.s.size() - 1;
-      const double hIn = m.s[1] - m.s[0], hOut = m.s[last] - m.s[last - 1];
+      // node i takes the share w of axle load P
+      auto put = [&](std::size_t i, double w, double P) {
+        if (w > 0 && m.cached[i]) m.cached[i]->load += w * P * m.direction;
+      };
       for (std::size_t a = 0; a < m.offset.size(); ++a) {
-        const double sa = head - m.offset[a];
+        const double sa = head - m.offset[a], P = lambda * m.load[a];
         // Entering and leaving over one element: the end node's hat reaches one segment beyond
         // it (what the per-node hat-shaped Path series do), so no axle load appears as a step.
         if (sa < m.s.front()) {
-          const double w = 1.0 - (m.s.front() - sa) / hIn;
-          if (w > 0 && m.cached[0]) m.cached[0]->load += w * lambda * m.load[a] * m.direction;
-          continue;
+          put(0, 1.0 - (m.s.front() - sa) / (m.s[1] - m.s[0]), P);
+        } else if (sa > m.s.back()) {
+          put(last, 1.0 - (sa - m.s.back()) / (m.s[last] - m.s[last - 1]), P);
+        } else {
+          // the segment holding the axle (the last one for an axle on the last node)
+          const std::size_t up = static_cast<std::size_t>(std::upper_bound(m.s.begin(), m.s.end(), sa) - m.s.begin());
+          const std::size_t k = std::min(up - 1, last - 1);
+          const double w = (sa - m.s[k]) / (m.s[k + 1] - m.s[k]);
+          put(k, 1.0 - w, P);
+          put(k + 1, w, P);
         }
-        if (sa > m.s.back()) {
-          const double w = 1.0 - (sa - m.s.back()) / hOut;
-          if (w > 0 && m.cached[last]) m.cached[last]->load += w * lambda * m.load[a] * m.direction;
-          continue;
-        }
-        // the segment holding the axle (the last one for an axle on the last node)
-        std::size_t k = static_cast<std::size_t>(std::upper_bound(m.s.begin(), m.s.end(), sa) - m.s.begin());
-        k = k == 0 ? 0 : std::min(k - 1, m.s.size() - 2);
-        const double w = (sa - m.s[k]) / (m.s[k + 1] - m.s[k]);
-        const double P = lambda * m.load[a];
-        if (m.cached[k]) m.cached[k]->load += (1.0 - w) * P * m.direction;
-        if (m.cached[k + 1]) m.cached[k + 1]->load += w * P * m.direction;
       }
     }
     for (int spTag : p->spTags) {

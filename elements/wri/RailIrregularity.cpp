@@ -29,36 +29,36 @@ RailIrregularity::RailIrregularity(std::vector<double> x, std::vector<double> z,
   if (maxAbs_ > kMaxIrregularity)
     throw std::invalid_argument("a deviation of " + std::to_string(maxAbs_) + " m is more than " +
                                 std::to_string(kMaxIrregularity) + " m: the file must be in metres");
-  // docs/irregularity.md, "Files": what a wheel can follow and a C2 spline can represent.
-  char msg[360];
+  // docs/irregularity.md §3: what a wheel can follow and a C2 spline can represent.
   // Slopes first (a step shows as one), then the polygon's curvature at the inner points.
-  for (int pass = 0; pass < 2; ++pass)
+  char msg[360];
+  for (int c = 0; c < 2; ++c) {
+    const std::vector<double>& v = c == 0 ? z : y;
+    const char* name = c == 0 ? "z" : "y";
     for (std::size_t i = 1; i < n; ++i) {
-      const double h = x[i] - x[i - 1];
-      for (int c = 0; c < 2; ++c) {
-        const std::vector<double>& v = c == 0 ? z : y;
-        const double slope = (v[i] - v[i - 1]) / h;
-        if (pass == 0 && std::fabs(slope) > kMaxIrregularitySlope) {
-          std::snprintf(msg, sizeof msg,
-                        "%s: %s changes by %.3g mm over %.3g mm (x = %.6g to %.6g m), a slope of %.3g, more than %.2g: "
-                        "no track a wheel follows (a step?), and a spline through it would swing far past the data",
-                        at(i).c_str(), c == 0 ? "z" : "y", 1e3 * (v[i] - v[i - 1]), 1e3 * h, x[i - 1], x[i], slope,
-                        kMaxIrregularitySlope);
-          throw std::invalid_argument(msg);
-        }
-        if (pass == 1 && i + 1 < n) {
-          const double h1 = x[i + 1] - x[i];
-          const double kappa = 2.0 * ((v[i + 1] - v[i]) / h1 - slope) / (h + h1);
-          if (std::fabs(kappa) > kMaxIrregularityCurvature) {
-            std::snprintf(msg, sizeof msg,
-                          "%s: %s bends with a curvature of %.3g 1/m (a radius of %.3g m) at x = %.6g m, more than %.2g "
-                          "1/m: a wheel bridges a kink that sharp, which an offset of the running surface does not model",
-                          at(i).c_str(), c == 0 ? "z" : "y", kappa, 1.0 / std::fabs(kappa), x[i], kMaxIrregularityCurvature);
-            throw std::invalid_argument(msg);
-          }
-        }
-      }
+      const double slope = (v[i] - v[i - 1]) / (x[i] - x[i - 1]);
+      if (std::fabs(slope) <= kMaxIrregularitySlope) continue;
+      std::snprintf(msg, sizeof msg,
+                    "%s: %s changes by %.3g mm over %.3g mm (x = %.6g to %.6g m), a slope of %.3g, more than %.2g: "
+                    "no track a wheel follows (a step?), and a spline through it would swing far past the data",
+                    at(i).c_str(), name, 1e3 * (v[i] - v[i - 1]), 1e3 * (x[i] - x[i - 1]), x[i - 1], x[i], slope,
+                    kMaxIrregularitySlope);
+      throw std::invalid_argument(msg);
     }
+  }
+  for (int c = 0; c < 2; ++c) {
+    const std::vector<double>& v = c == 0 ? z : y;
+    for (std::size_t i = 1; i + 1 < n; ++i) {
+      const double kappa = 2.0 * ((v[i + 1] - v[i]) / (x[i + 1] - x[i]) - (v[i] - v[i - 1]) / (x[i] - x[i - 1])) /
+                           (x[i + 1] - x[i - 1]);
+      if (std::fabs(kappa) <= kMaxIrregularityCurvature) continue;
+      std::snprintf(msg, sizeof msg,
+                    "%s: %s bends with a curvature of %.3g 1/m (a radius of %.3g m) at x = %.6g m, more than %.2g "
+                    "1/m: a wheel bridges a kink that sharp, which an offset of the running surface does not model",
+                    at(i).c_str(), c == 0 ? "z" : "y", kappa, 1.0 / std::fabs(kappa), x[i], kMaxIrregularityCurvature);
+      throw std::invalid_argument(msg);
+    }
+  }
   x0_ = x.front();
   x1_ = x.back();
   if (n == 2) {

@@ -76,12 +76,7 @@ set opts    [expr {$argc > 4 ? [lindex $argv 4] : {}}]
 if {$argc > 5} { ml95Fail "at most 5 arguments (speed tangent nSteps outDir options), got $argc" }
 
 # --- every option is checked before anything is built ---
-proc ml95Finite {v} {
-  if {![string is double -strict $v]} { return 0 }
-  if {[catch {expr {abs($v) < Inf}} ok]} { return 0 }  ;# NaN
-  return $ok
-}
-if {![ml95Finite $speed] || $speed < 0.05 || $speed > 150} {
+if {![isFiniteNumber $speed] || $speed < 0.05 || $speed > 150} {
   ml95Fail "speed must be a number of m/s in \[0.05, 150\], got '$speed'"
 }
 if {$outDir eq ""} { set outDir "results/ml95_[expr {int($speed)}]_$tangent" }
@@ -106,7 +101,7 @@ foreach {k v} $opts {
 proc ml95Number {name lo hi} {
   upvar o o
   set v $o($name)
-  if {![ml95Finite $v] || $v < $lo || $v > $hi} {
+  if {![isFiniteNumber $v] || $v < $lo || $v > $hi} {
     ml95Fail "$name must be a number in \[$lo, $hi\], got '$v'"
   }
 }

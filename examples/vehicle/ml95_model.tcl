@@ -18,6 +18,7 @@
 # secondary nodes +21/+22; wheelset w (1..4, 1 leading) centre 830000+100w, wheels +1 (left)
 # and +2 (right), axle journals +3/+4; car-body secondary nodes 810000+10b+1/2; elements from
 # 900000; materials 91-96; transformation 90.
+source [file join [file dirname [info script]] .. common numbers.tcl]
 
 namespace eval ml95 {
   # Table 5 (per spring-damper, x y z) and the bodies of docs/vehicle.md §1.
@@ -54,7 +55,7 @@ proc buildML95 {x0 zRail {rails {}} {wriOptions {}} {perWheel {}}} {
       hBogie hBogie hCar hCar hSecondary hSecondary halfWheelbase halfWheelbase \
       halfPivots halfPivots
   foreach {name v} [list x0 $x0 zRail $zRail ySecondary $ySecondary] {
-    if {![string is double -strict $v] || [catch {expr {abs($v) < 1e6}} ok] || !$ok} {
+    if {![isFiniteNumber $v] || abs($v) >= 1e6} {
       error "buildML95: $name must be a finite number (m), got '$v'"
     }
   }

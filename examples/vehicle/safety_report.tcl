@@ -11,6 +11,7 @@ set runIn [expr {$argc > 2 ? [lindex $argv 2] : 5.0}]
 if {![string is double -strict $runIn] || $runIn < 0} { error "safety_report.tcl: runIn must be a distance >= 0 in m, got '$runIn'" }
 if {![file isfile $dir/run_info.tcl]} { error "safety_report.tcl: '$dir' holds no run_info.tcl (not an ml95.tcl output folder)" }
 source [file join [file dirname [info script]] .. common records.tcl]
+source [file join [file dirname [info script]] .. common numbers.tcl]
 
 # A Tcl dict file (run_info.tcl, run_summary.tcl) with the given keys; an error names the file
 # and what is wrong, never a bare Tcl error.
@@ -23,20 +24,19 @@ proc readDictFile {file keys} {
   }
   return $text
 }
-proc finiteNumber {x} { expr {[string is double -strict $x] && $x == $x && abs($x) < Inf} }
 set info [readDictFile $dir/run_info.tcl {speed mu staticLoads wheels flangeAngle dt irregularity tangent}]
 dict with info {}
 foreach {key lo} {speed 0 dt 0 mu 0} {
   set v [set $key]
-  if {![finiteNumber $v] || $v <= $lo} { error "safety_report.tcl: $dir/run_info.tcl: $key must be a finite number > $lo, got '$v'" }
+  if {![isFiniteNumber $v] || $v <= $lo} { error "safety_report.tcl: $dir/run_info.tcl: $key must be a finite number > $lo, got '$v'" }
 }
 if {[llength $staticLoads] != 8 || [llength $wheels] != 8} {
   error "safety_report.tcl: $dir/run_info.tcl: staticLoads and wheels need 8 entries (the ML95's wheels), got [llength $staticLoads] and [llength $wheels]"
 }
 foreach q $staticLoads {
-  if {![finiteNumber $q] || $q <= 0} { error "safety_report.tcl: $dir/run_info.tcl: staticLoads must be finite wheel loads > 0, got '$q'" }
+  if {![isFiniteNumber $q] || $q <= 0} { error "safety_report.tcl: $dir/run_info.tcl: staticLoads must be finite wheel loads > 0, got '$q'" }
 }
-if {![finiteNumber $flangeAngle] || $flangeAngle <= 0 || $flangeAngle >= acos(-1) / 2} {
+if {![isFiniteNumber $flangeAngle] || $flangeAngle <= 0 || $flangeAngle >= acos(-1) / 2} {
   error "safety_report.tcl: $dir/run_info.tcl: flangeAngle must be an angle in (0, pi/2) rad, got '$flangeAngle'"
 }
 # Did the run reach its end? ml95.tcl writes run_summary.tcl last; a run that stopped early says
@@ -65,7 +65,7 @@ proc needRows {file} {
     incr line
     if {[llength $r] != $width} { error "safety_report.tcl: $file row $line has [llength $r] values, the first row $width" }
     foreach v $r {
-      if {![finiteNumber $v]} { error "safety_report.tcl: $file row $line: '$v' is not a finite number" }
+      if {![isFiniteNumber $v]} { error "safety_report.tcl: $file row $line: '$v' is not a finite number" }
     }
   }
   return $rows

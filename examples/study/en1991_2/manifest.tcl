@@ -1,10 +1,11 @@
 # The study's manifest (docs/study.md): one row per train and speed, written whole.
 #   wrisees manifest.tcl outDir fromKmh toKmh stepKmh train…
+source [file join [file dirname [info script]] .. .. common numbers.tcl]
 proc manifestFail {msg} { error "study: $msg" }
 if {$argc < 5} { manifestFail "manifest.tcl outDir from to step train…" }
 set trains [lassign $argv out from to step]
 foreach {name v} [list from $from to $to step $step] {
-  if {![string is double -strict $v] || [catch {expr {abs($v) < Inf}} ok] || !$ok} { manifestFail "--speeds: $name must be a finite number of km/h, got '$v'" }
+  if {![isFiniteNumber $v]} { manifestFail "--speeds: $name must be a finite number of km/h, got '$v'" }
 }
 if {!($from > 0)} { manifestFail "--speeds: FROM must be > 0 km/h, got $from" }
 if {!($step > 0)} { manifestFail "--speeds: STEP must be > 0 km/h, got $step" }

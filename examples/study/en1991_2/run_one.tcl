@@ -15,13 +15,14 @@
 # Damping (EN 1991-2 Table 6.6, prestressed concrete, L = 32.6 m >= 20 m: 1.0 %; no Δζ for
 # L >= 30 m) by Rayleigh at the first bending frequency and at the filter's cut, on top of the
 # fasteners' and bearings' own dampers.
+source [file join [file dirname [info script]] .. .. common numbers.tcl]
 proc runOneFail {msg} { error "run_one.tcl: $msg" }
 if {$argc < 3 || $argc > 5} { runOneFail "usage: run_one.tcl train speedKmh outDir ?tail? ?dt?" }
 lassign $argv train speedKmh outDir tail dt
 if {$tail eq ""} { set tail 1.0 }
 if {$dt eq ""} { set dt 0.002 }
 foreach {name v lo} [list speedKmh $speedKmh 0 tail $tail -1e-300 dt $dt 0] {
-  if {![string is double -strict $v] || [catch {expr {abs($v) < Inf}} ok] || !$ok || !($v > $lo)} {
+  if {![isFiniteNumber $v] || !($v > $lo)} {
     runOneFail "$name must be a finite number > [expr {$lo < 0 ? 0 : $lo}], got '$v'"
   }
 }
