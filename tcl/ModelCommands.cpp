@@ -331,9 +331,24 @@ std::vector<double> readNumbersFile(Args& a, const std::string& path) {
 }
 
 /// Parse a time series spec starting at the type word; used by timeSeries and pattern.
+/// An inline series of OpenSees 3.8 carries a tag of its own, which OpenSees never registers:
+/// required by Path (`{Path 7 -time ...}`), optional in Linear/Constant/Trig, told apart by
+/// the word count as OpenSees does (docs/commands.md, `pattern`). The tag-less forms of older
+/// OpenSees versions stay accepted.
+void skipInlineTag(Args& a, const std::string& type) {
+  const int n = a.remaining();
+  if (n == 0) return;
+  int tag;
+  if (Tcl_GetIntFromObj(nullptr, a.obj(static_cast<int>(a.pos())), &tag) != TCL_OK) return;
+  const bool trig = type == "Trig" || type == "Sine" || type == "TrigSeries" || type == "SineSeries";
+  const bool plain = type == "Constant" || type == "Linear";
+  if ((trig && n % 2 == 0) || (plain && n % 2 == 1) || (!trig && !plain)) a.seek(a.pos() + 1);
+}
+
 std::unique_ptr<TimeSeries> parseSeries(Args& a, bool withTag) {
   std::string type = a.str("time series type");
   int tag = withTag ? a.integer("time series tag") : 0;
+  if (!withTag) skipInlineTag(a, type);
   a.setContext(withTag ? "timeSeries " + type + " " + std::to_string(tag) : a.context());
   double factor = 1.0;
   if (type == "Constant" || type == "Linear") {

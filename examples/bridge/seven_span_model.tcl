@@ -188,7 +188,8 @@ proc sevenSpanPathLoads {axles V P} {
       lappend values 0.0 1.0 0.0
     }
     foreach base {10000 20000} {
-      pattern Plain $pat [list Path -time $times -values $values] {
+      # the series's own tag inside the braces: OpenSees 3.8 requires one (docs/commands.md)
+      pattern Plain $pat [list Path $pat -time $times -values $values] {
         load [expr {$base + $i}] 0 0 [expr {-$P}] 0 0 0
       }
       incr pat
