@@ -8,7 +8,7 @@
 set layout [expr {$argc > 0 ? [lindex $argv 0] : "segments"}]
 set nSteps [expr {$argc > 1 ? [lindex $argv 1] : 20}]
 set outDir [expr {$argc > 2 ? [lindex $argv 2] : "results/opensees_layout_$layout"}]
-if {$layout ni {segments all}} { error "opensees_wri_layout: layout must be segments or all, got '$layout'" }
+if {$layout ni {window segments all}} { error "opensees_wri_layout: layout must be window, segments or all, got '$layout'" }
 set here [file dirname [info script]]
 set t0 [clock milliseconds]
 set argv [list CTS $nSteps $outDir 0.6 "" [list -connect $layout]]

@@ -112,13 +112,20 @@ void WRIContact::startAnalysis(bool transient, double time) {
   }
 }
 
+int WRIContact::segmentOf(double x) const {
+  const int nseg = numSegments();
+  int k = seg_;  // the search starts from the last segment: O(1) while rolling
+  while (k > 0 && x < railCrd_[k].x()) --k;
+  while (k < nseg - 1 && x >= railCrd_[k + 1].x()) ++k;
+  return k;
+}
+
 int WRIContact::locate(double time, double ux) {
   time_ = time;
   // Station: x = x_wheel + V (t - t0) during transient analyses (the wheel's own ux is added
   // by the kernel so that the shape-function dependence is in the tangent).
   station_ = wheelRef_.x() + ((moving_ && t0Set_) ? opt_.setup.V * (time - t0_) : 0.0);
   double x = station_;
-  const int nseg = numSegments();
   const double xFirst = railCrd_.front().x(), xLast = railCrd_.back().x();
   auto range = [&] {
     return " (rail nodes from x = " + std::to_string(xFirst) + " to " + std::to_string(xLast) + ")";
@@ -144,9 +151,7 @@ int WRIContact::locate(double time, double ux) {
                         " m carries the contact past the end of its -irregularity file (a diverging iteration)");
   }
   x += ux;
-  int k = seg_;
-  while (k > 0 && x < railCrd_[k].x()) --k;
-  while (k < nseg - 1 && x >= railCrd_[k + 1].x()) ++k;
+  const int k = segmentOf(x);
   seg_ = k;
   geom_.wheel = wheelRef_;
   geom_.railI = railCrd_[k];

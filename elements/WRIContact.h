@@ -68,6 +68,8 @@ class WRIContact {
   std::string singularHint(int wheelNode, bool atCommitted) const;
 
   int numSegments() const { return static_cast<int>(railCrd_.size()) - 1; }
+  /// The rail segment holding x (clamped to the rail's ends), as locate() picks it.
+  int segmentOf(double x) const;
   int segment() const { return seg_; }
   bool hasDamping() const { return opt_.setup.V > 0.0 && opt_.setup.creep != wri::CreepLaw::None; }
   long fallbackSteps() const { return fallbackSteps_; }

@@ -231,8 +231,10 @@ WRISpec parseWRI(OptionWords& a) {
                      {"auto", [&] { o.tangent = WRITangent::Auto; }}}}},
       {"-damping", {"-damping (network or exact)", "network or exact",
                     {{"exact", [&] { o.exactDamping = true; }}, {"network", [] {}}}}},
-      {"-connect", {"-connect (segments or all)", "segments or all",
-                    {{"all", [&] { o.connectAll = true; }}, {"segments", [] {}}}}},
+      {"-connect", {"-connect (window, segments or all)", "window, segments or all",
+                    {{"window", [&] { o.connect = WRIConnect::Window; }},
+                     {"segments", [&] { o.connect = WRIConnect::Segments; }},
+                     {"all", [&] { o.connect = WRIConnect::All; }}}}},
       {"-wheelFileDatum", {"-wheelFileDatum (centre or tread)", "centre or tread",
                            {{"centre", [&] { wheelDatum = "centre"; }}, {"tread", [&] { wheelDatum = "tread"; }}}}},
       {"-railFileDatum", {"-railFileDatum (node or top)", "node or top",
@@ -300,6 +302,11 @@ WRISpec parseWRI(OptionWords& a) {
            a.fail(std::string("-train: ") + e.what());
          }
        }},
+      {"-window", [&] {
+         o.windowSegments = a.integer("-window (rail segments)");
+         // the contact's segment, one behind it and at least one ahead
+         if (o.windowSegments < 3) a.fail("-window must be >= 3 (rail segments: one behind the contact, its own, one ahead)");
+       }},
       {"-fallback", [&] {
          if (a.more() && a.peek() == "off") {
            a.str("-fallback");
@@ -365,6 +372,8 @@ WRISpec parseWRI(OptionWords& a) {
   if (o.staticRolling && st.creep == wri::CreepLaw::None)
     a.fail("-staticCreep rolling with -creep none: there are no creep forces to apply");
   if (!has("-side")) a.fail("missing -side left|right");
+  if (has("-window") && o.connect != WRIConnect::Window)
+    a.fail("-window is used with -connect window (the default layout)");
   // Options for profile files are errors without one (they used to be accepted and ignored).
   const bool anyFile = !wheelFile.empty() || !railFile.empty();
   for (const char* opt : {"-fileUnits", "-fileFlipY"})

@@ -14,6 +14,7 @@ namespace wrisees {
 /// consistent tangent, a central or forward perturbation tangent, the BP network's (BP), or
 /// the kernel's until a network is trained in the run (Auto). The policy is WRIContact's.
 enum class WRITangent { CTS, Perturb, PerturbForward, BP, Auto };
+enum class WRIConnect { Window, Segments, All };
 
 struct WRIOptions {
   wri::ContactSetup setup;
@@ -55,10 +56,15 @@ struct WRIOptions {
   /// Fallback to the reference tangent: -1 off; 0 redo a step that fails; n > 0 also
   /// abandon (and redo) a step after n BP tangent formations.
   int fallbackIter = -1;
-  /// OpenSees plugin only: -connect all makes one element over every rail node (the naive
-  /// layout, kept to measure it); the default `segments` couples only each segment's nodes.
-  /// wrisees assembles only the active segment and rejects `all` (docs/opensees-plugin.md).
-  bool connectAll = false;
+  /// OpenSees plugin only (docs/opensees-plugin.md §4): `window` (default) is one element over
+  /// the wheel and a window of rail segments around the contact, moved between steps; `segments`
+  /// one element per rail segment; `all` one element over every rail node (the naive layout,
+  /// kept to measure it). wrisees assembles only the active segment: it accepts window and
+  /// segments (the same numbers) and rejects `all`.
+  WRIConnect connect = WRIConnect::Window;
+  /// -window n: rail segments the window layout spans at least (the contact's own, one behind
+  /// and the look-ahead); OpenSees rebuilds its system each time the window moves.
+  int windowSegments = 8;
 };
 
 }  // namespace wrisees

@@ -13,9 +13,11 @@ namespace {
 std::unique_ptr<Element> makeWRI(Session& s, Args& a, int tag) {
   if (s.ndm != 3 || s.ndf != 6) a.fail("needs model BasicBuilder -ndm 3 -ndf 6");
   WRISpec w = parseWRI(a);
-  if (w.options.connectAll)
+  // -connect window|segments and -window shape the plugin's OpenSees elements only: wrisees
+  // assembles the active segment whatever the layout, so they leave its numbers unchanged.
+  if (w.options.connect == WRIConnect::All)
     a.fail("-connect all is the OpenSees plugin's naive layout (one element over every rail node, kept to "
-           "measure it); wrisees always assembles only the active segment: give -connect segments or leave it out");
+           "measure it); wrisees always assembles only the active segment: give -connect window or segments, or leave it out");
   return std::make_unique<WRIElement>(tag, w.wheel, std::move(w.rails), std::move(w.options));
 }
 

@@ -41,22 +41,24 @@ void* makeWRI() {
   if (d->getElement(tag) != nullptr) throw InputError(who + ": an element with tag " + std::to_string(tag) + " exists already");
   wrisees::StringWords a(std::move(words), who);
   wrisees::WRISpec spec = wrisees::parseWRI(a);
-  const bool all = spec.options.connectAll;
+  const wrisees::WRIConnect layout = spec.options.connect;
   auto shared = std::make_shared<wrisees::WRIOpenSeesShared>(tag, std::move(spec.options), spec.wheel, spec.rails);
   // OpenSees cannot redo a step with another tangent by itself: -fallback n switches to the
   // reference tangent inside the step (and a failed, reverted step is retried with it).
   shared->contact.setFallbackInStep(true);
   shared->setUp(d);
-  if (all) return new wrisees::WRIOpenSees(tag, shared, -1);
+  using L = wrisees::WRIOpenSees::Layout;
+  if (layout == wrisees::WRIConnect::All) return new wrisees::WRIOpenSees(tag, shared, L::All);
+  if (layout == wrisees::WRIConnect::Window) return new wrisees::WRIOpenSees(tag, shared, L::Window);
   const int nSeg = shared->contact.numSegments();
   for (int k = 1; k < nSeg; ++k) {
-    auto* e = new wrisees::WRIOpenSees(freeNegativeTag(d), shared, k);
+    auto* e = new wrisees::WRIOpenSees(freeNegativeTag(d), shared, L::Segment, k);
     if (!d->addElement(e)) {
       delete e;
       throw InputError(who + ": could not add the element of rail segment " + std::to_string(k));
     }
   }
-  return new wrisees::WRIOpenSees(tag, shared, 0);
+  return new wrisees::WRIOpenSees(tag, shared, L::Segment, 0);
 }
 
 }  // namespace

@@ -4,7 +4,10 @@
 #include <ElementResponse.h>
 #include <Information.h>
 #include <Node.h>
+#include <LinearSOE.h>
 #include <OPS_Globals.h>
+#include <classTags.h>
+#include <elementAPI.h>
 
 #include <exception>
 
@@ -96,10 +99,16 @@ void WRIOpenSeesShared::ensureTransient() {
 
 WRIOpenSees::WRIOpenSees() : Element(0, kClassTag), seg_(0) {}
 
-WRIOpenSees::WRIOpenSees(int tag, std::shared_ptr<WRIOpenSeesShared> shared, int seg)
-    : Element(tag, kClassTag), shared_(std::move(shared)), seg_(seg), primary_(seg <= 0) {
+WRIOpenSees::WRIOpenSees(int tag, std::shared_ptr<WRIOpenSeesShared> shared, Layout layout, int seg)
+    : Element(tag, kClassTag), shared_(std::move(shared)), layout_(layout), seg_(seg),
+      primary_(layout != Layout::Segment || seg == 0) {
+  if (layout_ == Layout::Window) {
+    const int k = shared_->contact.segment();
+    coverSegments(k - 1, k + 1);
+    return;
+  }
   std::vector<int> tags{shared_->wheelTag};
-  if (seg < 0) tags.insert(tags.end(), shared_->railTags.begin(), shared_->railTags.end());
+  if (layout_ == Layout::All) tags.insert(tags.end(), shared_->railTags.begin(), shared_->railTags.end());
   else tags.insert(tags.end(), {shared_->railTags[seg], shared_->railTags[seg + 1]});
   connected_ = ID(static_cast<int>(tags.size()));
   for (std::size_t i = 0; i < tags.size(); ++i) connected_(static_cast<int>(i)) = tags[i];
@@ -120,15 +129,92 @@ void WRIOpenSees::setDomain(Domain* d) {
   DomainComponent::setDomain(d);
 }
 
+void WRIOpenSees::connectWindow(int lo, int hi) {
+  const int nNodes = hi - lo + 3;  // the wheel and rail nodes lo..hi + 1
+  connected_ = ID(nNodes);
+  connected_(0) = shared_->wheelTag;
+  for (int i = 1; i < nNodes; ++i) connected_(i) = shared_->railTags[lo + i - 1];
+  Domain* d = getDomain();
+  nodes_.assign(nNodes, nullptr);
+  if (d)
+    for (int i = 0; i < nNodes; ++i) nodes_[i] = d->getNode(connected_(i));
+  const int n = 6 * nNodes;
+  K_.resize(n, n);
+  C_.resize(n, n);
+  zero_.resize(n, n);
+  K_.Zero();
+  C_.Zero();
+  zero_.Zero();
+  R_.resize(n);
+  firstRail_ = lo;
+  lastSeg_ = hi;
+  placedSeg_ = -1;
+  if (d) {  // a move (the first placement is made before the element joins the domain)
+    ++windowMoves_;
+    d->domainChange();
+  }
+}
+
+void WRIOpenSees::coverSegments(int from, int to) {
+  const int nseg = shared_->contact.numSegments();
+  from = std::max(from, 0);
+  to = std::min(to, nseg - 1);
+  if (connected_.Size() > 0 && from >= firstRail_ && to <= lastSeg_) return;
+  // The contact only moves forwards (-v >= 0): the window starts one segment behind it and
+  // looks ahead, so it moves every (window - look-ahead) segments.
+  if (connected_.Size() > 0 && !systemFollowsChanges()) return;  // update() fails the step
+  const int width = shared_->contact.options().windowSegments;
+  int lo = from, hi = std::min(std::max(to, from + width - 1), nseg - 1);
+  lo = std::max(0, std::min(lo, hi - width + 1));
+  connectWindow(lo, hi);
+}
+
+void WRIOpenSees::lookAhead() {
+  const WRIContact& c = shared_->contact;
+  // The committed contact point and where the next step can take it: two steps of the train's
+  // travel and a millimetre of the wheel's own motion, one segment's margin either side.
+  const double x = c.station() + shared_->wheel->getTrialDisp()(0);
+  // (ops_Dt is the load increment in a static analysis, where the contact does not move)
+  const double travel = c.moving() ? 2.0 * c.options().setup.V * std::max(ops_Dt, 0.0) : 0.0;
+  const double ahead = x + travel + 1e-3;
+  committedSeg_ = c.segmentOf(x);
+  coverSegments(committedSeg_ - 1, c.segmentOf(ahead) + 1);
+}
+
+bool WRIOpenSees::systemFollowsChanges() {
+  // OpenSees' UmfPack keeps the structure of its first setSize (UmfpackGenLinSOE::setSize
+  // appends to it): after a move its assembly would drop the new entries, so the step would be
+  // solved with a wrong matrix. Stop instead, with the way out (docs/opensees-plugin.md §4).
+  LinearSOE** soe = OPS_GetSOE();
+  if (!soe || !*soe || (*soe)->getClassTag() != LinSOE_TAGS_UmfpackGenLinSOE) return true;
+  if (!blocked_)
+    opserr << "WARNING element WRI " << getTag() << ": the contact reaches the end of its window of rail segments "
+           << firstRail_ << ".." << lastSeg_ << ", and OpenSees' system UmfPack cannot follow a window that moves "
+           << "(it keeps its first sparsity structure); use system WRIUmfPack (WRIUmfPack.so, built with WRI.so), "
+           << "or -connect segments with UmfPack" << endln;
+  blocked_ = true;
+  return false;
+}
+
+bool WRIOpenSees::active() const {
+  const int k = shared_->contact.segment();
+  switch (layout_) {
+    case Layout::Segment: return k == seg_;
+    case Layout::All: return true;
+    case Layout::Window: return k >= firstRail_ && k <= lastSeg_;
+  }
+  return false;
+}
+
 int WRIOpenSees::offset(int node) const {
-  if (seg_ >= 0) return 6 * node;  // wheel, rail I, rail J
-  return node == 0 ? 0 : 6 * (1 + shared_->contact.segment() + node - 1);
+  if (layout_ == Layout::Segment) return 6 * node;  // wheel, rail I, rail J
+  return node == 0 ? 0 : 6 * (1 + shared_->contact.segment() - firstRail_ + node - 1);
 }
 
 const Matrix& WRIOpenSees::place(bool damping) {
   Matrix& M = damping ? C_ : K_;
   const int seg = shared_->contact.segment();
-  if (seg_ < 0 && placedSeg_ >= 0 && placedSeg_ != seg) {
+  if (layout_ != Layout::Segment && placedSeg_ >= 0 && placedSeg_ != seg) {
     K_.Zero();  // the active block moved: clear the old rows and columns
     C_.Zero();
   }
@@ -167,6 +253,16 @@ int WRIOpenSees::update() {
   if (!primary_) return 0;
   const bool hadFailed = shared_->failed;
   const int rc = shared_->refresh();
+  if (blocked_) return -1;  // the window cannot move with this system: said once, above
+  if (rc == 0 && layout_ == Layout::Window && !active()) {
+    // The system has no rows for the segment reached: fail the step, and the retry (the
+    // script's, after OpenSees reverts) runs on a window that covers it.
+    escapedTo_ = shared_->contact.segment();
+    opserr << "WARNING element WRI " << getTag() << ": an iterate took the contact to rail segment " << escapedTo_
+           << ", outside this step's window of segments " << firstRail_ << ".." << lastSeg_
+           << "; the step fails and the window is moved for its retry (a larger -window avoids this)" << endln;
+    return -1;
+  }
   return hadFailed ? -1 : rc;
 }
 
@@ -178,6 +274,7 @@ int WRIOpenSees::commitState() {
     shared_->contact.useReferenceTangent(false);
     shared_->redoWithReference = false;
   }
+  if (layout_ == Layout::Window) lookAhead();
   return rc;
 }
 
@@ -188,33 +285,53 @@ int WRIOpenSees::revertToLastCommit() {
   // A failed step is reverted before the script retries it: with -fallback the retry uses the
   // reference tangent, as wrisees redoes such a step itself (docs/opensees-plugin.md).
   if (!shared_->redoWithReference && c.useReferenceTangent(true)) shared_->redoWithReference = true;
+  if (layout_ == Layout::Window && escapedTo_ >= 0) {
+    const int k = committedSeg_ >= 0 ? committedSeg_ : c.segmentOf(c.station() + shared_->wheel->getTrialDisp()(0));
+    coverSegments(std::min(k, escapedTo_) - 1, std::max(k, escapedTo_) + 1);
+    escapedTo_ = -1;
+  }
   return 0;
 }
 
 Response* WRIOpenSees::setResponse(const char** argv, int argc, OPS_Stream& s) {
   std::vector<std::string> args(argv, argv + argc);
   std::vector<double> out;
-  if (!shared_ || !shared_->contact.response(args, out)) return nullptr;
+  if (!shared_) return nullptr;
+  const bool window = argc == 1 && args[0] == "window";
+  if (window) windowState(out);
+  else if (!shared_->contact.response(args, out)) return nullptr;
   s.tag("ElementOutput");
   s.attr("eleType", "WRI");
   s.attr("eleTag", getTag());
   s.endTag();
   responses_.push_back(args);
+  windowResponse_.push_back(window);
   return new ElementResponse(this, static_cast<int>(responses_.size()) - 1, Vector(static_cast<int>(out.size())));
+}
+
+void WRIOpenSees::windowState(std::vector<double>& out) const {
+  // the rail segments this element spans and how often OpenSees rebuilt its system for it
+  if (layout_ == Layout::Window) out = {double(firstRail_), double(lastSeg_), double(windowMoves_)};
+  else if (layout_ == Layout::All) out = {0.0, double(shared_->contact.numSegments() - 1), 0.0};
+  else out = {double(seg_), double(seg_), 0.0};
 }
 
 int WRIOpenSees::getResponse(int id, Information& info) {
   if (id < 0 || id >= static_cast<int>(responses_.size())) return -1;
   std::vector<double> out;
-  if (!shared_->contact.response(responses_[id], out)) return -1;
+  if (windowResponse_[id]) windowState(out);
+  else if (!shared_->contact.response(responses_[id], out)) return -1;
   Vector v(static_cast<int>(out.size()));
   for (std::size_t i = 0; i < out.size(); ++i) v(static_cast<int>(i)) = out[i];
   return info.setVector(v);
 }
 
 void WRIOpenSees::Print(OPS_Stream& s, int) {
-  s << "WRI " << getTag() << " (wheel node " << (shared_ ? shared_->wheelTag : 0) << ", "
-    << (seg_ < 0 ? "every rail node" : "rail segment " + std::to_string(seg_)).c_str() << ")" << endln;
+  std::string what = "rail segment " + std::to_string(seg_);
+  if (layout_ == Layout::All) what = "every rail node";
+  else if (layout_ == Layout::Window)
+    what = "rail segments " + std::to_string(firstRail_) + ".." + std::to_string(lastSeg_) + ", moved with the contact";
+  s << "WRI " << getTag() << " (wheel node " << (shared_ ? shared_->wheelTag : 0) << ", " << what.c_str() << ")" << endln;
 }
 
 }  // namespace wrisees

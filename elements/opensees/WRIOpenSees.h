@@ -1,5 +1,5 @@
 // The WRI element inside OpenSees (WRI.so): OpenSees Element objects over one shared WRIContact,
-// one per rail segment by default, so the assembled system keeps the track's sparsity.
+// by default one over the wheel and a window of rail segments that follows the contact.
 #pragma once
 #include <Element.h>
 #include <ID.h>
@@ -48,9 +48,11 @@ struct WRIOpenSeesShared {
 class WRIOpenSees : public Element {
  public:
   static constexpr int kClassTag = 29170;
-  /// seg >= 0: the element of rail segment seg (wheel + its two rail nodes); seg = -1: one
-  /// element over the wheel and every rail node (-connect all).
-  WRIOpenSees(int tag, std::shared_ptr<WRIOpenSeesShared> shared, int seg);
+  /// Window: the wheel and the rail nodes of a window of segments around the contact, moved
+  /// between steps (docs/opensees-plugin.md §4); Segment: the element of rail segment seg
+  /// (wheel + its two rail nodes); All: the wheel and every rail node.
+  enum class Layout { Window, Segment, All };
+  WRIOpenSees(int tag, std::shared_ptr<WRIOpenSeesShared> shared, Layout layout, int seg = 0);
   WRIOpenSees();  ///< blank object for OpenSees' object broker
   ~WRIOpenSees() override = default;
 
@@ -84,20 +86,42 @@ class WRIOpenSees : public Element {
   void Print(OPS_Stream& s, int flag = 0) override;
 
  private:
-  bool active() const { return seg_ < 0 || shared_->contact.segment() == seg_; }
+  /// Whether this element carries the contact's active segment.
+  bool active() const;
   /// First row/column of the active segment's nodes in this element's matrices.
   int offset(int node) const;
   const Matrix& place(bool damping);
+  /// Window layout: the connectivity over rail segments lo..hi (nodes lo..hi + 1), the
+  /// matrices resized and the domain told, so OpenSees renumbers and rebuilds its system
+  /// before the next step (Domain::domainChange; DirectIntegrationAnalysis checks it per step).
+  void connectWindow(int lo, int hi);
+  /// Window layout: moves the window (to at least -window segments) if [from, to] is not in it.
+  void coverSegments(int from, int to);
+  /// Whether the analysis' system can be rebuilt with another structure (not OpenSees' UmfPack);
+  /// says why not once.
+  bool systemFollowsChanges();
+  /// Window layout, after a converged step: the segments the next step can reach.
+  void lookAhead();
+  /// `eleResponse tag window`: first and last rail segment spanned, window moves so far.
+  void windowState(std::vector<double>& out) const;
 
   std::shared_ptr<WRIOpenSeesShared> shared_;
+  Layout layout_ = Layout::Segment;
   int seg_ = 0;
   bool primary_ = false;  ///< forwards commit and revert to the shared state (one per command)
   ID connected_;
   std::vector<Node*> nodes_;
   Matrix K_, C_, zero_;
   Vector R_;
-  int placedSeg_ = -1;  ///< -connect all: where the last active block was written
+  int firstRail_ = 0;   ///< the rail node at connected_(1) (window and all layouts)
+  int lastSeg_ = 0;     ///< window layout: the window's last segment
+  int placedSeg_ = -1;  ///< window and all layouts: where the last active block was written
+  int escapedTo_ = -1;  ///< window layout: the segment an iterate reached outside the window
+  int committedSeg_ = -1;  ///< window layout: the contact's segment at the last commit
+  long windowMoves_ = 0;
+  bool blocked_ = false;  ///< the window had to move and the system cannot follow
   std::vector<std::vector<std::string>> responses_;
+  std::vector<bool> windowResponse_;  ///< per response: `window` (this element's) or the contact's
 };
 
 }  // namespace wrisees

@@ -20,7 +20,9 @@
 #          "-predictor extrapolated" starts each Newmark step from U + dt V (docs/fe-core.md §4:
 #          the same steps in fewer iterations; default kept, as OpenSees and the paper);
 #          "-retry substep" retries a failed step in sub-steps without the line search first
-#          (for comparisons with OpenSees, whose line search differs: docs/opensees-plugin.md)
+#          (for comparisons with OpenSees, whose line search differs: docs/opensees-plugin.md);
+#          "-opsSystem name" is the transient's system in OpenSees (default WRIUmfPack, the
+#          plugin's; UmfPack needs the WRI option -connect segments: docs/opensees-plugin.md §4)
 # misalignment  initial lateral offset of the wheelset [m] (default 1.0e-3, the paper's)
 #
 # Model reading (beyond the bridge, see examples/bridge/seven_span.tcl):
@@ -60,8 +62,11 @@ proc takeOption {listVar name default} {
 set numberer [takeOption sysOpts -numberer RCM]
 set predictor [takeOption sysOpts -predictor kept]
 set retry [takeOption sysOpts -retry linesearch]
+# OpenSees only: the transient's system there (docs/opensees-plugin.md §4 compares them)
+set opsSystem [takeOption sysOpts -opsSystem WRIUmfPack]
 # In OpenSees (the WRI.so plugin) the wrisees-only statistics and options are left out, and
-# the transient uses OpenSees' UmfPack (its SparseGeneral is SuperLU).
+# the transient uses -opsSystem (OpenSees' SparseGeneral is SuperLU without a fill-reducing
+# ordering: hours here).
 set inOpenSees [expr {[info commands analysisStats] eq ""}]
 file mkdir $outDir
 
@@ -120,7 +125,7 @@ recorder Element -file $outDir/contact_right.out -time -ele 90012 contactForce
 recorder Element -file $outDir/creepage_left.out -time -ele 90011 creepage
 # KLU; the linear part is factorised once and the WRI blocks enter by a low-rank update.
 constraints Transformation; numberer $numberer
-if {$inOpenSees} { system UmfPack {*}$sysOpts } else { system SparseGeneral {*}$sysOpts }
+if {$inOpenSees} { system $opsSystem {*}$sysOpts } else { system SparseGeneral {*}$sysOpts }
 # The BP tangent is an approximation: Newton converges linearly near the end, so allow more.
 set maxIter [expr {$tangent in {BP auto} ? 60 : 20}]
 test NormUnbalance 0.1 $maxIter; algorithm Newton
@@ -136,6 +141,10 @@ puts "wheelset ($tangent): $done steps, $iters iterations, [format %.2f [expr {d
 set bp [eleResponse 90011 bpStats]
 set training [format %.1f [expr {[lindex $bp 4] + [lindex [eleResponse 90012 bpStats] 4]}]]
 if {$inOpenSees} {
+  # WRI.so's element layout: the rail segments the left wheel's element spans at the end and
+  # how often OpenSees rebuilt its system to move them (docs/opensees-plugin.md §4)
+  lassign [eleResponse 90011 window] w0 w1 moves
+  puts "wheelset: WRI 90011 spans rail segments [expr {int($w0)}]..[expr {int($w1)}], window moved [expr {int($moves)}] times"
   # OpenSees cannot redo a step itself: the plugin's fallback switches tangent inside a step.
   set fallbacks [expr {int([lindex $bp 0])}]; set abandoned 0
   puts "wheelset: steps finished with the CTS after BP $fallbacks (left wheel), BP tangent formations [expr {int([lindex $bp 1])}] (left wheel), training $training s"

@@ -79,6 +79,7 @@ TEST_F(WRIOptionParser, SameOptionsFromTclObjectsAndPlainStrings) {
       "101 -rail {1 2 3 4} -v 0 -side right -cant 20 -datum nodes",
       "0x65 -rail 1 2 -v 20 -side left -tangent auto -trainAfter 10 -train {-inputs 37 -maxEpochs 5}",
       std::string(kBase) + " -connect segments",
+      std::string(kBase) + " -connect window -window 5",
       std::string(kBase) + " -connect all",
   };
   for (const std::string& c : cases) {
@@ -103,10 +104,15 @@ TEST_F(WRIOptionParser, SameOptionsFromTclObjectsAndPlainStrings) {
     EXPECT_EQ(a.trainInputs, b.trainInputs);
     EXPECT_EQ(a.train.maxEpochs, b.train.maxEpochs);
     EXPECT_EQ(a.fallbackIter, b.fallbackIter);
-    EXPECT_EQ(a.connectAll, b.connectAll);
+    EXPECT_EQ(a.connect, b.connect);
+    EXPECT_EQ(a.windowSegments, b.windowSegments);
   }
   EXPECT_EQ(viaStrings(interp_, "0x65 -rail 1 2 -v 1 -side left").spec.wheel, 101);
-  EXPECT_TRUE(viaStrings(interp_, std::string(kBase) + " -connect all").spec.options.connectAll);
+  EXPECT_EQ(viaStrings(interp_, std::string(kBase) + " -connect all").spec.options.connect, WRIConnect::All);
+  EXPECT_EQ(viaStrings(interp_, std::string(kBase) + " -connect segments").spec.options.connect, WRIConnect::Segments);
+  const WRIOptions w = viaStrings(interp_, std::string(kBase) + " -window 12").spec.options;
+  EXPECT_EQ(w.connect, WRIConnect::Window);
+  EXPECT_EQ(w.windowSegments, 12);
 }
 
 TEST_F(WRIOptionParser, SameErrorTextFromBothFrontEnds) {
@@ -120,6 +126,8 @@ TEST_F(WRIOptionParser, SameErrorTextFromBothFrontEnds) {
       "101 -rail 1 2 -v 20 -side left -bogus 3",
       "101 -rail 1 2 -v 20 -side left -fallback 3",
       "101 -rail 1 2 -v 20 -side left -connect some",
+      "101 -rail 1 2 -v 20 -side left -window 2",
+      "101 -rail 1 2 -v 20 -side left -connect segments -window 6",
       "101 -rail 1 2 101 -v 20 -side left",
       "101 -rail 1 2 -v 20 -side left -tangent BP",
   };

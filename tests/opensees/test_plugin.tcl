@@ -50,8 +50,29 @@ proc compareRuns {name dirs rtol} {
   puts "$name: histories equal within $rtol of their range"
 }
 
-# CTS, 60 steps (flange contact starts later; the 3000-step comparison is in the docs page).
+# CTS, 60 steps (flange contact starts later; the 3000-step comparison is in the docs page),
+# in the default layout (a window of rail segments) and system (WRIUmfPack).
 compareRuns cts [runBoth cts CTS 60 DIR 0.6 [file join $outDir samples]] 1e-6
+# The window moving: at -window 3 (3 or 4 segments: one behind, the contact's, the look-ahead)
+# it moves each time the contact enters a new segment (every 30 steps at 20 m/s on 0.6 m
+# segments), so OpenSees rebuilds its system at least 3 times in 100 steps.
+set dirs [runBoth window3 CTS 100 DIR 0.6 "" "-window 3"]
+compareRuns window3 $dirs 1e-6
+set f [open [lindex $dirs 0].log]; set log [read $f]; close $f
+assertTrue "window3: the window moved (log: [string range $log end-600 end])" \
+    {[regexp {WRI 90011 spans rail segments (\d+)\.\.(\d+), window moved (\d+) times} $log -> w0 w1 moves] && $moves >= 3 && $w1 - $w0 + 1 >= 3 && $w1 - $w0 + 1 <= 4}
+# Today's per-segment layout with OpenSees' own UmfPack, for comparison.
+compareRuns segments [runBoth segments CTS 30 DIR 0.6 "" "-connect segments" "-opsSystem UmfPack"] 1e-6
+# The window with OpenSees' UmfPack, which cannot follow a changed structure: a clear stop at
+# the first move (no step solved with a wrong matrix), the committed steps recorded.
+set dir [file join $outDir umfpack_window]
+catch {exec $exe $wheelset CTS 60 $dir 0.6 "" "-window 3" "-opsSystem UmfPack" 2>@1} log
+assertTrue "window + UmfPack: the plugin says why and what to use instead" \
+    {[string match "*OpenSees' system UmfPack cannot follow a window that moves*use system WRIUmfPack*" $log]}
+assertTrue "window + UmfPack: the run stops before the window would move" \
+    {[regexp {wheelset \(CTS\): (\d+) steps,} $log -> doneSteps] && $doneSteps < 60 && $doneSteps > 0}
+set rows [readRows [file join $dir left_wheel_disp.out]]
+assertTrue "window + UmfPack: the recorders hold the $doneSteps committed steps" {[llength $rows] == $doneSteps}
 # Perturbation tangent.
 compareRuns perturb [runBoth perturb perturb 30 DIR] 1e-6
 # BP: a small network trained here on the CTS samples (the tangent differs, the converged
