@@ -2,6 +2,8 @@
 # Tables 3, 5, 6): car body, two bogies, four wheelsets, 8 WRI elements, Newmark-Newton.
 #
 #   wrisees examples/vehicle/ml95.tcl ?speed? ?tangent? ?nSteps? ?outDir? ?options?
+#   OpenSees examples/vehicle/ml95.tcl ...   (the same script with WRI.so on LD_LIBRARY_PATH:
+#            docs/opensees-plugin.md; the wrisees-only statistics and -predictor are left out)
 #
 # speed    m/s (default 30; the paper runs 30 and 50), 0.05 to 150 (below ~1 m/s every step
 #          needs the line-search retry: the creep law saturates within tiny slips)
@@ -31,6 +33,7 @@
 #   -predictor kept       Newmark's predictor: kept (U of the last step, as OpenSees) or
 #                         extrapolated (docs/fe-core.md §4; same converged steps, fewer iterations)
 #   -ySecondary 1.0       lateral semi-spacing of the secondary spring-dampers [m]
+#   -opsSystem WRIUmfPack  in OpenSees (WRI.so, docs/opensees-plugin.md): the transient's system
 #   -railElement 0.6      rail element length [m], 0.2 to 2.0: also the fastener spacing (one per
 #                         rail node); below 0.2 m the static stage's 1 mN tolerance is under the
 #                         round-off floor of the model's residual (1.4 mN at 0.1 m), above 2 m the
@@ -88,7 +91,8 @@ if {$nSteps ne "crossing" && (![string is integer -strict $nSteps] || $nSteps < 
 }
 if {[llength $opts] % 2} { ml95Fail "options must be option/value pairs, got '$opts'" }
 array set o {-mu 0.3 -misalignment 1.0e-3 -profiles {} -cant 20 -bp {} -record {} -fallback 25
-             -wri {} -ySecondary 1.0 -railElement 0.6 -irregularity {} -predictor kept}
+             -wri {} -ySecondary 1.0 -railElement 0.6 -irregularity {} -predictor kept
+             -opsSystem WRIUmfPack}
 set given {}
 foreach {k v} $opts {
   if {![info exists o($k)]} {
@@ -152,6 +156,8 @@ if {$o(-record) ne "" && $tangent in {BP auto}} {
   ml95Fail "-record needs a reference tangent (CTS or perturb), not $tangent"
 }
 if {$o(-predictor) ni {kept extrapolated}} { ml95Fail "-predictor must be kept or extrapolated, got '$o(-predictor)'" }
+set inOpenSees [expr {[info commands analysisStats] eq ""}]
+if {$inOpenSees && $o(-predictor) ne "kept"} { ml95Fail "-predictor $o(-predictor) is wrisees' (OpenSees' Newmark keeps U)" }
 if {$o(-irregularity) ne ""} {
   foreach side {left right} {
     if {![file isfile $o(-irregularity).$side]} { ml95Fail "-irregularity: cannot read '$o(-irregularity).$side'" }
@@ -234,13 +240,24 @@ recorder Element -file $outDir/QP.out -precision 10 -time -ele {*}$ml95(wri) QP
 recorder Element -file $outDir/contact.out -precision 10 -time -ele {*}$ml95(wri) contactForce
 recorder Element -file $outDir/wheel_force.out -precision 10 -time -ele {*}$ml95(wri) globalForce
 recorder Node -file $outDir/deck_accel.out -precision 10 -time -node {*}$midNodes -dof 3 accel
-constraints Transformation; numberer RCM; system SparseGeneral
+constraints Transformation; numberer RCM
+if {$inOpenSees} { system $o(-opsSystem) } else { system SparseGeneral }
 set maxIter [expr {$tangent in {BP auto} ? 60 : 20}]
-test NormUnbalance 0.1 $maxIter; algorithm Newton; integrator Newmark 0.5 0.25 -predictor $o(-predictor)
+test NormUnbalance 0.1 $maxIter; algorithm Newton
+if {$inOpenSees} { integrator Newmark 0.5 0.25 } else { integrator Newmark 0.5 0.25 -predictor $o(-predictor) }
 analysis Transient
 set result [runTransient $nSteps 0.001 $outDir/unbalance_norms.out "ml95 ($tangent, $speed m/s)" $ml95(wri)]
 dict with result {}
 puts "ml95 ($tangent, $speed m/s): $done steps, $iters iterations, [format %.2f [expr {double($iters)/max(1,$done)}]] per step, $retries steps retried with a line search, $substepped sub-stepped, wall time [format %.1f $wall] s[expr {$failed ? " -- step $failed did not converge" : ""}]"
+if {$inOpenSees} {
+  puts "ml95: at t = [getTime] s: wheelset 1 left wheel lateral [format %.4e [nodeDisp [expr {$ws1 + 1}] 2]] m, car body lateral [format %.4e [nodeDisp $ml95(car) 2]] m"
+  set fs [open $outDir/run_summary.tcl w]
+  puts $fs [dict create interpreter OpenSees tangent $tangent speed $speed steps $done requested $nSteps \
+      iterations $iters retries $retries substepped $substepped failedStep $failed wall $wall]
+  close $fs
+  if {$failed} { exit 2 }
+  return
+}
 set st [analysisStats]
 set bpF 0; set bpN 0; set bpD 0; set train 0.0
 foreach e $ml95(wri) {
