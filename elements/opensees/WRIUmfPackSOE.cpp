@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 
 namespace wrisees {
@@ -51,6 +52,8 @@ int WRIUmfPackSOE::setSize(Graph& graph) {
   B_.Zero();
   factored_ = false;
   ++rebuilds_;
+  trail_.clear();
+  cursor_ = 0;
   return getSolver()->setSize();
 }
 
@@ -59,6 +62,21 @@ int WRIUmfPackSOE::find(int row, int col) const {
   const int* last = Ai_.data() + Ap_[col + 1];
   const int* k = std::lower_bound(first, last, row);
   return (k != last && *k == row) ? static_cast<int>(k - Ai_.data()) : -1;
+}
+
+int WRIUmfPackSOE::locate(int row, int col) {
+  if (cursor_ < trail_.size()) {
+    const int k = trail_[cursor_];
+    if (k >= Ap_[col] && k < Ap_[col + 1] && Ai_[k] == row) {
+      ++cursor_;
+      return k;
+    }
+  }
+  const int k = find(row, col);
+  if (cursor_ < trail_.size()) trail_[cursor_] = k;
+  else trail_.push_back(k);
+  ++cursor_;
+  return k;
 }
 
 int WRIUmfPackSOE::addA(const Matrix& m, const ID& id, double fact) {
@@ -75,7 +93,7 @@ int WRIUmfPackSOE::addA(const Matrix& m, const ID& id, double fact) {
     for (int i = 0; i < size; ++i) {
       const int row = id(i);
       if (row < 0 || row >= n_) continue;
-      const int k = find(row, col);
+      const int k = locate(row, col);
       if (k < 0) {
         // The graph couples every pair an element connects: a missing entry is a structure
         // from another analysis (OpenSees' UmfPack would drop the entry silently).
@@ -115,6 +133,7 @@ int WRIUmfPackSOE::setB(const Vector& v, double fact) {
 void WRIUmfPackSOE::zeroA() {
   std::fill(Ax_.begin(), Ax_.end(), 0.0);
   factored_ = false;
+  cursor_ = 0;
 }
 
 void WRIUmfPackSOE::zeroB() { B_.Zero(); }
@@ -139,6 +158,11 @@ WRIUmfPackSolver::WRIUmfPackSolver() : LinearSOESolver(kClassTag) {
 }
 
 WRIUmfPackSolver::~WRIUmfPackSolver() {
+  // WRIUMFPACK_STATS=1: what the system did, printed when OpenSees deletes it (wipe), for
+  // tests and timing (a script has no other way to ask a system)
+  if (const char* v = std::getenv("WRIUMFPACK_STATS"); v && *v == '1')
+    opserr << "system WRIUmfPack: " << static_cast<int>(soe_ ? soe_->rebuilds() : 0) << " structures, " << static_cast<int>(factorizations_)
+           << " factorisations, " << static_cast<int>(updates_) << " low-rank updated solves" << endln;
   freeFactors();
   if (symbolic_) umfpack_di_free_symbolic(&symbolic_);
 }
@@ -153,7 +177,18 @@ int WRIUmfPackSolver::setSize() {
   if (symbolic_) umfpack_di_free_symbolic(&symbolic_);
   symbolic_ = nullptr;
   WRIUmfPackSOE& s = *soe_;
+  A0_.clear();
+  changed_.clear();
+  slot_.assign(s.n_, -1);
+  hit_.assign(s.n_, 0);
+  pos_.assign(s.n_, -1);
+  rowSum_.assign(s.n_, 0.0);
+  zCols_ = 0;
   if (s.n_ == 0) return 0;
+  Z_.resize(s.n_, kMaxRank);
+  y_.resize(s.n_);
+  e_.resize(s.n_);
+  r_.resize(s.n_);
   double info[UMFPACK_INFO];
   const int status = umfpack_di_symbolic(s.n_, s.n_, s.Ap_.data(), s.Ai_.data(), s.Ax_.data(), &symbolic_, control_, info);
   if (status != UMFPACK_OK) {
@@ -163,6 +198,118 @@ int WRIUmfPackSolver::setSize() {
   return 0;
 }
 
+bool WRIUmfPackSolver::factorize() {
+  WRIUmfPackSOE& s = *soe_;
+  freeFactors();
+  double info[UMFPACK_INFO];
+  const int status = umfpack_di_numeric(s.Ap_.data(), s.Ai_.data(), s.Ax_.data(), symbolic_, &numeric_, control_, info);
+  // UMFPACK_WARNING_singular_matrix still gives a factor, whose solve is not finite: a failure
+  if (status != UMFPACK_OK) {
+    opserr << "WARNING system WRIUmfPack: the matrix is singular or the factorisation failed (UMFPACK status "
+           << status << ")" << endln;
+    freeFactors();
+    A0_.clear();
+    return false;
+  }
+  A0_ = s.Ax_;
+  changed_.clear();
+  std::fill(slot_.begin(), slot_.end(), -1);
+  zCols_ = 0;
+  return true;
+}
+
+int WRIUmfPackSolver::solveA0(const double* b, double* x) {
+  WRIUmfPackSOE& s = *soe_;
+  double info[UMFPACK_INFO];
+  // A0's values: UMFPACK's iterative refinement must refine towards the factorised matrix
+  return umfpack_di_solve(UMFPACK_A, s.Ap_.data(), s.Ai_.data(), A0_.data(), x, b, numeric_, control_, info);
+}
+
+bool WRIUmfPackSolver::findChanges() {
+  WRIUmfPackSOE& s = *soe_;
+  std::vector<char>& hit = hit_;
+  std::fill(hit.begin(), hit.end(), 0);
+  int m = 0;
+  for (int col = 0; col < s.n_; ++col)
+    for (int k = s.Ap_[col]; k < s.Ap_[col + 1]; ++k)
+      if (s.Ax_[k] != A0_[k]) {
+        for (int e : {col, s.Ai_[k]})
+          if (!hit[e]) {
+            hit[e] = 1;
+            if (++m > kMaxRank) return false;
+          }
+      }
+  changed_.clear();
+  for (int e = 0; e < s.n_; ++e)
+    if (hit[e]) changed_.push_back(e);
+  if (changed_.empty()) return true;
+  // Z's columns for equations new to J (one solve each), while they fit
+  for (int e : changed_) {
+    if (slot_[e] >= 0) continue;
+    if (zCols_ == kMaxRank) return false;
+    e_.setZero();
+    e_(e) = 1.0;
+    if (solveA0(e_.data(), Z_.col(zCols_).data()) != UMFPACK_OK) return false;
+    slot_[e] = zCols_++;
+  }
+  // D = (A - A0)_JJ and M = I + D Z_JJ, factorised once per assembled matrix
+  std::vector<int>& pos = pos_;
+  for (int a = 0; a < m; ++a) pos[changed_[a]] = a;
+  D_.setZero(m, m);
+  for (int b = 0; b < m; ++b) {
+    const int col = changed_[b];
+    for (int k = s.Ap_[col]; k < s.Ap_[col + 1]; ++k)
+      if (s.Ax_[k] != A0_[k]) D_(pos[s.Ai_[k]], b) = s.Ax_[k] - A0_[k];
+  }
+  Eigen::MatrixXd& ZJJ = ZJJ_;
+  ZJJ.resize(m, m);
+  for (int b = 0; b < m; ++b)
+    for (int a = 0; a < m; ++a) ZJJ(a, b) = Z_(changed_[a], slot_[changed_[b]]);
+  M_ = Eigen::MatrixXd::Identity(m, m) + D_ * ZJJ;
+  lu_.compute(M_);
+  for (int a = 0; a < m; ++a) pos[changed_[a]] = -1;
+  return true;
+}
+
+bool WRIUmfPackSolver::updatedSolve() {
+  WRIUmfPackSOE& s = *soe_;
+  const int n = s.n_, m = static_cast<int>(changed_.size());
+  const double* b = &s.B_(0);
+  double* x = &s.X_(0);
+  if (solveA0(b, y_.data()) != UMFPACK_OK) return false;
+  Eigen::VectorXd& yJ = yJ_;
+  yJ.resize(m);
+  for (int a = 0; a < m; ++a) yJ(a) = y_(changed_[a]);
+  w_ = lu_.solve(D_ * yJ);
+  const Eigen::VectorXd& w = w_;
+  for (int i = 0; i < n; ++i) x[i] = y_(i);
+  for (int a = 0; a < m; ++a) {
+    const double* z = Z_.col(slot_[changed_[a]]).data();
+    for (int i = 0; i < n; ++i) x[i] -= z[i] * w(a);
+  }
+  // The update is only as good as M's conditioning: accept it by its backward error, which
+  // a direct LU keeps near round-off.
+  double normA = 0.0, normX = 0.0, normB = 0.0, normR = 0.0;
+  for (int i = 0; i < n; ++i) {
+    r_(i) = b[i];
+    normX = std::max(normX, std::abs(x[i]));
+    normB = std::max(normB, std::abs(b[i]));
+  }
+  std::vector<double>& rowSum = rowSum_;
+  std::fill(rowSum.begin(), rowSum.end(), 0.0);
+  for (int col = 0; col < n; ++col)
+    for (int k = s.Ap_[col]; k < s.Ap_[col + 1]; ++k) {
+      r_(s.Ai_[k]) -= s.Ax_[k] * x[col];
+      rowSum[s.Ai_[k]] += std::abs(s.Ax_[k]);
+    }
+  for (int i = 0; i < n; ++i) {
+    normR = std::max(normR, std::abs(r_(i)));
+    normA = std::max(normA, rowSum[i]);
+  }
+  if (!std::isfinite(normR)) return false;
+  return normR <= kBackwardError * (normA * normX + normB);
+}
+
 int WRIUmfPackSolver::solve() {
   WRIUmfPackSOE& s = *soe_;
   if (s.n_ == 0) return 0;
@@ -170,23 +317,24 @@ int WRIUmfPackSolver::solve() {
     opserr << "WARNING system WRIUmfPack: solve before the system was sized" << endln;
     return -1;
   }
-  double info[UMFPACK_INFO];
   if (!s.factored_) {
-    freeFactors();
-    const int status = umfpack_di_numeric(s.Ap_.data(), s.Ai_.data(), s.Ax_.data(), symbolic_, &numeric_, control_, info);
-    // UMFPACK_WARNING_singular_matrix still gives a factor, whose solve is not finite: a failure
-    if (status != UMFPACK_OK) {
-      opserr << "WARNING system WRIUmfPack: the matrix is singular or the factorisation failed (UMFPACK status "
-             << status << ")" << endln;
-      freeFactors();
-      return -1;
+    // a new matrix: refactorise unless A - A0 is confined to a few equations
+    if (!numeric_ || A0_.empty() || !findChanges()) {
+      if (!factorize()) return -1;
+      ++factorizations_;
     }
     s.factored_ = true;
   }
-  const int status = umfpack_di_solve(UMFPACK_A, s.Ap_.data(), s.Ai_.data(), s.Ax_.data(), &s.X_(0), &s.B_(0),
-                                      numeric_, control_, info);
-  if (status != UMFPACK_OK) {
-    opserr << "WARNING system WRIUmfPack: UMFPACK's solve failed (status " << status << ")" << endln;
+  if (!changed_.empty()) {
+    if (updatedSolve()) {
+      ++updates_;
+      return 0;
+    }
+    if (!factorize()) return -1;
+    ++factorizations_;
+  }
+  if (solveA0(&s.B_(0), &s.X_(0)) != UMFPACK_OK) {
+    opserr << "WARNING system WRIUmfPack: UMFPACK's solve failed" << endln;
     return -1;
   }
   return 0;

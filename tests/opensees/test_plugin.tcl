@@ -87,6 +87,24 @@ close $f
 exec $wrisees $train 2>@1
 compareRuns bp [runBoth bp BP 30 DIR 0.6 [file join $outDir net] "-fallback 10"] 1e-6
 
+# system WRIUmfPack on a user's model without WRI: a frame on yielding base springs gives
+# OpenSees' UmfPack history, through its low-rank updates (the springs' few equations).
+set check [file join $root tests opensees system_check.tcl]
+set env(WRIUMFPACK_STATS) 1
+foreach sys {UmfPack WRIUmfPack} {
+  set sysLog($sys) [exec $exe $check $sys [file join $outDir frame_$sys.out] 2>@1]
+}
+unset env(WRIUMFPACK_STATS)
+set ra [readRows [file join $outDir frame_UmfPack.out]]; set rb [readRows [file join $outDir frame_WRIUmfPack.out]]
+assertTrue "frame: 400 rows each" {[llength $ra] == 400 && [llength $rb] == 400}
+for {set c 1} {$c < 7} {incr c} {
+  lassign [rangeDiff $ra $rb $c] worst range
+  assertTrue "frame column $c: |WRIUmfPack - UmfPack| $worst <= 1e-12 x range $range" {$range > 0 && $worst <= 1e-12 * $range}
+}
+assertTrue "frame: WRIUmfPack updated instead of refactorising ($sysLog(WRIUmfPack))" \
+    {[regexp {(\d+) factorisations, (\d+) low-rank updated solves} $sysLog(WRIUmfPack) -> nf nu] && $nu > 100 && $nf < 10}
+puts "frame: system WRIUmfPack = UmfPack within 1e-12 of the range ($nf factorisations, $nu updated solves)"
+
 # The same error text from the plugin as from wrisees (one parser).
 set script [file join $outDir bad_option.tcl]
 set f [open $script w]
