@@ -152,9 +152,11 @@ void WRIUmfPackSOE::setX(const Vector& x) {
 
 WRIUmfPackSolver::WRIUmfPackSolver() : LinearSOESolver(kClassTag) {
   umfpack_di_defaults(control_);
-  // as OpenSees' UmfPack (UmfpackGenLinSolver): AMD on A + A', partial pivoting
+  // as OpenSees' UmfPack (UmfpackGenLinSolver): AMD on A + A', partial pivoting; but no
+  // iterative refinement (12 % of the time; updated solutions are checked by their backward error)
   control_[UMFPACK_PIVOT_TOLERANCE] = 1.0;
   control_[UMFPACK_STRATEGY] = UMFPACK_STRATEGY_SYMMETRIC;
+  control_[UMFPACK_IRSTEP] = 0;
 }
 
 WRIUmfPackSolver::~WRIUmfPackSolver() {
@@ -185,7 +187,7 @@ int WRIUmfPackSolver::setSize() {
   rowSum_.assign(s.n_, 0.0);
   zCols_ = 0;
   if (s.n_ == 0) return 0;
-  Z_.resize(s.n_, kMaxRank);
+  Z_.resize(s.n_, 0);  // grown as equations join J (n x 320 doubles would be a lot for a big model)
   y_.resize(s.n_);
   e_.resize(s.n_);
   r_.resize(s.n_);
@@ -247,6 +249,7 @@ bool WRIUmfPackSolver::findChanges() {
   for (int e : changed_) {
     if (slot_[e] >= 0) continue;
     if (zCols_ == kMaxRank) return false;
+    if (zCols_ == Z_.cols()) Z_.conservativeResize(Eigen::NoChange, std::min<int>(kMaxRank, std::max<int>(32, 2 * zCols_)));
     e_.setZero();
     e_(e) = 1.0;
     if (solveA0(e_.data(), Z_.col(zCols_).data()) != UMFPACK_OK) return false;

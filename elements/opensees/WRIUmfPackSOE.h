@@ -78,7 +78,7 @@ class WRIUmfPackSolver : public LinearSOESolver {
   void setLinearSOE(WRIUmfPackSOE& soe) { soe_ = &soe; }
 
   /// Changed equations beyond which A is refactorised instead of updated.
-  static constexpr int kMaxRank = 96;
+  static constexpr int kMaxRank = 320;
   /// Largest accepted backward error |b - A x| / (|A| |x| + |b|) (max norms) of an update.
   static constexpr double kBackwardError = 1e-12;
   /// Numeric factorisations and low-rank updated solves so far (for tests and benchmarks).
