@@ -70,9 +70,11 @@ foreach part {window segments wrisees} {
 }
 if {"ml95" in $parts} {
   foreach who {OpenSees wrisees} cmd [list $exe [info nameofexecutable]] {
-    exec $cmd $ex/vehicle/ml95.tcl 30 CTS $nSteps $outDir/ml95_$who > $outDir/ml95_$who.log 2>@1
+    # a run that stops (ml95.tcl exits 2 on a step it cannot converge) is reported, not fatal
+    catch {exec $cmd $ex/vehicle/ml95.tcl 30 CTS $nSteps $outDir/ml95_$who > $outDir/ml95_$who.log 2>@1}
     set d [summary $outDir/ml95_$who]
-    row "$who[expr {$who eq "OpenSees" ? " + WRI.so, -connect window, system WRIUmfPack" : ""}], ML95 vehicle (8 WRI)" \
+    set stop [expr {[dict get $d failedStep] ? ", stopped: step [dict get $d failedStep] did not converge" : ""}]
+    row "$who[expr {$who eq "OpenSees" ? " + WRI.so, -connect window, system WRIUmfPack" : ""}], ML95 vehicle (8 WRI)$stop" \
         [dict get $d steps] [dict get $d iterations] [dict get $d wall]
   }
 }
