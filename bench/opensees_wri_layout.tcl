@@ -1,17 +1,20 @@
-# The plugin's two element layouts in OpenSees on the wheelset example (docs/opensees-plugin.md,
-# "Sparsity"): coupled node pairs of the element graph and time per step.
+# The plugin's element layouts in OpenSees on the wheelset example (docs/opensees-plugin.md §4):
+# coupled node pairs of the element graph at the end and time per step.
 #
-#   LD_LIBRARY_PATH=build OpenSees bench/opensees_wri_layout.tcl segments|all ?nSteps? ?outDir?
+#   LD_LIBRARY_PATH=build OpenSees bench/opensees_wri_layout.tcl window|segments|all ?nSteps? ?outDir? ?system?
 #
-# segments (default): one element per rail segment sharing one contact state; all: one
-# element over the wheel and every rail node (-connect all, the naive layout).
-set layout [expr {$argc > 0 ? [lindex $argv 0] : "segments"}]
+# window: one element over the wheel and a window of rail segments moved with the contact (the
+# default layout); segments: one element per rail segment sharing one contact state; all: one
+# element over the wheel and every rail node (the naive layout). system: the transient's
+# (default WRIUmfPack; OpenSees' UmfPack cannot follow the window, §4).
+set layout [expr {$argc > 0 ? [lindex $argv 0] : "window"}]
 set nSteps [expr {$argc > 1 ? [lindex $argv 1] : 20}]
 set outDir [expr {$argc > 2 ? [lindex $argv 2] : "results/opensees_layout_$layout"}]
+set system [expr {$argc > 3 ? [lindex $argv 3] : "WRIUmfPack"}]
 if {$layout ni {window segments all}} { error "opensees_wri_layout: layout must be window, segments or all, got '$layout'" }
 set here [file dirname [info script]]
 set t0 [clock milliseconds]
-set argv [list CTS $nSteps $outDir 0.6 "" [list -connect $layout]]
+set argv [list CTS $nSteps $outDir 0.6 "" [list -connect $layout] [list -opsSystem $system]]
 set argc [llength $argv]
 source [file join $here .. examples wheelset wheelset.tcl]
 set total [expr {([clock milliseconds] - $t0) / 1000.0}]
