@@ -87,6 +87,19 @@ close $f
 exec $wrisees $train 2>@1
 compareRuns bp [runBoth bp BP 30 DIR 0.6 [file join $outDir net] "-fallback 10"] 1e-6
 
+# An iterate leaving the window: the step fails with the reason, the window moves for the
+# retry, which converges; the state 20 steps later is wrisees' (which never failed).
+set esc [file join $root tests opensees window_escape.tcl]
+set osEsc [exec $exe $esc $root 140 0.07 2>@1]
+set wrEsc [exec $wrisees $esc $root 140 0.07 2>@1]
+assertTrue "escape: OpenSees says why the step failed" {[string match "*outside this step's window of segments*moved*" $osEsc]}
+assertTrue "escape: OpenSees fails the long step, then converges it" {[regexp {ESCAPE rcs -2 0 time (\S+) uz +(\S+) uy +(\S+) Q +(\S+)} $osEsc -> t1 uz1 uy1 q1]}
+assertTrue "escape: wrisees converges it at once" {[regexp {ESCAPE rcs 0 time (\S+) uz (\S+) uy (\S+) Q (\S+)} $wrEsc -> t2 uz2 uy2 q2]}
+foreach what {uz uy q} {
+  set a [set ${what}1]; set b [set ${what}2]
+  assertTrue "escape: $what after the retry and 20 steps, OpenSees $a = wrisees $b (1e-8)" {abs($a - $b) <= 1e-8 * abs($b)}
+}
+
 # system WRIUmfPack on a user's model without WRI: a frame on yielding base springs gives
 # OpenSees' UmfPack history, through its low-rank updates (the springs' few equations).
 set check [file join $root tests opensees system_check.tcl]
