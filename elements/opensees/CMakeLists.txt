@@ -20,7 +20,8 @@ set(OPS_INCLUDES
   ${OPS_SRC}/recorder/response ${OPS_SRC}/renderer ${OPS_SRC}/material
   ${OPS_SRC}/material/uniaxial ${OPS_SRC}/material/nD ${OPS_SRC}/material/section
   ${OPS_SRC}/coordTransformation ${OPS_SRC}/damping ${OPS_SRC}/utility
-  ${OPS_SRC}/system_of_eqn ${OPS_SRC}/system_of_eqn/linearSOE ${OPS_SRC}/graph/graph)
+  ${OPS_SRC}/system_of_eqn ${OPS_SRC}/system_of_eqn/linearSOE ${OPS_SRC}/graph/graph
+  ${OPS_SRC}/analysis/handler)
 target_include_directories(WRI PRIVATE ${OPS_INCLUDES})
 # The host's definitions (its CMake build compiles every object with these).
 target_compile_definitions(WRI PRIVATE _LINUX _UNIX _TCL85)

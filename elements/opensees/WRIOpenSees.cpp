@@ -1,6 +1,11 @@
 #include "WRIOpenSees.h"
 
+#include <ConstraintHandler.h>
 #include <Domain.h>
+#include <MP_Constraint.h>
+#include <MP_ConstraintIter.h>
+#include <SP_Constraint.h>
+#include <SP_ConstraintIter.h>
 #include <ElementResponse.h>
 #include <Information.h>
 #include <Node.h>
@@ -10,6 +15,8 @@
 #include <elementAPI.h>
 
 #include <exception>
+#include <map>
+#include <set>
 
 #include "wrisees/Error.h"
 
@@ -23,6 +30,43 @@ Eigen::Vector3d coords(const Node* n) {
 }
 
 void printError(const std::exception& e) { opserr << "WARNING " << e.what() << endln; }
+
+/// OpenSees 3.8's Transformation handler loses the free DOFs of a retained node that is fixed in
+/// some DOFs (open OpenSees pull request #1785): its constrained nodes stop following it after
+/// the first step, silently. The ML95 vehicle's wheelset centres are such nodes. Said once per
+/// run, naming the nodes (docs/commands.md, constraints; docs/opensees-plugin.md §7).
+void warnPartiallyFixedRetainedNodes(Domain* d) {
+  static bool said = false;
+  if (said || !d) return;
+  ConstraintHandler** h = OPS_GetHandler();
+  if (!h || !*h || (*h)->getClassTag() != HANDLER_TAG_TransformationConstraintHandler) return;
+  std::map<int, std::set<int>> fixed;
+  SP_ConstraintIter& sps = d->getSPs();
+  for (SP_Constraint* sp = sps(); sp; sp = sps()) fixed[sp->getNodeTag()].insert(sp->getDOF_Number());
+  std::set<int> partial;
+  MP_ConstraintIter& mps = d->getMPs();
+  for (MP_Constraint* mp = mps(); mp; mp = mps()) {
+    const int r = mp->getNodeRetained();
+    const auto it = fixed.find(r);
+    const Node* n = d->getNode(r);
+    if (it != fixed.end() && n && static_cast<int>(it->second.size()) < n->getNumberDOF()) partial.insert(r);
+  }
+  if (partial.empty()) return;
+  said = true;
+  std::string nodes;
+  int shown = 0;
+  for (int r : partial) {
+    if (shown++ == 8) {
+      nodes += " ...";
+      break;
+    }
+    nodes += " " + std::to_string(r);
+  }
+  opserr << "WARNING element WRI: " << static_cast<int>(partial.size()) << " retained node(s) of rigidLink/equalDOF "
+         << "constraints are fixed in some DOFs only (" << nodes.c_str() << " ); OpenSees 3.8's Transformation "
+         << "handler then loses their free DOFs in the constrained nodes after the first step (OpenSees pull request "
+         << "#1785), so this run's results may be wrong; wrisees handles these nodes correctly" << endln;
+}
 
 }  // namespace
 
@@ -91,6 +135,7 @@ void WRIOpenSeesShared::ensureTransient() {
   if (contact.moving()) return;
   // The step in progress started at the committed time: current time minus the step's dt,
   // which Domain::update published in ops_Dt (loadConst -time resets both times).
+  warnPartiallyFixedRetainedNodes(domain);
   contact.startAnalysis(true, domain->getCurrentTime() - ops_Dt);
   if (refresh() != 0) failed = true;
 }

@@ -87,6 +87,14 @@ close $f
 exec $wrisees $train 2>@1
 compareRuns bp [runBoth bp BP 30 DIR 0.6 [file join $outDir net] "-fallback 10"] 1e-6
 
+# OpenSees 3.8's defect with partially fixed retained nodes is named when a model has them
+# (the ML95 vehicle's wheelset centres), not otherwise (the wheelset).
+catch {exec $exe [file join $root examples vehicle ml95.tcl] 30 CTS 3 [file join $outDir ml95_os] 2>@1} mlLog
+assertTrue "ML95 in OpenSees: the partially fixed retained nodes are named" \
+    {[string match "*4 retained node(s)*fixed in some DOFs only*830100 830200 830300 830400*#1785*" $mlLog]}
+set f [open [file join $outDir cts.opensees].log]; set ctsLog [read $f]; close $f
+assertTrue "wheelset in OpenSees: no such warning" {[string first "retained node(s)" $ctsLog] < 0}
+
 # An iterate leaving the window: the step fails with the reason, the window moves for the
 # retry, which converges; the state 20 steps later is wrisees' (which never failed).
 set esc [file join $root tests opensees window_escape.tcl]
