@@ -373,7 +373,7 @@ WRISpec parseWRI(OptionWords& a) {
     a.fail("-staticCreep rolling with -creep none: there are no creep forces to apply");
   if (!has("-side")) a.fail("missing -side left|right");
   if (has("-window") && o.connect != WRIConnect::Window)
-    a.fail("-window is used with -connect window (the default layout)");
+    a.fail("-window is used with -connect window");
   // Options for profile files are errors without one (they used to be accepted and ignored).
   const bool anyFile = !wheelFile.empty() || !railFile.empty();
   for (const char* opt : {"-fileUnits", "-fileFlipY"})

@@ -56,12 +56,13 @@ struct WRIOptions {
   /// Fallback to the reference tangent: -1 off; 0 redo a step that fails; n > 0 also
   /// abandon (and redo) a step after n BP tangent formations.
   int fallbackIter = -1;
-  /// OpenSees plugin only (docs/opensees-plugin.md §4): `window` (default) is one element over
-  /// the wheel and a window of rail segments around the contact, moved between steps; `segments`
-  /// one element per rail segment; `all` one element over every rail node (the naive layout,
+  /// OpenSees plugin only (docs/opensees-plugin.md §4): `segments` (default: every OpenSees system
+  /// assembles it) is one element per rail segment; `window` one element over the wheel and a
+  /// window of rail segments around the contact, moved between steps (needs a system that can be
+  /// rebuilt, e.g. the plugin's WRIUmfPack, not OpenSees' UmfPack); `all` one element over every rail node (the naive layout,
   /// kept to measure it). wrisees assembles only the active segment: it accepts window and
   /// segments (the same numbers) and rejects `all`.
-  WRIConnect connect = WRIConnect::Window;
+  WRIConnect connect = WRIConnect::Segments;
   /// -window n: rail segments the window layout spans at least (the contact's own, one behind
   /// and the look-ahead); OpenSees rebuilds its system each time the window moves.
   int windowSegments = 8;

@@ -181,6 +181,8 @@ file mkdir $outDir
 set wriCommon [list -v $speed -E 2.06e11 -nu 0.296 -mu $o(-mu) -creep polach -tangent $tangent \
     {*}$profileOptions {*}$o(-wri)]
 if {$tangent eq "BP" && $o(-fallback) ne "off"} { lappend wriCommon -fallback $o(-fallback) }
+# WRI.so's fast layout when the transient's system can follow it (docs/opensees-plugin.md §4)
+if {$inOpenSees && $o(-opsSystem) ne "UmfPack" && [lsearch -exact $o(-wri) -connect] < 0} { lappend wriCommon -connect window }
 if {$tangent eq "auto"} { lappend wriCommon -fallback $o(-fallback) }
 # per-wheel BPTS files (each element has its own -bp / -record)
 proc ml95WheelOptions {w side} {

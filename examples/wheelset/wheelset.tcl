@@ -68,6 +68,8 @@ set opsSystem [takeOption sysOpts -opsSystem WRIUmfPack]
 # the transient uses -opsSystem (OpenSees' SparseGeneral is SuperLU without a fill-reducing
 # ordering: hours here).
 set inOpenSees [expr {[info commands analysisStats] eq ""}]
+# WRI.so's fast layout when the transient's system can follow it (docs/opensees-plugin.md §4)
+if {$inOpenSees && $opsSystem ne "UmfPack" && [lsearch -exact $more -connect] < 0} { lappend more -connect window }
 file mkdir $outDir
 
 source [file join [file dirname [info script]] .. bridge seven_span_model.tcl]

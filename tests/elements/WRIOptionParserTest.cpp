@@ -110,7 +110,8 @@ TEST_F(WRIOptionParser, SameOptionsFromTclObjectsAndPlainStrings) {
   EXPECT_EQ(viaStrings(interp_, "0x65 -rail 1 2 -v 1 -side left").spec.wheel, 101);
   EXPECT_EQ(viaStrings(interp_, std::string(kBase) + " -connect all").spec.options.connect, WRIConnect::All);
   EXPECT_EQ(viaStrings(interp_, std::string(kBase) + " -connect segments").spec.options.connect, WRIConnect::Segments);
-  const WRIOptions w = viaStrings(interp_, std::string(kBase) + " -window 12").spec.options;
+  EXPECT_EQ(viaStrings(interp_, kBase).spec.options.connect, WRIConnect::Segments);
+  const WRIOptions w = viaStrings(interp_, std::string(kBase) + " -connect window -window 12").spec.options;
   EXPECT_EQ(w.connect, WRIConnect::Window);
   EXPECT_EQ(w.windowSegments, 12);
 }
@@ -126,7 +127,7 @@ TEST_F(WRIOptionParser, SameErrorTextFromBothFrontEnds) {
       "101 -rail 1 2 -v 20 -side left -bogus 3",
       "101 -rail 1 2 -v 20 -side left -fallback 3",
       "101 -rail 1 2 -v 20 -side left -connect some",
-      "101 -rail 1 2 -v 20 -side left -window 2",
+      "101 -rail 1 2 -v 20 -side left -connect window -window 2",
       "101 -rail 1 2 -v 20 -side left -connect segments -window 6",
       "101 -rail 1 2 101 -v 20 -side left",
       "101 -rail 1 2 -v 20 -side left -tangent BP",

@@ -56,7 +56,7 @@ compareRuns cts [runBoth cts CTS 60 DIR 0.6 [file join $outDir samples]] 1e-6
 # The window moving: at -window 3 (3 or 4 segments: one behind, the contact's, the look-ahead)
 # it moves each time the contact enters a new segment (every 30 steps at 20 m/s on 0.6 m
 # segments), so OpenSees rebuilds its system at least 3 times in 100 steps.
-set dirs [runBoth window3 CTS 100 DIR 0.6 "" "-window 3"]
+set dirs [runBoth window3 CTS 100 DIR 0.6 "" "-connect window -window 3"]
 compareRuns window3 $dirs 1e-6
 set f [open [lindex $dirs 0].log]; set log [read $f]; close $f
 assertTrue "window3: the window moved (log: [string range $log end-600 end])" \
@@ -66,7 +66,7 @@ compareRuns segments [runBoth segments CTS 30 DIR 0.6 "" "-connect segments" "-o
 # The window with OpenSees' UmfPack, which cannot follow a changed structure: a clear stop at
 # the first move (no step solved with a wrong matrix), the committed steps recorded.
 set dir [file join $outDir umfpack_window]
-catch {exec $exe $wheelset CTS 60 $dir 0.6 "" "-window 3" "-opsSystem UmfPack" 2>@1} log
+catch {exec $exe $wheelset CTS 60 $dir 0.6 "" "-connect window -window 3" "-opsSystem UmfPack" 2>@1} log
 assertTrue "window + UmfPack: the plugin says why and what to use instead" \
     {[string match "*OpenSees' system UmfPack cannot follow a window that moves*use system WRIUmfPack*" $log]}
 assertTrue "window + UmfPack: the run stops before the window would move" \

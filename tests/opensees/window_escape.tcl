@@ -8,7 +8,7 @@ source [file join $root examples wheelset wheelset_parts.tcl]
 buildSevenSpan 0.6 1 10.0
 geomTransf Linear 90 0 0 1
 timeSeries Linear 1
-pattern Plain 1 1 { addWheelset 0 2.0 }
+pattern Plain 1 1 { addWheelset 0 2.0 {-connect window} }
 pattern Plain 2 1 { sp 100 2 1.0e-3; sp 100 5 0.0; sp 100 6 0.0 }
 constraints Transformation; numberer RCM; system UmfPack
 test NormUnbalance 0.1 30; algorithm Newton; integrator LoadControl 0.1
