@@ -342,15 +342,13 @@ Response* WRIOpenSees::setResponse(const char** argv, int argc, OPS_Stream& s) {
   std::vector<std::string> args(argv, argv + argc);
   std::vector<double> out;
   if (!shared_) return nullptr;
-  const bool window = argc == 1 && args[0] == "window";
-  if (window) windowState(out);
+  if (isWindowResponse(args)) windowState(out);
   else if (!shared_->contact.response(args, out)) return nullptr;
   s.tag("ElementOutput");
   s.attr("eleType", "WRI");
   s.attr("eleTag", getTag());
   s.endTag();
   responses_.push_back(args);
-  windowResponse_.push_back(window);
   return new ElementResponse(this, static_cast<int>(responses_.size()) - 1, Vector(static_cast<int>(out.size())));
 }
 
@@ -364,7 +362,7 @@ void WRIOpenSees::windowState(std::vector<double>& out) const {
 int WRIOpenSees::getResponse(int id, Information& info) {
   if (id < 0 || id >= static_cast<int>(responses_.size())) return -1;
   std::vector<double> out;
-  if (windowResponse_[id]) windowState(out);
+  if (isWindowResponse(responses_[id])) windowState(out);
   else if (!shared_->contact.response(responses_[id], out)) return -1;
   Vector v(static_cast<int>(out.size()));
   for (std::size_t i = 0; i < out.size(); ++i) v(static_cast<int>(i)) = out[i];

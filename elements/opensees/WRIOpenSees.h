@@ -121,7 +121,8 @@ class WRIOpenSees : public Element {
   long windowMoves_ = 0;
   bool blocked_ = false;  ///< the window had to move and the system cannot follow
   std::vector<std::vector<std::string>> responses_;
-  std::vector<bool> windowResponse_;  ///< per response: `window` (this element's) or the contact's
+  /// `window` is this element's response; every other name is the contact's.
+  static bool isWindowResponse(const std::vector<std::string>& a) { return a.size() == 1 && a[0] == "window"; }
 };
 
 }  // namespace wrisees

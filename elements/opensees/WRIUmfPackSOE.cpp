@@ -142,10 +142,12 @@ double WRIUmfPackSOE::normRHS() { return B_.Norm(); }
 
 void WRIUmfPackSOE::setX(int loc, double value) {
   if (loc >= 0 && loc < n_) X_(loc) = value;
+  else opserr << "WARNING system WRIUmfPack: setX at equation " << loc << " of " << n_ << " (ignored)" << endln;
 }
 
 void WRIUmfPackSOE::setX(const Vector& x) {
   if (x.Size() == n_) X_ = x;
+  else opserr << "WARNING system WRIUmfPack: setX with " << x.Size() << " values for " << n_ << " equations (ignored)" << endln;
 }
 
 // ---- solver ----------------------------------------------------------------------------
@@ -255,6 +257,10 @@ bool WRIUmfPackSolver::findChanges() {
     if (solveA0(e_.data(), Z_.col(zCols_).data()) != UMFPACK_OK) return false;
     slot_[e] = zCols_++;
   }
+  // |A|∞ for the updates' backward error, once per assembled matrix
+  std::fill(rowSum_.begin(), rowSum_.end(), 0.0);
+  for (int k = 0; k < static_cast<int>(s.Ai_.size()); ++k) rowSum_[s.Ai_[k]] += std::abs(s.Ax_[k]);
+  normA_ = *std::max_element(rowSum_.begin(), rowSum_.end());
   // D = (A - A0)_JJ and M = I + D Z_JJ, factorised once per assembled matrix
   std::vector<int>& pos = pos_;
   for (int a = 0; a < m; ++a) pos[changed_[a]] = a;
@@ -292,25 +298,17 @@ bool WRIUmfPackSolver::updatedSolve() {
   }
   // The update is only as good as M's conditioning: accept it by its backward error, which
   // a direct LU keeps near round-off.
-  double normA = 0.0, normX = 0.0, normB = 0.0, normR = 0.0;
+  double normX = 0.0, normB = 0.0, normR = 0.0;
   for (int i = 0; i < n; ++i) {
     r_(i) = b[i];
     normX = std::max(normX, std::abs(x[i]));
     normB = std::max(normB, std::abs(b[i]));
   }
-  std::vector<double>& rowSum = rowSum_;
-  std::fill(rowSum.begin(), rowSum.end(), 0.0);
   for (int col = 0; col < n; ++col)
-    for (int k = s.Ap_[col]; k < s.Ap_[col + 1]; ++k) {
-      r_(s.Ai_[k]) -= s.Ax_[k] * x[col];
-      rowSum[s.Ai_[k]] += std::abs(s.Ax_[k]);
-    }
-  for (int i = 0; i < n; ++i) {
-    normR = std::max(normR, std::abs(r_(i)));
-    normA = std::max(normA, rowSum[i]);
-  }
+    for (int k = s.Ap_[col]; k < s.Ap_[col + 1]; ++k) r_(s.Ai_[k]) -= s.Ax_[k] * x[col];
+  for (int i = 0; i < n; ++i) normR = std::max(normR, std::abs(r_(i)));
   if (!std::isfinite(normR)) return false;
-  return normR <= kBackwardError * (normA * normX + normB);
+  return normR <= kBackwardError * (normA_ * normX + normB);
 }
 
 int WRIUmfPackSolver::solve() {

@@ -110,6 +110,7 @@ class WRIUmfPackSolver : public LinearSOESolver {
   std::vector<char> hit_;       ///< work: equation changed
   std::vector<int> pos_;        ///< work: equation -> its place in J (-1 outside)
   std::vector<double> rowSum_;  ///< work: |A|'s row sums
+  double normA_ = 0.0;          ///< |A|∞ of the matrix being updated
   long factorizations_ = 0, updates_ = 0;
 };
 
