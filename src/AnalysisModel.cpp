@@ -81,27 +81,23 @@ void AnalysisModel::setUp(const HandlerOptions& h, NumbererType n) {
   rnlSupport_.clear();
   rSupport_.clear();
   linearStale_ = xValid_ = correctionExact_ = residualSparse_ = rnlValid_ = false;
-  fullMatrixCurrent_ = fullExact_ = false;
-  patternAnalyzed_ = false;
-  spdAnalyzed_ = false;  // CHOLMOD's analysis is of the old pattern too
+  fullExact_ = false;
+  full_.resetPattern();
   factorValid_ = false;
   lowRankBuilt_ = false;
-  condChecked_ = condWarned_ = false;
   builtVersion = domain.version();
 }
 
 void AnalysisModel::setSolver(std::unique_ptr<LinearSolver> s) {
-  solver_ = std::move(s);
-  spd_.reset();
-  spdAnalyzed_ = false;
-  factored_ = nullptr;
-  patternAnalyzed_ = false;
+  full_.setSolver(std::move(s));
+  active_ = nullptr;
   factorValid_ = false;
   lowRankBuilt_ = false;
 }
 
 void AnalysisModel::setLowRankEnabled(bool on) {
   lowRankEnabled_ = on;
+  full_.setConstantSPD(on);
   factorValid_ = false;
 }
 
@@ -155,7 +151,7 @@ void AnalysisModel::pushCorrection(bool withRates, double c1, double c2, double 
   }
   ScopeTimer timer(times.element);
   residualAtState_ = false;
-  fullExact_ = !lowRankActive_;
+  fullExact_ = !lowRankActive();
   pushForShortcut(withRates, !fullExact_);
   linearStale_ = true;
   syncValid_ = false;
@@ -282,93 +278,22 @@ void AnalysisModel::formAndFactor(double c1, double c2, double c3, TangentKind k
   if (map.numEquations() == 0) throw InputError("the model has no free degrees of freedom");
   if (lowRankEnabled_ && !constantMatrix) {
     if (!lowRankBuilt_) {
-      lowRank_.build(domain, map, assembler, solver_->name);
+      lowRank_.build(domain, map, assembler, full_.solver()->name);
       lowRankBuilt_ = true;
     }
     if (lowRank_.formAndFactor(c1, c2, c3, kind)) {
-      lowRankActive_ = true;
+      active_ = &lowRank_;
       markFactored(c1, c2, c3, kind);
       return;
     }
   }
-  factorFull(c1, c2, c3, kind, constantMatrix);
-}
-
-bool AnalysisModel::factorConstantSPD(const Eigen::SparseMatrix<double>& A) {
-  if (!spd_) spd_ = makeConstantSPDSolver();
-  if (!spdAnalyzed_) {
-    spd_->analyzePattern(A);
-    spdAnalyzed_ = true;
-  }
-  // Not positive definite (or nearly singular): the named solver factorises it and reports.
-  if (!spd_->factorize(A) || !(spd_->rcondEstimate() > kSingularRcond)) return false;
-  const double kappa = spd_->conditionEstimate(A);
-  if (!(kappa < kWarnCondition)) return false;  // the named solver's checks and warnings
-  lastCondition_ = kappa;
-  return true;
-}
-
-void AnalysisModel::factorFull(double c1, double c2, double c3, TangentKind kind, bool constantMatrix) {
-  lowRankActive_ = false;
-  fullMatrixCurrent_ = fullExactSymmetric_ = false;
-  factored_ = nullptr;
-  assembler.assembleMatrix(c1, c2, c3, kind);
-  auto& Amat = assembler.matrix();
-  if (solver_->requiresSymmetric() && !assembler.isSymmetric())
-    throw NumericalError("system " + solver_->name +
-                         ": the tangent is not symmetric, which a symmetric solver would silently "
-                         "get wrong; use system UmfPack (or BandGeneral, SparseGeneral, FullGeneral)");
-  // A matrix kept for the whole run (a linear model, Δt fixed) and symmetric is solved thousands
-  // of times: CHOLMOD's solves are faster than an LU's (docs/fe-core.md §6). Same solution up to
-  // round-off; anything it cannot take goes to the named solver as before.
-  if (constantMatrix && lowRankEnabled_ && !solver_->requiresSymmetric() && assembler.isSymmetric() &&
-      factorConstantSPD(Amat)) {
-    factored_ = spd_.get();
-    ++numFactor_;
-    fullMatrixCurrent_ = true;
-    fullExactSymmetric_ = assembler.isExactlySymmetric();
-    markFactored(c1, c2, c3, kind);
-    return;
-  }
-  if (!patternAnalyzed_) {
-    solver_->analyzePattern(Amat);
-    patternAnalyzed_ = true;
-  }
-  // A numerically singular matrix factorises with round-off pivots and gives garbage (a wheel
-  // off its rail, a mechanism): treat it as singular, as the dense LU does.
-  if (!solver_->factorize(Amat) || !(solver_->rcondEstimate() > kSingularRcond)) {
+  active_ = &full_;
+  try {
+    full_.formAndFactor(c1, c2, c3, kind);
+  } catch (...) {
     factorValid_ = false;
-    // Point at a DOF with nothing attached, the usual cause.
-    std::string where;
-    for (int j = 0; j < Amat.cols() && where.empty(); ++j) {
-      double colMax = 0;
-      for (Eigen::SparseMatrix<double>::InnerIterator it(Amat, j); it; ++it)
-        colMax = std::max(colMax, std::abs(it.value()));
-      if (colMax == 0.0) {
-        auto [node, dof] = map.equationOwner(j);
-        where = " (node " + std::to_string(node) + " dof " + std::to_string(dof + 1) +
-                " has no stiffness" + (c3 != 0.0 ? " or mass" : "") + ")";
-      }
-    }
-    std::string hints;
-    // The state factorised: the committed one (the step's first iteration) or a Newton iterate.
-    const bool atCommitted = U.size() == Uc.size() && (U - Uc).cwiseAbs().maxCoeff() == 0.0;
-    for (Element* e : elements)
-      if (std::string h = e->singularHint(atCommitted); !h.empty()) hints += (hints.empty() ? " -- " : "; ") + h;
-    if (where.empty() && solver_->rcondEstimate() > 0.0 && solver_->rcondEstimate() < 1.0)
-    {
-      char buf[48];
-      std::snprintf(buf, sizeof buf, "%.1e", solver_->rcondEstimate());
-      where = std::string(" (reciprocal condition estimate ") + buf + ")";
-    }
-    throw NumericalError("system " + solver_->name + ": the system of equations is singular" +
-                         (solver_->requiresSymmetric() ? " or not positive definite" : "") + where +
-                         "; check fix, constraints and element connectivity" + hints);
+    throw;
   }
-  checkCondition(*solver_, Amat, c1, c2, c3);
-  factored_ = solver_.get();
-  ++numFactor_;
-  fullMatrixCurrent_ = true;
   markFactored(c1, c2, c3, kind);
 }
 
@@ -380,34 +305,6 @@ void AnalysisModel::markFactored(double c1, double c2, double c3, TangentKind ki
   fkind_ = kind;
 }
 
-void AnalysisModel::checkCondition(LinearSolver& s, const Eigen::SparseMatrix<double>& Amat, double c1,
-                                   double c2, double c3) {
-  // A few solves: at the first factorisation of a matrix kind (after set-up or a change of the
-  // integrator's coefficients) and every 64th, not at every Newton iteration.
-  const bool fresh = !condChecked_ || c1 != cc1_ || c2 != cc2_ || c3 != cc3_;
-  if (!fresh && ++condCounter_ % 64 != 0) return;
-  condChecked_ = true;
-  cc1_ = c1;
-  cc2_ = c2;
-  cc3_ = c3;
-  const double kappa = s.conditionEstimate(Amat);
-  lastCondition_ = kappa;
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.1e", kappa);
-  if (!(kappa < kMaxCondition)) {
-    factorValid_ = false;
-    throw NumericalError("system " + s.name + ": the system of equations is numerically singular (1-norm "
-                         "condition estimate " + buf + ": a solution would have no correct digit); "
-                         "check supports and constraints, and very short or very stiff elements");
-  }
-  if (kappa > kWarnCondition && !condWarned_) {
-    condWarned_ = true;
-    std::cerr << "WARNING system " << s.name << ": the system of equations is ill-conditioned (1-norm "
-              << "condition estimate " << buf << "); results may lose up to "
-              << static_cast<int>(std::log10(kappa)) << " of 16 digits\n";
-  }
-}
-
 void AnalysisModel::formResidual(bool dynamic) {
   if (predictorIncremental_) {
     formIncrementalResidual(dynamic);
@@ -416,7 +313,7 @@ void AnalysisModel::formResidual(bool dynamic) {
   if (correctionExact_ && fullExact_) {
     ScopeTimer timer(times.residual);
     correctionExact_ = false;
-    if (fullExactSymmetric_) R.noalias() -= assembler.matrix().transpose() * lastX_;
+    if (full_.matrixExactlySymmetric()) R.noalias() -= assembler.matrix().transpose() * lastX_;
     else R.noalias() -= assembler.matrix() * lastX_;
     residualSparse_ = false;
     residualAtState_ = true;
@@ -469,7 +366,7 @@ void AnalysisModel::formResidual(bool dynamic) {
 
 void AnalysisModel::solve() {
   ScopeTimer timer(times.solve);
-  if (lowRankActive_) {
+  if (lowRankActive()) {
     // The residual's support, J's equations and the nonlinear elements' ones, is ≤ a few dozen.
     bool onJ = residualSparse_;
     for (std::size_t k = 0; onJ && k < rSupport_.size(); ++k) onJ = lowRank_.inActiveSet(rSupport_[k]);
@@ -477,7 +374,7 @@ void AnalysisModel::solve() {
     if (onJ && condensed_) {
       // Condensed (§5d): the correction stays on the active equations until read.
       if (!lowRank_.solveOnActiveSetImplicit(R))
-        throw StepFailure("system " + solver_->name + ": the solution is not finite");
+        throw StepFailure("system " + full_.solver()->name + ": the solution is not finite");
       lastImplicit_ = true;
       xValid_ = rnlValid_;
       return;
@@ -488,13 +385,13 @@ void AnalysisModel::solve() {
     xValid_ = rnlValid_;
   } else {
     lastImplicit_ = false;
-    factored_->solve(R, dU);
+    full_.solve(R, dU);
     // With every element linear, the factorised matrix is the tangent itself.
-    xValid_ = lowRankEnabled_ && fullMatrixCurrent_ && assembler.allLinear();
+    xValid_ = lowRankEnabled_ && full_.matrixCurrent() && assembler.allLinear();
     if (xValid_) lastX_ = dU;
   }
   // A failed step, not an error: the caller's retry (or the BPTS fallback) can still recover.
-  if (!dU.allFinite()) throw StepFailure("system " + solver_->name + ": the solution is not finite");
+  if (!dU.allFinite()) throw StepFailure("system " + full_.solver()->name + ": the solution is not finite");
 }
 
 }  // namespace wrisees

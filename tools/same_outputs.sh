@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Behaviour unchanged? Runs the regression examples with two interpreters (a build before a
-# refactor and one after) and compares every recorded file byte for byte (docs/fe-core.md, "The
+# refactor and one after) and compares every recorded file byte for byte, and the printed
+# summaries (iteration counts, formations, peaks) with their wall times masked (docs/fe-core.md, "The
 # mechanisms of the solve"): the wheelset (3000 steps, and 300 with each solver switch off), the
 # ML95 vehicle (300), four coupled-free cars (100: the split capacitance), the seven-span moving
 # load (2000) and an EN 1991-2 study row (Linear algorithm, moving loads).
@@ -36,6 +37,9 @@ for r in "${runs[@]}"; do
     cmp -s "$f" "$out/new/$name/$rel" || { echo "DIFFERS: $name/$rel"; bad=1; }
   done < <(find "$out/old/$name" -name '*.out' | sort)
   [ "$n" -gt 0 ] || { echo "same_outputs: $name wrote no records" >&2; bad=1; }
+  # The printed summary too (iteration and formation counts, peaks), wall times masked.
+  mask() { sed -E 's/[0-9]+(\.[0-9]+)? ?m?s\b/<time>/g' "$1"; }
+  cmp -s <(mask "$out/old/$name.log") <(mask "$out/new/$name.log") || { echo "DIFFERS: $name's printed summary ($out/{old,new}/$name.log)"; bad=1; }
   [ "$bad" = 0 ] && echo "same: $name ($n files)" || status=1
 done
 exit $status

@@ -7,8 +7,9 @@
 
 #include "wrisees/Assembler.h"
 #include "wrisees/DofMap.h"
+#include "wrisees/FullSystem.h"
 #include "wrisees/LinearSolver.h"
-#include "wrisees/LowRankSolve.h"
+#include "wrisees/LowRankSystem.h"
 #include "wrisees/SolverOptions.h"
 
 namespace wrisees {
@@ -25,14 +26,8 @@ struct TimeBreakdown {
 
 class AnalysisModel {
  public:
-  /// Below this reciprocal condition estimate of a factorisation the system counts as singular.
-  static constexpr double kSingularRcond = 1e-15;
-  /// Above this 1-norm condition estimate the system counts as singular (κ·ε > 0.2: not one
-  /// correct digit); above kWarnCondition a warning is printed once per analysis.
-  static constexpr double kMaxCondition = 1e15;
-  static constexpr double kWarnCondition = 1e12;
   /// The last condition estimate made (0: none yet).
-  double lastCondition() const { return lastCondition_; }
+  double lastCondition() const { return full_.lastCondition(); }
   explicit AnalysisModel(Domain& d) : domain(d) {}
   /// Leaves the domain's elements up to date (they may be read after the analysis is gone).
   ~AnalysisModel();
@@ -42,7 +37,7 @@ class AnalysisModel {
   /// (Re)build maps, pattern and symbolic factorisation if the domain changed.
   void setUp(const HandlerOptions& h, NumbererType n);
   void setSolver(std::unique_ptr<LinearSolver> s);
-  LinearSolver* solver() { return solver_.get(); }
+  LinearSolver* solver() { return full_.solver(); }
 
   /// Push U (and V, A) to the nodes and update every element.
   void pushTrial(bool withRates);
@@ -124,11 +119,11 @@ class AnalysisModel {
   TimeBreakdown times;
   void invalidateFactorization() {
     factorValid_ = false;
-    fullMatrixCurrent_ = false;
+    full_.invalidate();
     lowRank_.invalidate();
   }
   /// Full factorisations of A (the low-rank path counts its own in lowRankStats()).
-  int factorizations() const { return numFactor_; }
+  int factorizations() const { return full_.factorizations(); }
   /// Allow the low-rank update (default on; `system … -fullFactor` turns it off).
   void setLowRankEnabled(bool on);
   bool lowRankEnabled() const { return lowRankEnabled_; }
@@ -161,10 +156,6 @@ class AnalysisModel {
   int builtVersion = -1;
 
  private:
-  void factorFull(double c1, double c2, double c3, TangentKind kind, bool constantMatrix);
-  /// A matrix factorised once for many solves, symmetric: CHOLMOD when it is positive definite
-  /// (faster solves than an LU), else false and the named solver takes it.
-  bool factorConstantSPD(const Eigen::SparseMatrix<double>& A);
   /// The model qualifies for the incremental first residual: every element linear or in the
   /// low-rank update's nonlinear set (whose part of R is tracked in rnl_).
   bool incrementalEligible() const;
@@ -179,20 +170,14 @@ class AnalysisModel {
   void checkIncremental();
   /// The current factorisation is for (c1, c2, c3, kind).
   void markFactored(double c1, double c2, double c3, TangentKind kind);
-  void checkCondition(LinearSolver& s, const Eigen::SparseMatrix<double>& A, double c1, double c2, double c3);
-  bool condChecked_ = false, condWarned_ = false;
-  double cc1_ = 0, cc2_ = 0, cc3_ = 0, lastCondition_ = 0.0;
-  long condCounter_ = 0;
-
-  std::unique_ptr<LinearSolver> solver_;
-  std::unique_ptr<LinearSolver> spd_;   ///< CHOLMOD for constant symmetric matrices
-  bool spdAnalyzed_ = false;
-  LinearSolver* factored_ = nullptr;    ///< the solver holding the current full factorisation
-  LowRankSolve lowRank_;
+  // The two strategies (docs/fe-core.md §5): the low-rank one when allowed and applicable, else
+  // the full one; active_ is the one holding the current factorisation.
+  FullSystem full_{assembler, map, elements, U, Uc};
+  LowRankSystem lowRank_;
+  SystemStrategy* active_ = nullptr;
+  bool lowRankActive() const { return active_ == &lowRank_; }
   bool lowRankEnabled_ = true;
   bool lowRankBuilt_ = false;
-  bool lowRankActive_ = false;  ///< the current factorisation is the low-rank one
-  bool patternAnalyzed_ = false;
   bool factorValid_ = false;
   // Residual on the active set (§5b): after an exact low-rank correction the linear part of the
   // residual is known in closed form, R = (B x)_J − rnl_old + rnl_new, zero elsewhere.
@@ -203,8 +188,6 @@ class AnalysisModel {
   bool rnlValid_ = false;         ///< rnl_ is the nonlinear part of the current R
   // All-linear models: after an exact full solve R_new = R − A x (one sparse product), and the
   // elements are updated once before the commit instead of every iteration.
-  bool fullMatrixCurrent_ = false;  ///< assembler.matrix() holds the factorised matrix
-  bool fullExactSymmetric_ = false; ///< ... and it is bitwise symmetric
   bool fullExact_ = false;          ///< the pending exact correction is a full-path one
   Eigen::VectorXd lastX_, rnl_;
   // Condensed iterations (§5d): nodes behind U, V, A (pending parts included) until syncNodes.
@@ -250,7 +233,6 @@ class AnalysisModel {
   std::vector<int> rnlSupport_, rSupport_;
   double fc1_ = 0, fc2_ = 0, fc3_ = 0;
   TangentKind fkind_ = TangentKind::Current;
-  int numFactor_ = 0;
 };
 
 }  // namespace wrisees

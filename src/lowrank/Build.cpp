@@ -1,6 +1,6 @@
-// LowRankSolve, its set-up: the nonlinear elements' DOFs and the linear part's pattern, the
+// LowRankSystem, its set-up: the nonlinear elements' DOFs and the linear part's pattern, the
 // linear factor A_lin and the cached columns Z = A_lin^-1 E (docs/fe-core.md §5b).
-#include "wrisees/LowRankSolve.h"
+#include "wrisees/LowRankSystem.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,7 +14,7 @@
 
 namespace wrisees {
 
-void LowRankSolve::build(Domain& d, const DofMap& map, const Assembler& all, const std::string& solverName) {
+void LowRankSystem::build(Domain& d, const DofMap& map, const Assembler& all, const std::string& solverName) {
   neq_ = map.numEquations();
   collectNonlinear(d, all);
   // More elements than one leaf holds at 9 columns each (the smallest block, the WRI CTS):
@@ -37,7 +37,7 @@ void LowRankSolve::build(Domain& d, const DofMap& map, const Assembler& all, con
 
 // The nonlinear elements, each with its segments' equation groups and the equations common to
 // all its segments (always active); the linear ones listed for their updates.
-void LowRankSolve::collectNonlinear(Domain& d, const Assembler& all) {
+void LowRankSystem::collectNonlinear(Domain& d, const Assembler& all) {
   inSupport_.assign(neq_, 0);
   pendSlots_.clear();
   lastM_ = 0;
@@ -85,7 +85,7 @@ void LowRankSolve::collectNonlinear(Domain& d, const Assembler& all) {
 }
 
 // The linear part's pattern and, for the split (§5f), the graph the elements are ordered along.
-void LowRankSolve::orderAlongGraph(Domain& d, const DofMap& map, bool manyElements) {
+void LowRankSystem::orderAlongGraph(Domain& d, const DofMap& map, bool manyElements) {
   linear_.build(d, map, AssemblyPart::LinearOnly);
   // For the split the elements are ordered along the linear part's graph.
   const int nNonlinear = static_cast<int>(nonlinear_.size());
@@ -108,7 +108,7 @@ void LowRankSolve::orderAlongGraph(Domain& d, const DofMap& map, bool manyElemen
 
 // Every buffer of the formation and the capacitance solve, sized once for the largest active
 // set, so that no step allocates.
-void LowRankSolve::sizeBuffers() {
+void LowRankSystem::sizeBuffers() {
   int maxSize = 0, sumCols = 0;
   for (const NonlinearElement& ne : nonlinear_) {
     maxSize = std::max(maxSize, ne.size);
@@ -201,12 +201,12 @@ void LowRankSolve::sizeBuffers() {
   sizeColumnCache();
 }
 
-void LowRankSolve::invalidate() {
+void LowRankSystem::invalidate() {
   linValid_ = linFailed_ = false;
   clearColumns();
 }
 
-void LowRankSolve::clearColumns() {
+void LowRankSystem::clearColumns() {
   // Pending increments are in terms of the columns: add them before the columns go.
   flushPending();
   lastM_ = 0;
@@ -215,7 +215,7 @@ void LowRankSolve::clearColumns() {
   std::fill(eqSlot_.begin(), eqSlot_.end(), -1);
 }
 
-bool LowRankSolve::factorWith(LinearSolver& solver, bool& analyzed, const Eigen::SparseMatrix<double>& A) {
+bool LowRankSystem::factorWith(LinearSolver& solver, bool& analyzed, const Eigen::SparseMatrix<double>& A) {
   if (!analyzed) {
     solver.analyzePattern(A);
     analyzed = true;
@@ -231,14 +231,14 @@ bool LowRankSolve::factorWith(LinearSolver& solver, bool& analyzed, const Eigen:
   return true;
 }
 
-bool LowRankSolve::factorAny(const Eigen::SparseMatrix<double>& A) {
+bool LowRankSystem::factorAny(const Eigen::SparseMatrix<double>& A) {
   if (general_->requiresSymmetric())
     return linear_.isSymmetric() && factorWith(*general_, generalAnalyzed_, A);
   if (linear_.isSymmetric() && factorWith(*spd_, spdAnalyzed_, A)) return true;
   return factorWith(*general_, generalAnalyzed_, A);
 }
 
-bool LowRankSolve::factorLinear(double c1, double c2, double c3) {
+bool LowRankSystem::factorLinear(double c1, double c2, double c3) {
   if (linValid_ && c1 == lc1_ && c2 == lc2_ && c3 == lc3_) return true;
   if (linFailed_ && c1 == lc1_ && c2 == lc2_ && c3 == lc3_) return false;
   linValid_ = false;
@@ -276,7 +276,7 @@ bool LowRankSolve::factorLinear(double c1, double c2, double c3) {
   return true;
 }
 
-void LowRankSolve::ensureColumns() {
+void LowRankSystem::ensureColumns() {
   ++clock_;
   missing_.clear();
   for (int a = 0; a < m_; ++a) {
@@ -320,7 +320,7 @@ void LowRankSolve::ensureColumns() {
 }
 
 // The column cache Z = A_lin^-1 E and the pending corrections' slots.
-void LowRankSolve::sizeColumnCache() {
+void LowRankSystem::sizeColumnCache() {
   // Room for the active set and the previous one (the next rail nodes are a few columns each),
   // and for the separators.
   const int capacity = std::min(neq_, std::max(2 * maxM_ + sepBudget_, 64));

@@ -1,6 +1,6 @@
-// LowRankSolve, the capacitance solve: dense, or split at separators of the linear part into
+// LowRankSystem, the capacitance solve: dense, or split at separators of the linear part into
 // a tree of leaves and Schur complements (docs/fe-core.md §5f).
-#include "wrisees/LowRankSolve.h"
+#include "wrisees/LowRankSystem.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,7 +14,7 @@
 
 namespace wrisees {
 
-void LowRankSolve::orderElements() {
+void LowRankSystem::orderElements() {
   // Along the level structure of the largest component (the bridge and its track): the mean
   // level of an element's active equations there; elements with none go last, in their order.
   const int nNonlinear = static_cast<int>(nonlinear_.size());
@@ -35,7 +35,7 @@ void LowRankSolve::orderElements() {
   });
 }
 
-int LowRankSolve::buildTree(int b0, int b1, int depth) {
+int LowRankSystem::buildTree(int b0, int b1, int depth) {
   const int idx = static_cast<int>(hnodes_.size());
   HNode node;
   node.b0 = b0;
@@ -122,7 +122,7 @@ int LowRankSolve::buildTree(int b0, int b1, int depth) {
   return idx;
 }
 
-bool LowRankSolve::factorLeaf(int node) {
+bool LowRankSystem::factorLeaf(int node) {
   const HNode& h = hnodes_[node];
   const int kl = h.c1 - h.c0;
   auto G = G_.topLeftCorner(m_, m_);
@@ -165,7 +165,7 @@ bool LowRankSolve::factorLeaf(int node) {
   return lu.rcond() > 10 * std::numeric_limits<double>::epsilon();
 }
 
-bool LowRankSolve::factorNode(int node) {
+bool LowRankSystem::factorNode(int node) {
   const HNode& h = hnodes_[node];
   if (h.left < 0) return factorLeaf(node);
   if (!factorNode(h.left) || !factorNode(h.right)) return false;
@@ -217,7 +217,7 @@ bool LowRankSolve::factorNode(int node) {
   return slu.rcond() > 10 * std::numeric_limits<double>::epsilon();
 }
 
-void LowRankSolve::solveNode(int node, Eigen::Ref<Eigen::MatrixXd> X) {
+void LowRankSystem::solveNode(int node, Eigen::Ref<Eigen::MatrixXd> X) {
   const HNode& h = hnodes_[node];
   if (h.left < 0) {
     const Eigen::PartialPivLU<Eigen::MatrixXd>& lu = leafLU_[h.lu];
@@ -245,7 +245,7 @@ void LowRankSolve::solveNode(int node, Eigen::Ref<Eigen::MatrixXd> X) {
   Xb.noalias() -= poolMat(h.yb, kb, r) * W.bottomRows(r);
 }
 
-void LowRankSolve::capacitanceSolve(const Eigen::Ref<const Eigen::VectorXd>& yJ, Eigen::Ref<Eigen::VectorXd> w) {
+void LowRankSystem::capacitanceSolve(const Eigen::Ref<const Eigen::VectorXd>& yJ, Eigen::Ref<Eigen::VectorXd> w) {
   w.setZero();
   if (k_ == 0) return;
   auto t = t_.head(k_);
@@ -272,7 +272,7 @@ void LowRankSolve::capacitanceSolve(const Eigen::Ref<const Eigen::VectorXd>& yJ,
   }
 }
 
-void LowRankSolve::blockProduct(const Eigen::Ref<const Eigen::VectorXd>& xJ) {
+void LowRankSystem::blockProduct(const Eigen::Ref<const Eigen::VectorXd>& xJ) {
   auto bx = bx_.head(m_);
   bx.setZero();
   for (const FactorBlock& blk : blocks_) {
@@ -288,7 +288,7 @@ void LowRankSolve::blockProduct(const Eigen::Ref<const Eigen::VectorXd>& xJ) {
   for (int a : shiftPos_) bx[a] += shift_ * xJ[a];
 }
 
-void LowRankSolve::planTreeProduct() {
+void LowRankSystem::planTreeProduct() {
   // G q by the tree (§5f) needs every position of J in exactly one leaf, each leaf's positions
   // one range (J follows the blocks): then G's block between two subtrees is X[J_a, I]
   // X[I, I]⁻¹ X[I, J_b] through their parent's separator, which was checked for exactly those
@@ -328,7 +328,7 @@ void LowRankSolve::planTreeProduct() {
   treeProduct_ = true;
 }
 
-void LowRankSolve::gProduct(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::VectorXd> y,
+void LowRankSystem::gProduct(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::VectorXd> y,
                             bool subtract) {
   auto G = G_.topLeftCorner(m_, m_);
   if (!treeProduct_) {

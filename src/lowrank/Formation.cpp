@@ -1,6 +1,6 @@
-// LowRankSolve, forming a step's update: the active set J, the element blocks' factors and
+// LowRankSystem, forming a step's update: the active set J, the element blocks' factors and
 // the capacitance matrix (docs/fe-core.md §5b, §5c).
-#include "wrisees/LowRankSolve.h"
+#include "wrisees/LowRankSystem.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,7 +14,7 @@
 
 namespace wrisees {
 
-bool LowRankSolve::formAndFactor(double c1, double c2, double c3, TangentKind kind) {
+bool LowRankSystem::formAndFactor(double c1, double c2, double c3, TangentKind kind) {
   treeProduct_ = false;  // until this formation's tree is planned
   if (!applicable_ || !factorLinear(c1, c2, c3)) return false;
 
@@ -65,7 +65,7 @@ bool LowRankSolve::formAndFactor(double c1, double c2, double c3, TangentKind ki
 // J from the nonlinear elements' active terms, in the elements' order along the bridge (§5f),
 // so that a leaf's blocks hold contiguous positions; without a hierarchy the elements' own
 // order. Positions that now hold another equation are listed in changed_.
-void LowRankSolve::assembleActiveSet() {
+void LowRankSystem::assembleActiveSet() {
   const int oldM = m_;
   std::copy(J_.begin(), J_.begin() + m_, oldJ_.begin());
   for (int a = 0; a < m_; ++a) pos_[J_[a]] = -1;
@@ -94,7 +94,7 @@ void LowRankSolve::assembleActiveSet() {
 // One element's block of B = Σ P_b U_b V_bᵀ P_bᵀ: on a tangent subspace of dimension kc when its
 // rows (or columns) lie in one, W = (W Q) Qᵀ or Q (Qᵀ W), else whole, W = W Iᵀ; with
 // checkSymmetry its entries summed into B_ for the symmetry check.
-void LowRankSolve::appendElementBlock(const NonlinearElement& ne, double c1, double c2, double c3,
+void LowRankSystem::appendElementBlock(const NonlinearElement& ne, double c1, double c2, double c3,
                                       TangentKind kind, bool checkSymmetry) {
   const int n = ne.size;
   Eigen::Map<Eigen::MatrixXd> W(elem_.data(), n, n);
@@ -149,7 +149,7 @@ void LowRankSolve::appendElementBlock(const NonlinearElement& ne, double c1, dou
 
 // The shift −δ Σ e eᵀ over the always-active equations: by element (already in, with the
 // hierarchy) or as one block after all, U = −δ I, V = I.
-void LowRankSolve::appendShiftBlock(bool shiftByElement) {
+void LowRankSystem::appendShiftBlock(bool shiftByElement) {
   if (shiftByElement) {
     for (int a : shiftPos_) shiftSeen_[a] = 0;
   } else if (shift_ != 0.0) {
@@ -166,7 +166,7 @@ void LowRankSolve::appendShiftBlock(bool shiftByElement) {
 
 // The capacitance solve's hierarchy (§5f): its separators' columns are needed with J's. False
 // when beyond kMaxEquations the matrix would not split (only a split one pays there).
-bool LowRankSolve::planCapacitance() {
+bool LowRankSystem::planCapacitance() {
   hnodes_.clear();
   sepEqs_.clear();
   poolUsed_ = 0;
@@ -179,7 +179,7 @@ bool LowRankSolve::planCapacitance() {
 // The capacitance matrix factorised as planned; a split whose pieces did not factorise (an
 // ill-conditioned separator block or half) falls back to the whole matrix by one LU, as
 // without the split.
-bool LowRankSolve::factorPlanned() {
+bool LowRankSystem::factorPlanned() {
   if (k_ > 0 && !factorCapacitance()) {
     if (hnodes_.size() == 1) return false;
     hnodes_.clear();
@@ -197,12 +197,12 @@ bool LowRankSolve::factorPlanned() {
   return true;
 }
 
-bool LowRankSolve::factorCapacitance() {
+bool LowRankSystem::factorCapacitance() {
   if (k_ == 0) return true;
   return factorNode(0);
 }
 
-void LowRankSolve::gatherActiveSet() {
+void LowRankSystem::gatherActiveSet() {
   // G(a, b) depends only on J's equations at a and b (their columns stay the same: same
   // factorisation, never evicted while in J), so only the changed positions' rows and columns
   // are gathered again; all of G after the columns were cleared or a formation gave up.
@@ -254,7 +254,7 @@ void LowRankSolve::gatherActiveSet() {
   gValid_ = true;
 }
 
-LowRankSolve::FactorBlock& LowRankSolve::newBlock(int nS, int kc, bool vIdentity) {
+LowRankSystem::FactorBlock& LowRankSystem::newBlock(int nS, int kc, bool vIdentity) {
   FactorBlock blk{k_, kc, nS, posUsed_, valUsed_, vIdentity};
   posUsed_ += nS;
   valUsed_ += static_cast<std::size_t>(nS) * kc;
@@ -263,7 +263,7 @@ LowRankSolve::FactorBlock& LowRankSolve::newBlock(int nS, int kc, bool vIdentity
   return blocks_.back();
 }
 
-void LowRankSolve::appendFactors(const NonlinearElement& ne, const Eigen::Ref<const Eigen::MatrixXd>& L,
+void LowRankSystem::appendFactors(const NonlinearElement& ne, const Eigen::Ref<const Eigen::MatrixXd>& L,
                                  const Eigen::Ref<const Eigen::MatrixXd>& R) {
   // Row g of U_b (V_b): Σ over the terms of the g-th equation of c · L (R) at the term's DOF.
   const std::vector<Term>& terms = ne.active();
@@ -283,7 +283,7 @@ void LowRankSolve::appendFactors(const NonlinearElement& ne, const Eigen::Ref<co
   }
 }
 
-void LowRankSolve::appendShift(const NonlinearElement& ne) {
+void LowRankSystem::appendShift(const NonlinearElement& ne) {
   // −δ on the element's always-active equations not shifted yet in this formation: U = −δ I,
   // V = I on those positions.
   int ns = 0;
@@ -306,7 +306,7 @@ void LowRankSolve::appendShift(const NonlinearElement& ne) {
   blockV(blk).setIdentity();
 }
 
-void LowRankSolve::appendWhole(const NonlinearElement& ne, const Eigen::Ref<const Eigen::MatrixXd>& W) {
+void LowRankSystem::appendWhole(const NonlinearElement& ne, const Eigen::Ref<const Eigen::MatrixXd>& W) {
   // The block in J's coordinates, U_b(ga, gb) = Σ a.c b.c W(a.local, b.local) over the terms
   // of equations ga and gb; V_b = I.
   const std::vector<Term>& terms = ne.active();

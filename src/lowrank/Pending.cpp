@@ -1,6 +1,6 @@
-// LowRankSolve, the corrections left on the active set (condensed iterations) and the
+// LowRankSystem, the corrections left on the active set (condensed iterations) and the
 // nonlinear elements' residual part (docs/fe-core.md §5d, §5e).
-#include "wrisees/LowRankSolve.h"
+#include "wrisees/LowRankSystem.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,7 +14,7 @@
 
 namespace wrisees {
 
-void LowRankSolve::addLastToPending(double cv, double ca) {
+void LowRankSystem::addLastToPending(double cv, double ca) {
   // One (cv, ca) for all pending columns: a change (a new step's Δt) adds the old ones first.
   if (!pendSlots_.empty() && (cv != pendCv_ || ca != pendCa_)) flushPending();
   pendCv_ = cv;
@@ -33,19 +33,19 @@ void LowRankSolve::addLastToPending(double cv, double ca) {
   else pendJValid_ = false;
 }
 
-double LowRankSolve::pendingAt(int eq) const {
+double LowRankSystem::pendingAt(int eq) const {
   if (pendJValid_)
     if (const int p = pos_[eq]; p >= 0) return pendJ_[p];
   return pendingFromColumns(eq);
 }
 
-double LowRankSolve::pendingFromColumns(int eq) const {
+double LowRankSystem::pendingFromColumns(int eq) const {
   double v = 0.0;
   for (int slot : pendSlots_) v += pendCoef_[slot] * Z_(eq, slot);
   return v;
 }
 
-void LowRankSolve::flushPending() {
+void LowRankSystem::flushPending() {
   if (pendSlots_.empty()) return;
   // x = Σ c_s Z(:, s) first, then U, V, A: the columns are read once (at 28 spans they are
   // 8 MB, far from the caches), not once per vector.
@@ -74,7 +74,7 @@ void LowRankSolve::flushPending() {
   resetPendingOnJ();
 }
 
-void LowRankSolve::discardPending() {
+void LowRankSystem::discardPending() {
   for (int slot : pendSlots_) {
     pendCoef_[slot] = 0.0;
     pendListed_[slot] = 0;
@@ -83,17 +83,17 @@ void LowRankSolve::discardPending() {
   resetPendingOnJ();
 }
 
-void LowRankSolve::resetPendingOnJ() {
+void LowRankSystem::resetPendingOnJ() {
   pendJ_.setZero();
   pendJValid_ = true;
 }
 
-void LowRankSolve::addBlockProduct(Eigen::VectorXd& R, std::vector<int>& support) const {
+void LowRankSystem::addBlockProduct(Eigen::VectorXd& R, std::vector<int>& support) const {
   for (int a = 0; a < m_; ++a) R[J_[a]] += bx_[a];
   support.insert(support.end(), J_.begin(), J_.begin() + m_);
 }
 
-void LowRankSolve::addNonlinearResidual(bool dynamic, Eigen::VectorXd& rnl, std::vector<int>& support) const {
+void LowRankSystem::addNonlinearResidual(bool dynamic, Eigen::VectorXd& rnl, std::vector<int>& support) const {
   const std::size_t first = support.size();
   for (const NonlinearElement& ne : nonlinear_) {
     VecRef f = dynamic ? ne.element->resistingForceIncInertia() : ne.element->resistingForce();
@@ -111,11 +111,11 @@ void LowRankSolve::addNonlinearResidual(bool dynamic, Eigen::VectorXd& rnl, std:
   for (std::size_t i = first; i < support.size(); ++i) inSupport_[support[i]] = 0;
 }
 
-void LowRankSolve::updateNonlinearElements() const {
+void LowRankSystem::updateNonlinearElements() const {
   for (const NonlinearElement& ne : nonlinear_) ne.element->update();
 }
 
-void LowRankSolve::updateLinearElements() const {
+void LowRankSystem::updateLinearElements() const {
   for (Element* e : linearElements_) e->update();
 }
 

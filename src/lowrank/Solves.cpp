@@ -1,6 +1,6 @@
-// LowRankSolve, the solves: x = A^-1 r through the Woodbury identity, on the whole state or on
+// LowRankSystem, the solves: x = A^-1 r through the Woodbury identity, on the whole state or on
 // the active set only (docs/fe-core.md §5b, §5d).
-#include "wrisees/LowRankSolve.h"
+#include "wrisees/LowRankSystem.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,7 +14,7 @@
 
 namespace wrisees {
 
-void LowRankSolve::solve(const Eigen::VectorXd& r, Eigen::VectorXd& x) {
+void LowRankSystem::solve(const Eigen::VectorXd& r, Eigen::VectorXd& x) {
   linSolver_->solve(r, x);
   auto yJ = yJ_.head(m_);
   for (int a = 0; a < m_; ++a) yJ[a] = x[J_[a]];
@@ -37,7 +37,7 @@ void LowRankSolve::solve(const Eigen::VectorXd& r, Eigen::VectorXd& x) {
   blockProduct(xJ);
 }
 
-void LowRankSolve::solveOnActiveSet(const Eigen::VectorXd& r, Eigen::VectorXd& x) {
+void LowRankSystem::solveOnActiveSet(const Eigen::VectorXd& r, Eigen::VectorXd& x) {
   // y = Z r_J, y_J = G r_J; x = Z (r_J − w) with w = Ũ (I + Ṽᵀ G Ũ)⁻¹ Ṽᵀ y_J.
   auto rJ = yJ_.head(m_);
   for (int a = 0; a < m_; ++a) rJ[a] = r[J_[a]];
@@ -52,7 +52,7 @@ void LowRankSolve::solveOnActiveSet(const Eigen::VectorXd& r, Eigen::VectorXd& x
   blockProduct(xJ);
 }
 
-bool LowRankSolve::solveOnActiveSetImplicit(const Eigen::VectorXd& r) {
+bool LowRankSystem::solveOnActiveSetImplicit(const Eigen::VectorXd& r) {
   // As solveOnActiveSet, without forming x = Z (r_J − w).
   auto rJ = yJ_.head(m_);
   for (int a = 0; a < m_; ++a) rJ[a] = r[J_[a]];
@@ -75,7 +75,7 @@ bool LowRankSolve::solveOnActiveSetImplicit(const Eigen::VectorXd& r) {
   return finite && xJ.allFinite();
 }
 
-void LowRankSolve::expandLast(Eigen::VectorXd& x) const {
+void LowRankSystem::expandLast(Eigen::VectorXd& x) const {
   x.setZero(neq_);
   for (int a = 0; a < lastM_; ++a)
     if (lastQ_[a] != 0.0) x.noalias() += lastQ_[a] * Z_.col(lastSlot_[a]);

@@ -9,6 +9,7 @@
 #include "wrisees/Assembler.h"
 #include "wrisees/GraphSeparators.h"
 #include "wrisees/LinearSolver.h"
+#include "wrisees/SystemStrategy.h"
 
 namespace wrisees {
 
@@ -42,7 +43,7 @@ struct LowRankStats {
 /// When A_lin itself is singular (a static wheel held only by its contact), δ·I is moved from B to
 /// A_lin on the equations every segment of a nonlinear element touches (the wheel node): the
 /// split changes, A does not.
-class LowRankSolve {
+class LowRankSystem : public SystemStrategy {
  public:
   /// Linear-part assembly, the nonlinear elements' segment terms (taken from the full
   /// assembler `all`, which must outlive this build), and a solver of the same `system` kind.
@@ -53,9 +54,9 @@ class LowRankSolve {
   /// factorisation instead (linear part singular or indefinite for this solver, capacitance matrix
   /// singular, a symmetric solver with a nonsymmetric nonlinear block): the full path then
   /// factorises A and reports exactly what it would report without this method.
-  bool formAndFactor(double c1, double c2, double c3, TangentKind kind);
+  bool formAndFactor(double c1, double c2, double c3, TangentKind kind) override;
   /// x = A⁻¹ r with the last successful formation.
-  void solve(const Eigen::VectorXd& r, Eigen::VectorXd& x);
+  void solve(const Eigen::VectorXd& r, Eigen::VectorXd& x) override;
   /// The same for an r that is zero outside J (no triangular solves: y = Z r_J).
   void solveOnActiveSet(const Eigen::VectorXd& r, Eigen::VectorXd& x);
   /// The same, leaving x implicit (docs/fe-core.md §5d): x = Σ_a q_a Z e_a over J, with x_J and
@@ -97,7 +98,7 @@ class LowRankSolve {
   /// Recompute the trial state of the linear elements only.
   void updateLinearElements() const;
   /// Drop the linear factorisation (the matrices may have changed).
-  void invalidate();
+  void invalidate() override;
   const LowRankStats& stats() const { return stats_; }
   /// Take each element block on its tangent subspace when the element gives one that holds
   /// (default); off: every block whole, k = Σ segment sizes (for comparison).
