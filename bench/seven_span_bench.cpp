@@ -67,7 +67,8 @@ void BM_Solve(benchmark::State& st) {
   m.solver()->analyzePattern(m.assembler.matrix());
   m.solver()->factorize(m.assembler.matrix());
   m.R.setOnes();
-  for (auto _ : st) m.solver()->solve(m.R, m.dU);
+  Eigen::VectorXd x(m.R.size());
+  for (auto _ : st) m.solver()->solve(m.R, x);
 }
 
 // The residual after an exact correction is R − A x: the stored CSC product (a scatter per
@@ -75,9 +76,9 @@ void BM_Solve(benchmark::State& st) {
 void BM_SpMVColumns(benchmark::State& st) {
   auto& m = model().am();
   m.assembler.assembleMatrix(1.0, 2000.0, 4.0e6, wrisees::TangentKind::Current);
-  m.dU.setOnes();
+  const Eigen::VectorXd x = Eigen::VectorXd::Ones(m.R.size());
   for (auto _ : st) {
-    m.R.noalias() -= m.assembler.matrix() * m.dU;
+    m.R.noalias() -= m.assembler.matrix() * x;
     benchmark::DoNotOptimize(m.R.data());
   }
   setCounters(st);
@@ -86,9 +87,9 @@ void BM_SpMVColumns(benchmark::State& st) {
 void BM_SpMVRows(benchmark::State& st) {
   auto& m = model().am();
   m.assembler.assembleMatrix(1.0, 2000.0, 4.0e6, wrisees::TangentKind::Current);
-  m.dU.setOnes();
+  const Eigen::VectorXd x = Eigen::VectorXd::Ones(m.R.size());
   for (auto _ : st) {
-    m.R.noalias() -= m.assembler.matrix().transpose() * m.dU;
+    m.R.noalias() -= m.assembler.matrix().transpose() * x;
     benchmark::DoNotOptimize(m.R.data());
   }
   setCounters(st);
@@ -103,9 +104,10 @@ void solveWith(benchmark::State& st) {
   Factor f;
   f.compute(m.assembler.matrix());
   m.R.setOnes();
+  Eigen::VectorXd x(m.R.size());
   for (auto _ : st) {
-    m.dU = f.solve(m.R);
-    benchmark::DoNotOptimize(m.dU.data());
+    x = f.solve(m.R);
+    benchmark::DoNotOptimize(x.data());
   }
 }
 void BM_SolveCholmodSupernodal(benchmark::State& st) {

@@ -110,12 +110,14 @@ int KrylovNewtonAlgorithm::solveStep(AnalysisModel& m, Integrator& in, Convergen
     }
     v_[dim] = r;
     ++dim;
-    Eigen::VectorXd soeX = m.dU;
-    m.dU = r;
+    // The test reads the system's solution, as OpenSees' does; the update applies the accelerated
+    // correction (at the first dimension the solution itself, so the model's shortcuts hold).
+    soeX_ = m.increment();
+    if (dim > 1) m.replaceCorrection() = r;
     in.update(m);
     in.formUnbalance(m);
-    confirmResidual(m, in, test, soeX);
-    result = test->test(m.R, soeX);
+    confirmResidual(m, in, test, soeX_);
+    result = test->test(m.R, soeX_);
     ++iter;
     if (result == -1 && dim > maxDim_) {
       dim = 0;
@@ -177,7 +179,7 @@ int NewtonLineSearchAlgorithm::solveStep(AnalysisModel& m, Integrator& in, Conve
           sa = s;
           etaA = eta;
         }
-        m.dU = (etaNew - etaPrev) * dx_;
+        m.replaceCorrection() = (etaNew - etaPrev) * dx_;
         in.update(m);
         in.formUnbalance(m);
         confirmResidual(m, in, test, dx_);
@@ -188,11 +190,11 @@ int NewtonLineSearchAlgorithm::solveStep(AnalysisModel& m, Integrator& in, Conve
           std::cerr << "LineSearch - iteration: " << count << " , eta(j) : " << eta
                     << " , Ratio |sj/s0| = " << r << "\n";
       }
-      m.dU = eta * dx_;
+      step_ = eta * dx_;
     } else {
-      m.dU = dx_;
+      step_ = dx_;
     }
-    result = test->test(m.R, m.dU);
+    result = test->test(m.R, step_);
     ++iter;
   } while (result == -1);
   lastIterations = iter;

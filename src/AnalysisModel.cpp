@@ -30,22 +30,22 @@ AnalysisModel::~AnalysisModel() {
 
 void AnalysisModel::syncForQuery() {
   if (domain.version() == builtVersion) syncNodes();
-  if (!linearStale_) return;
+  if (lazy_ == Lazy::None) return;
   if (domain.version() == builtVersion) {
     syncElements();
     return;
   }
   for (auto& [tag, e] : domain.elements())
     if (e->isLinear()) e->update();
-  linearStale_ = false;
+  lazy_ = Lazy::None;
   syncValid_ = false;
 }
 
 void AnalysisModel::syncElementsForCommit() {
   // All-linear, or the low-rank path (nonlinear elements current) once the residual is formed
   // from the matrices: nothing needs the linear elements until they are read.
-  if (linearStale_ && lowRankEnabled_ &&
-      ((fullExact_ && assembler.allLinear()) || (!fullExact_ && residualKept_ && incrementalEligible()))) {
+  if (lowRankEnabled_ && ((lazy_ == Lazy::AllElements && assembler.allLinear()) ||
+                          (lazy_ == Lazy::LinearElements && residualKept_ && incrementalEligible()))) {
     ++lazyCommits_;
     return;
   }
@@ -66,22 +66,24 @@ void AnalysisModel::setUp(const HandlerOptions& h, NumbererType n) {
     if (!e->isLinear()) nonlinearElements_.push_back(e);
   }
   lowRank_.discardPending();
-  nodesStale_ = lastImplicit_ = false;
+  nodesStale_ = false;
+  correction_ = Correction();
   syncValid_ = false;
   assembler.build(domain, map);
   const int neq = map.numEquations();
-  for (Eigen::VectorXd* v : {&U, &V, &A, &Uc, &Vc, &Ac, &R, &dU, &lastX_, &rnl_, &Ur_, &Vr_, &Ar_, &Pr_, &P_, &dRate_})
+  for (Eigen::VectorXd* v : {&U, &V, &A, &Uc, &Vc, &Ac, &R, &dU, &rnl_, &Ur_, &Vr_, &Ar_, &Pr_, &P_, &dRate_})
     v->setZero(neq);
   lowRank_.attachState(&U, &V, &A);
-  residualAtState_ = residualKept_ = predictorIncremental_ = linearMatricesBuilt_ = keptUsable_ = loadsAssembled_ = false;
+  residualAtState_ = residualKept_ = linearMatricesBuilt_ = keptUsable_ = loadsAssembled_ = false;
   for (Eigen::VectorXd* v : {&Rc_, &Rcheck_}) v->setZero(neq);
   rnlKeptEq_.clear();
   rnlKeptVal_.clear();
   stepsSinceFull_ = 0;
   rnlSupport_.clear();
   rSupport_.clear();
-  linearStale_ = xValid_ = correctionExact_ = residualSparse_ = rnlValid_ = false;
-  fullExact_ = false;
+  rnlValid_ = false;
+  lazy_ = Lazy::None;
+  residualForm_ = nextResidual_ = ResidualForm::Assembled;
   full_.resetPattern();
   factorValid_ = false;
   lowRankBuilt_ = false;
@@ -108,8 +110,10 @@ void AnalysisModel::pushTrial(bool withRates) {
   map.setNodeTrial(U, withRates ? &V : nullptr, withRates ? &A : nullptr);
   nodesStale_ = false;
   for (Element* e : elements) e->update();
-  linearStale_ = xValid_ = correctionExact_ = false;
-  residualAtState_ = predictorIncremental_ = false;
+  lazy_ = Lazy::None;
+  correction_.exact = false;
+  nextResidual_ = ResidualForm::Assembled;
+  residualAtState_ = false;
   Usync_ = U;
   syncValid_ = true;
 }
@@ -119,21 +123,20 @@ void AnalysisModel::pushPredictor(bool withRates) {
   // The kept residual is for the old prescribed values: not for this step's residuals.
   keptUsable_ = residualKept_ && !gChanged;
   residualAtState_ = false;
-  predictorIncremental_ = false;
+  nextResidual_ = ResidualForm::Assembled;
   // The first residual from the committed one: U and the prescribed values as at that residual,
   // the linear elements left for the commit (docs/fe-core.md §5b, "First residual of a step").
   loadsAssembled_ = false;  // the integrator applied this step's loads just before
   if (committedResidualUsable() && sameBits(U, Ur_)) {
     ScopeTimer timer(times.element);
     pushForShortcut(withRates, !assembler.allLinear());
-    linearStale_ = true;
-    fullExact_ = assembler.allLinear();
+    lazy_ = assembler.allLinear() ? Lazy::AllElements : Lazy::LinearElements;
     syncValid_ = false;
-    xValid_ = correctionExact_ = false;
-    predictorIncremental_ = true;
+    correction_.exact = false;
+    nextResidual_ = ResidualForm::FromCommitted;
     return;
   }
-  if (!(syncValid_ && !linearStale_ && !gChanged && sameBits(U, Usync_))) {
+  if (!(syncValid_ && lazy_ == Lazy::None && !gChanged && sameBits(U, Usync_))) {
     pushTrial(withRates);
     return;
   }
@@ -141,22 +144,22 @@ void AnalysisModel::pushPredictor(bool withRates) {
   map.setNodeTrial(U, withRates ? &V : nullptr, withRates ? &A : nullptr);
   nodesStale_ = false;
   for (Element* e : rateElements_) e->update();
-  xValid_ = correctionExact_ = false;
+  correction_.exact = false;
 }
 
 void AnalysisModel::pushCorrection(bool withRates, double c1, double c2, double c3) {
-  if (!(xValid_ && c1 == fc1_ && c2 == fc2_ && c3 == fc3_ && sameBits(dU, lastX_))) {
+  if (!(correction_.exact && !correction_.replaced && c1 == fc1_ && c2 == fc2_ && c3 == fc3_)) {
     pushTrial(withRates);
     return;
   }
   ScopeTimer timer(times.element);
   residualAtState_ = false;
-  fullExact_ = !lowRankActive();
-  pushForShortcut(withRates, !fullExact_);
-  linearStale_ = true;
+  const bool full = !lowRankActive();
+  pushForShortcut(withRates, !full);
+  lazy_ = full ? Lazy::AllElements : Lazy::LinearElements;
   syncValid_ = false;
-  xValid_ = false;
-  correctionExact_ = true;
+  correction_.exact = false;
+  nextResidual_ = full ? ResidualForm::MatrixProduct : ResidualForm::ActiveSet;
 }
 
 void AnalysisModel::pushForShortcut(bool withRates, bool updateNonlinear) {
@@ -219,28 +222,26 @@ void AnalysisModel::updateNonlinearFromState(bool withRates) {
 }
 
 const Eigen::VectorXd& AnalysisModel::increment() {
-  if (lastImplicit_ && !dUFormed_) {
+  if (correction_.implicit && !correction_.formed) {
     lowRank_.expandLast(dU);
-    lastX_ = dU;
-    dUFormed_ = true;
+    correction_.formed = true;
   }
   return dU;
 }
 
 void AnalysisModel::applyCorrection(bool withRates, double c1, double c2, double c3) {
-  if (lastImplicit_ && !dUFormed_ && !implicitConsumed_ && xValid_ && c1 == fc1_ && c2 == fc2_ &&
-      c3 == fc3_) {
+  if (correction_.implicit && !correction_.formed && !correction_.consumed && correction_.exact && c1 == fc1_ &&
+      c2 == fc2_ && c3 == fc3_) {
     ScopeTimer timer(times.element);
-    implicitConsumed_ = true;
+    correction_.consumed = true;
     ++condensedCorrections_;
     lowRank_.addLastToPending(withRates ? c2 : 0.0, withRates ? c3 : 0.0);
     residualAtState_ = false;
-    fullExact_ = false;
     pushForShortcut(withRates, true);  // condensed_ holds: the solve left it implicit
-    linearStale_ = true;
+    lazy_ = Lazy::LinearElements;
     syncValid_ = false;
-    xValid_ = false;
-    correctionExact_ = true;
+    correction_.exact = false;
+    nextResidual_ = ResidualForm::ActiveSet;
     return;
   }
   increment();
@@ -257,13 +258,13 @@ void AnalysisModel::applyCorrection(bool withRates, double c1, double c2, double
 
 void AnalysisModel::syncElements() {
   syncNodes();
-  if (!linearStale_) return;
+  if (lazy_ == Lazy::None) return;
   ScopeTimer timer(times.element);
-  if (fullExact_)
+  if (lazy_ == Lazy::AllElements)
     for (Element* e : elements) e->update();
   else
     lowRank_.updateLinearElements();
-  linearStale_ = false;
+  lazy_ = Lazy::None;
   // The nonlinear elements were updated at this U by the correction, the linear ones now.
   Usync_ = U;
   syncValid_ = true;
@@ -306,25 +307,26 @@ void AnalysisModel::markFactored(double c1, double c2, double c3, TangentKind ki
 }
 
 void AnalysisModel::formResidual(bool dynamic) {
-  if (predictorIncremental_) {
+  const ResidualForm next = nextResidual_;
+  nextResidual_ = ResidualForm::Assembled;  // a shortcut is taken once
+  if (next == ResidualForm::FromCommitted) {
     formIncrementalResidual(dynamic);
     return;
   }
-  if (correctionExact_ && fullExact_) {
+  if (next == ResidualForm::MatrixProduct) {
+    // dU is the exact solve's answer as it was applied (pushCorrection took the shortcut on it).
     ScopeTimer timer(times.residual);
-    correctionExact_ = false;
-    if (full_.matrixExactlySymmetric()) R.noalias() -= assembler.matrix().transpose() * lastX_;
-    else R.noalias() -= assembler.matrix() * lastX_;
-    residualSparse_ = false;
+    if (full_.matrixExactlySymmetric()) R.noalias() -= assembler.matrix().transpose() * dU;
+    else R.noalias() -= assembler.matrix() * dU;
+    residualForm_ = ResidualForm::MatrixProduct;
     residualAtState_ = true;
     return;
   }
-  if (correctionExact_) {
+  if (next == ResidualForm::ActiveSet) {
     // A x = r exactly, so r − A_lin x = rnl_old + B x_J: the new residual is that minus the old
     // nonlinear part plus the new one, on J and the nonlinear elements' equations only.
     ScopeTimer timer(times.residual);
-    correctionExact_ = false;
-    if (residualSparse_)
+    if (residualForm_ == ResidualForm::ActiveSet)
       for (int eq : rSupport_) R[eq] = 0.0;
     else
       R.setZero();
@@ -342,7 +344,7 @@ void AnalysisModel::formResidual(bool dynamic) {
     lowRank_.addNonlinearResidual(dynamic, rnl_, rnlSupport_);
     for (int eq : rnlSupport_) R[eq] += rnl_[eq];
     rSupport_.insert(rSupport_.end(), rnlSupport_.begin(), rnlSupport_.end());
-    residualSparse_ = true;
+    residualForm_ = ResidualForm::ActiveSet;
     rnlValid_ = true;
     residualAtState_ = true;
     return;
@@ -354,7 +356,7 @@ void AnalysisModel::formResidual(bool dynamic) {
   syncElements();
   ScopeTimer timer(times.residual);
   assembler.assembleResidual(R, dynamic, U);
-  residualSparse_ = false;
+  residualForm_ = ResidualForm::Assembled;
   residualAtState_ = true;
   stepsSinceFull_ = 0;
   for (int eq : rnlSupport_) rnl_[eq] = 0.0;
@@ -368,27 +370,25 @@ void AnalysisModel::solve() {
   ScopeTimer timer(times.solve);
   if (lowRankActive()) {
     // The residual's support, J's equations and the nonlinear elements' ones, is ≤ a few dozen.
-    bool onJ = residualSparse_;
+    bool onJ = residualForm_ == ResidualForm::ActiveSet;
     for (std::size_t k = 0; onJ && k < rSupport_.size(); ++k) onJ = lowRank_.inActiveSet(rSupport_[k]);
-    lastImplicit_ = dUFormed_ = implicitConsumed_ = false;
+    correction_ = Correction();
     if (onJ && condensed_) {
       // Condensed (§5d): the correction stays on the active equations until read.
       if (!lowRank_.solveOnActiveSetImplicit(R))
         throw StepFailure("system " + full_.solver()->name + ": the solution is not finite");
-      lastImplicit_ = true;
-      xValid_ = rnlValid_;
+      correction_.implicit = true;
+      correction_.exact = rnlValid_;
       return;
     }
     if (onJ) lowRank_.solveOnActiveSet(R, dU);
     else lowRank_.solve(R, dU);
-    lastX_ = dU;
-    xValid_ = rnlValid_;
+    correction_.exact = rnlValid_;
   } else {
-    lastImplicit_ = false;
+    correction_ = Correction();
     full_.solve(R, dU);
     // With every element linear, the factorised matrix is the tangent itself.
-    xValid_ = lowRankEnabled_ && full_.matrixCurrent() && assembler.allLinear();
-    if (xValid_) lastX_ = dU;
+    correction_.exact = lowRankEnabled_ && full_.matrixCurrent() && assembler.allLinear();
   }
   // A failed step, not an error: the caller's retry (or the BPTS fallback) can still recover.
   if (!dU.allFinite()) throw StepFailure("system " + full_.solver()->name + ": the solution is not finite");

@@ -41,7 +41,7 @@ void AnalysisModel::keepCommittedResidual() {
   lowRank_.flushPending();
   residualKept_ = keptUsable_ = false;
   ++stepsSinceFull_;
-  if (!(residualAtState_ && !residualSparse_ && incrementalEligible())) return;
+  if (!(residualAtState_ && residualForm_ != ResidualForm::ActiveSet && incrementalEligible())) return;
   Ur_ = U;
   Vr_ = V;
   Ar_ = A;
@@ -56,7 +56,6 @@ void AnalysisModel::keepCommittedResidual() {
 
 void AnalysisModel::formIncrementalResidual(bool dynamic, bool withK) {
   ScopeTimer timer(times.residual);
-  predictorIncremental_ = false;
   lowRank_.flushPending();  // U, V, A whole
   if (!linearMatricesBuilt_) buildLinearMatrices();
   // Linear elements' forces are affine in (U, V, A) with the Jacobians K, C, M they report
@@ -87,7 +86,7 @@ void AnalysisModel::formIncrementalResidual(bool dynamic, bool withK) {
     for (int eq : rnlSupport_) R[eq] += rnl_[eq];
     rnlValid_ = true;
   }
-  residualSparse_ = false;
+  residualForm_ = ResidualForm::FromCommitted;
   residualAtState_ = true;
   ++(withK ? matrixResiduals_ : incrementalResiduals_);
 }

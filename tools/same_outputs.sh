@@ -4,7 +4,8 @@
 # summaries (iteration counts, formations, peaks) with their wall times masked (docs/fe-core.md, "The
 # mechanisms of the solve"): the wheelset (3000 steps, and 300 with each solver switch off), the
 # ML95 vehicle (300), four coupled-free cars (100: the split capacitance), the seven-span moving
-# load (2000) and an EN 1991-2 study row (Linear algorithm, moving loads).
+# load (2000), an EN 1991-2 study row (Linear algorithm, moving loads) and the corpus' user-style
+# scripts (tests/corpus: other algorithms, systems, constraints).
 #
 #   tools/same_outputs.sh OLD_WRISEES NEW_WRISEES ?outDir?     # exit 0: all the same, 1: a file differs
 set -uo pipefail
@@ -12,6 +13,7 @@ old=${1:?usage: same_outputs.sh OLD_WRISEES NEW_WRISEES ?outDir?}; new=${2:?usag
 out=${3:-results/same_outputs}
 root=$(cd "$(dirname "$0")/.." && pwd)
 for exe in "$old" "$new"; do [ -x "$exe" ] || { echo "same_outputs: no interpreter at '$exe'" >&2; exit 2; }; done
+old=$(realpath "$old"); new=$(realpath "$new")  # the corpus runs in their output folders
 runs=(
   "wheelset|$root/examples/wheelset/wheelset.tcl CTS 3000 @"
   "wheelset_wholeBlocks|$root/examples/wheelset/wheelset.tcl CTS 300 @ 0.6 '' '' -wholeBlocks"
@@ -42,4 +44,22 @@ for r in "${runs[@]}"; do
   cmp -s <(mask "$out/old/$name.log") <(mask "$out/new/$name.log") || { echo "DIFFERS: $name's printed summary ($out/{old,new}/$name.log)"; bad=1; }
   [ "$bad" = 0 ] && echo "same: $name ($n files)" || status=1
 done
+# The differential corpus' user-style scripts (other algorithms: line search, Krylov, modified
+# Newton; other systems, constraints, stages): every file each writes, with the fast paths.
+nCorpus=0; badCorpus=()
+for script in "$root"/tests/corpus/*.tcl; do
+  name=$(basename "$script" .tcl); [ "$name" = check ] && continue
+  for side in old new; do
+    exe=$old; [ "$side" = new ] && exe=$new
+    d="$out/$side/corpus/$name"; rm -rf "$d"; mkdir -p "$d"
+    (cd "$d" && "$exe" "$root/tests/corpus/check.tcl" -run fast "$script" "$d" > "$d.log" 2>&1) ||
+      echo "same_outputs: corpus $name failed with $side ($d.log)" >&2
+  done
+  while IFS= read -r f; do
+    nCorpus=$((nCorpus + 1)); rel=${f#"$out/old/corpus/$name/"}
+    cmp -s "$f" "$out/new/corpus/$name/$rel" || badCorpus+=("$name/$rel")
+  done < <(find "$out/old/corpus/$name" -type f | sort)
+done
+if [ ${#badCorpus[@]} -eq 0 ]; then echo "same: corpus ($nCorpus files)"
+else printf 'DIFFERS: corpus/%s\n' "${badCorpus[@]}"; status=1; fi
 exit $status

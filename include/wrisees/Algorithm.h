@@ -62,7 +62,7 @@ class KrylovNewtonAlgorithm : public Algorithm {
   int maxDim_;
   std::vector<Eigen::VectorXd> v_, Av_;
   Eigen::MatrixXd AvMat_;  ///< the subspace differences as columns (sized once per step)
-  Eigen::VectorXd work_;
+  Eigen::VectorXd work_, soeX_;
 };
 
 /// Newton with a line search on the residual projected on the search direction.
@@ -79,7 +79,7 @@ class NewtonLineSearchAlgorithm : public Algorithm {
   int maxIter_;
   double minEta_, maxEta_;
   bool print_;
-  Eigen::VectorXd dx_, U0_, V0_, A0_;
+  Eigen::VectorXd dx_, step_, U0_, V0_, A0_;  ///< step_: the whole step for the test
 };
 
 }  // namespace wrisees

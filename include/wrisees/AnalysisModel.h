@@ -41,17 +41,19 @@ class AnalysisModel {
 
   /// Push U (and V, A) to the nodes and update every element.
   void pushTrial(bool withRates);
-  /// The same after a correction U += dU (V += c2 dU, A += c3 dU). When dU is exactly the last
-  /// low-rank solve's answer, only the nonlinear elements are updated and the next residual is
-  /// formed on the active set alone (docs/fe-core.md §5b); otherwise as pushTrial.
-  /// (c1, c2, c3) are the integrator's current coefficients: the shortcut needs the factorised
-  /// matrix to be the current one.
-  void pushCorrection(bool withRates, double c1, double c2, double c3);
   /// Bring every element up to the nodes' trial state (before a commit or a full residual).
   void syncElements();
-  /// The correction of the last solve. A condensed iteration (docs/fe-core.md §5d) holds it on
-  /// the active equations alone; this forms the whole vector (O(n·m)) when something reads it.
+  /// The correction the next update applies: the last solve's answer, or what replaceCorrection
+  /// wrote. A condensed iteration (docs/fe-core.md §5d) holds the answer on the active equations
+  /// alone; this forms the whole vector (O(n·m)) when something reads it.
   const Eigen::VectorXd& increment();
+  /// An algorithm's own correction (a line-search step, a Krylov-accelerated one): write it into
+  /// the returned vector. It is not the solve's answer, so the next update takes no shortcut.
+  Eigen::VectorXd& replaceCorrection() {
+    correction_.replaced = true;
+    correction_.implicit = false;
+    return dU;
+  }
   /// Apply the last correction as the integrator's update: U += dU, and with rates V += c2 dU,
   /// A += c3 dU; then as pushCorrection. A condensed correction is kept pending (added to the
   /// vectors at the step's end, §5d) and only the nonlinear elements' nodes see it.
@@ -76,7 +78,7 @@ class AnalysisModel {
   long lazyCommits() const { return lazyCommits_; }
   /// The last correction was exact on the whole matrix (every element linear, the factorised
   /// matrix the tangent): the residual at the corrected state is one product with that matrix.
-  bool exactResidualShortcut() const { return correctionExact_ && fullExact_; }
+  bool exactResidualShortcut() const { return nextResidual_ == ResidualForm::MatrixProduct; }
   /// Residuals formed from the linear part's matrices (for the measurements).
   long matrixResiduals() const { return matrixResiduals_; }
   /// The check's tolerance, relative to the largest entry of the summed terms' magnitudes
@@ -84,7 +86,7 @@ class AnalysisModel {
   static constexpr double kIncrementalTolerance = 1e-8;
   /// R was formed by the low-rank shortcut (on the active set alone): exact only as far as the
   /// last solve was, so a step is not accepted on it (docs/fe-core.md §5b).
-  bool residualIsShortcut() const { return residualSparse_; }
+  bool residualIsShortcut() const { return residualForm_ == ResidualForm::ActiveSet; }
   /// After a predictor (newStep): as pushTrial, but when the displacements and prescribed values
   /// are those every element was last updated with, only elements whose state depends on rates
   /// are updated (Newmark and LoadControl keep U in the predictor).
@@ -97,7 +99,7 @@ class AnalysisModel {
     // state that is gone.
     lowRank_.discardPending();
     nodesStale_ = false;
-    lastImplicit_ = false;
+    correction_.implicit = false;
   }
   /// The step is being committed: keep R as the residual at the committed state when it is an
   /// accurate one, so that the next step's first residual can be formed from it
@@ -112,7 +114,7 @@ class AnalysisModel {
   /// part is factorised once and the rest solved by a low-rank update (docs/fe-core.md §5b).
   /// Throws NumericalError if singular.
   void formAndFactor(double c1, double c2, double c3, TangentKind kind);
-  /// Solve A dU = R with the current factorisation.
+  /// Solve A dU = R with the current factorisation (the correction: increment()).
   void solve();
   /// R = P - F (static) or P - F - C V - M A (dynamic) at the trial state.
   void formResidual(bool dynamic);
@@ -152,10 +154,37 @@ class AnalysisModel {
   std::vector<Element*> elements;  ///< cached from the domain map at set-up
   DofMap map;
   Assembler assembler;
-  Eigen::VectorXd U, V, A, Uc, Vc, Ac, R, dU;
+  Eigen::VectorXd U, V, A, Uc, Vc, Ac, R;
   int builtVersion = -1;
 
  private:
+  /// After a correction U += dU (V += c2 dU, A += c3 dU): when dU is the last solve's exact answer
+  /// at the current coefficients (c1, c2, c3), only the nonlinear elements are updated and the
+  /// next residual is a shortcut (docs/fe-core.md §5b); otherwise as pushTrial.
+  void pushCorrection(bool withRates, double c1, double c2, double c3);
+  Eigen::VectorXd dU;
+  /// How a residual is formed (docs/fe-core.md "One Newton step, as a state diagram").
+  enum class ResidualForm {
+    Assembled,      ///< from every element
+    FromCommitted,  ///< the kept committed residual and the linear part's matrices (§5b)
+    MatrixProduct,  ///< all-linear, after an exact full solve: R − A x
+    ActiveSet,      ///< after an exact low-rank solve: on J and the nonlinear equations, zero elsewhere
+  };
+  ResidualForm residualForm_ = ResidualForm::Assembled;  ///< how R was formed
+  ResidualForm nextResidual_ = ResidualForm::Assembled;  ///< the shortcut the last push left, if any
+  /// Which elements an exact correction left behind their nodes (brought up by syncElements).
+  enum class Lazy { None, LinearElements, AllElements };
+  Lazy lazy_ = Lazy::None;
+  /// The last solve's answer and what became of it: the shortcuts after a correction rest on its
+  /// being applied exactly as the solve gave it.
+  struct Correction {
+    bool exact = false;     ///< x = A⁻¹ R at the factorised coefficients (rnl_ R's nonlinear part), not applied yet
+    bool implicit = false;  ///< held on J's cached columns (a condensed solve, §5d), not in dU
+    bool formed = false;    ///< ... and dU now holds it (someone read it)
+    bool consumed = false;  ///< ... and it was applied in condensed form
+    bool replaced = false;  ///< an algorithm wrote dU (replaceCorrection)
+  };
+  Correction correction_;
   /// The model qualifies for the incremental first residual: every element linear or in the
   /// low-rank update's nonlinear set (whose part of R is tracked in rnl_).
   bool incrementalEligible() const;
@@ -181,21 +210,13 @@ class AnalysisModel {
   bool factorValid_ = false;
   // Residual on the active set (§5b): after an exact low-rank correction the linear part of the
   // residual is known in closed form, R = (B x)_J − rnl_old + rnl_new, zero elsewhere.
-  bool linearStale_ = false;    ///< linear elements not updated since the last correction
-  bool xValid_ = false;         ///< lastX_ is the last solve's output through the low-rank path
-  bool correctionExact_ = false;  ///< the last correction applied lastX_ unchanged
-  bool residualSparse_ = false;   ///< R is zero outside rSupport_
   bool rnlValid_ = false;         ///< rnl_ is the nonlinear part of the current R
   // All-linear models: after an exact full solve R_new = R − A x (one sparse product), and the
   // elements are updated once before the commit instead of every iteration.
-  bool fullExact_ = false;          ///< the pending exact correction is a full-path one
-  Eigen::VectorXd lastX_, rnl_;
+  Eigen::VectorXd rnl_;
   // Condensed iterations (§5d): nodes behind U, V, A (pending parts included) until syncNodes.
   bool condensed_ = true;
   bool nodesStale_ = false, staleRates_ = false;
-  bool lastImplicit_ = false;      ///< the last solve left its correction implicit
-  bool dUFormed_ = false;          ///< ... and dU now holds it
-  bool implicitConsumed_ = false;  ///< ... and it was applied
   long condensedCorrections_ = 0;
   std::vector<Element*> nonlinearElements_;
   std::vector<Node*> nodeScratch_;
@@ -209,7 +230,6 @@ class AnalysisModel {
   // Incremental first residual: R at the last commit and the state and loads it was formed at.
   bool residualAtState_ = false;   ///< R was formed at the current U, V, A (no push since)
   bool residualKept_ = false;      ///< Rc_ etc. hold an accurate committed residual
-  bool predictorIncremental_ = false;  ///< the next formResidual is the incremental one
   bool linearMatricesBuilt_ = false;
   bool loadsAssembled_ = false;  ///< P_ holds this step's nodal loads
   int stepsSinceFull_ = 0;
