@@ -1,5 +1,5 @@
 find_package(GTest REQUIRED)
-file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS src/*.cpp elements/*.cpp elements/wri/*.cpp elements/wri/*/*.cpp)
+file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS src/*.cpp src/lowrank/*.cpp elements/*.cpp elements/wri/*.cpp elements/wri/*/*.cpp)
 add_executable(unit_tests ${UNIT_SOURCES})
 target_link_libraries(unit_tests PRIVATE writcl GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE WRISEES_DATA_DIR="${CMAKE_SOURCE_DIR}/data")

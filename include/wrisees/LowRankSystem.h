@@ -10,6 +10,8 @@
 #include "wrisees/GraphSeparators.h"
 #include "wrisees/LinearSolver.h"
 #include "wrisees/SystemStrategy.h"
+#include "wrisees/lowrank/ColumnCache.h"
+#include "wrisees/lowrank/LinearPartFactor.h"
 
 namespace wrisees {
 
@@ -125,12 +127,8 @@ class LowRankSystem : public SystemStrategy {
   /// Largest m with the split (§5f; 64 wheels, an eight-car train): a formation beyond
   /// kMaxEquations whose capacitance matrix cannot be split takes the full path.
   static constexpr int kMaxSplitEquations = 1200;
-  /// Below this reciprocal condition estimate the linear part counts as singular.
-  static constexpr double kMinLinearRcond = 1e-12;
-  /// Above this 1-norm condition estimate of the linear part the full path is taken.
-  static constexpr double kMaxLinearCondition = 1e12;
   /// Condition estimate of the last linear factorisation attempted (0: none).
-  double linearCondition() const { return lastCondition_; }
+  double linearCondition() const { return factor_.condition(); }
 
  private:
   // build()'s steps
@@ -153,22 +151,17 @@ class LowRankSystem : public SystemStrategy {
   void ensureColumns();
   void clearColumns();
 
-  bool factorWith(LinearSolver& solver, bool& analyzed, const Eigen::SparseMatrix<double>& A);
+  /// factor_.factorize, with the condition it estimated (if any) in the stats.
   bool factorAny(const Eigen::SparseMatrix<double>& A);
 
   Assembler linear_;
-  // The linear part is factorised by CHOLMOD when it is symmetric positive definite (half the
-  // factor of an LU, so faster solves), otherwise by a solver of the user's `system` kind.
-  std::unique_ptr<LinearSolver> general_, spd_;
-  bool generalAnalyzed_ = false, spdAnalyzed_ = false;
-  LinearSolver* linSolver_ = nullptr;  ///< the one holding the current factorisation
+  LinearPartFactor factor_;
   std::vector<NonlinearElement> nonlinear_;
   std::vector<int> alwaysActive_;  ///< equations in every segment of a nonlinear element
   double shift_ = 0.0;             ///< δ added to A_lin (and taken from B) on alwaysActive_
   int neq_ = 0, maxM_ = 0;
   mutable std::vector<char> inSupport_;  ///< addNonlinearResidual's marks (all 0 between calls)
   bool applicable_ = false;
-  double lastCondition_ = 0.0;
 
   // The linear factorisation and the coefficients it is for; a failed one is remembered so that
   // a static stage with a singular linear part (a wheel held only by its contact) tries once.
@@ -307,11 +300,7 @@ class LowRankSystem : public SystemStrategy {
   double pendCv_ = 0.0, pendCa_ = 0.0;
   Eigen::VectorXd *stU_ = nullptr, *stV_ = nullptr, *stA_ = nullptr;
 
-  // Column cache of Z: slot k holds A_lin⁻¹ e_{slotEq_[k]}, least recently used evicted.
-  Eigen::MatrixXd Z_;
-  std::vector<int> slotEq_, eqSlot_, missing_;
-  std::vector<long> lastUse_;
-  long clock_ = 0;
+  ColumnCache columns_;
 
   LowRankStats stats_;
 };

@@ -22,16 +22,12 @@ void LowRankSystem::build(Domain& d, const DofMap& map, const Assembler& all, co
   const bool manyElements = static_cast<int>(nonlinear_.size()) > kLeafOrder / 9;
   applicable_ = !nonlinear_.empty() && maxM_ > 0 && maxM_ <= (manyElements ? kMaxSplitEquations : kMaxEquations) &&
                 2 * maxM_ <= neq_;
-  general_.reset();
-  spd_.reset();
-  linSolver_ = nullptr;
-  generalAnalyzed_ = spdAnalyzed_ = false;
+  factor_.clear();
   linValid_ = linFailed_ = false;
   stats_ = LowRankStats{};
   if (!applicable_) return;
   orderAlongGraph(d, map, manyElements);
-  general_ = makeLinearSolver(solverName);
-  if (!general_->requiresSymmetric()) spd_ = makeConstantSPDSolver();
+  factor_.reset(solverName);
   sizeBuffers();
 }
 
@@ -211,31 +207,14 @@ void LowRankSystem::clearColumns() {
   flushPending();
   lastM_ = 0;
   gValid_ = false;
-  std::fill(slotEq_.begin(), slotEq_.end(), -1);
-  std::fill(eqSlot_.begin(), eqSlot_.end(), -1);
-}
-
-bool LowRankSystem::factorWith(LinearSolver& solver, bool& analyzed, const Eigen::SparseMatrix<double>& A) {
-  if (!analyzed) {
-    solver.analyzePattern(A);
-    analyzed = true;
-  }
-  // A numerically singular linear part (UMFPACK factorises an exactly singular one with round-off
-  // pivots) would make Z huge and the update cancel: treat it as singular.
-  if (!solver.factorize(A) || !(solver.rcondEstimate() > kMinLinearRcond)) return false;
-  // An ill-conditioned linear part would make the update lose digits the full factorisation
-  // keeps: leave such a model to the full path (which checks its own conditioning).
-  lastCondition_ = stats_.linearCondition = solver.conditionEstimate(A);
-  if (!(lastCondition_ < kMaxLinearCondition)) return false;
-  linSolver_ = &solver;
-  return true;
+  columns_.clear();
 }
 
 bool LowRankSystem::factorAny(const Eigen::SparseMatrix<double>& A) {
-  if (general_->requiresSymmetric())
-    return linear_.isSymmetric() && factorWith(*general_, generalAnalyzed_, A);
-  if (linear_.isSymmetric() && factorWith(*spd_, spdAnalyzed_, A)) return true;
-  return factorWith(*general_, generalAnalyzed_, A);
+  const long before = factor_.conditionEstimates();
+  const bool ok = factor_.factorize(A, linear_.isSymmetric());
+  if (factor_.conditionEstimates() != before) stats_.linearCondition = factor_.condition();
+  return ok;
 }
 
 bool LowRankSystem::factorLinear(double c1, double c2, double c3) {
@@ -277,46 +256,10 @@ bool LowRankSystem::factorLinear(double c1, double c2, double c3) {
 }
 
 void LowRankSystem::ensureColumns() {
-  ++clock_;
-  missing_.clear();
-  for (int a = 0; a < m_; ++a) {
-    const int eq = J_[a];
-    if (eqSlot_[eq] >= 0) lastUse_[eqSlot_[eq]] = clock_;
-    else missing_.push_back(eq);
-  }
-  // The separators' columns (§5f); a separator equation may also be in J or in another separator.
-  for (int eq : sepEqs_) {
-    if (eqSlot_[eq] >= 0) lastUse_[eqSlot_[eq]] = clock_;
-    else if (std::find(missing_.begin(), missing_.end(), eq) == missing_.end()) missing_.push_back(eq);
-  }
-  const int total = static_cast<int>(missing_.size());
-  for (int first = 0; first < total; first += static_cast<int>(work_.cols())) {
-    const int k = std::min(total - first, static_cast<int>(work_.cols()));
-    auto rhs = work_.leftCols(k);
-    rhs.setZero();
-    for (int c = 0; c < k; ++c) rhs(missing_[first + c], c) = 1.0;
-    linSolver_->solveInPlace(rhs);
-    stats_.columnSolves += k;
-    for (int c = 0; c < k; ++c) {
-      // A free slot, else the least recently used one outside the current J and separators
-      // (there is one: the capacity is at least the largest m plus the separators' room).
-      int slot = -1;
-      for (int q = 0; q < static_cast<int>(slotEq_.size()); ++q) {
-        if (slotEq_[q] < 0) {
-          slot = q;
-          break;
-        }
-        if (lastUse_[q] < clock_ && (slot < 0 || lastUse_[q] < lastUse_[slot])) slot = q;
-      }
-      if (pendListed_[slot]) flushPending();  // the column a pending increment needs
-      if (slotEq_[slot] >= 0) eqSlot_[slotEq_[slot]] = -1;
-      const int eq = missing_[first + c];
-      slotEq_[slot] = eq;
-      eqSlot_[eq] = slot;
-      lastUse_[slot] = clock_;
-      Z_.col(slot) = rhs.col(c);
-    }
-  }
+  // J's columns and the separators' (§5f); a column a pending increment needs is added first.
+  stats_.columnSolves += columns_.ensure(J_.data(), m_, sepEqs_, factor_.solver(), work_, [this](int slot) {
+    if (pendListed_[slot]) flushPending();
+  });
 }
 
 // The column cache Z = A_lin^-1 E and the pending corrections' slots.
@@ -324,11 +267,7 @@ void LowRankSystem::sizeColumnCache() {
   // Room for the active set and the previous one (the next rail nodes are a few columns each),
   // and for the separators.
   const int capacity = std::min(neq_, std::max(2 * maxM_ + sepBudget_, 64));
-  Z_.resize(neq_, capacity);
-  slotEq_.assign(capacity, -1);
-  lastUse_.assign(capacity, -1);
-  eqSlot_.assign(neq_, -1);
-  missing_.reserve(maxM_ + sepEqs_.capacity());
+  columns_.resize(neq_, capacity, maxM_ + static_cast<int>(sepEqs_.capacity()));
   lastQ_.assign(maxM_, 0.0);
   lastSlot_.assign(maxM_, -1);
   lastM_ = 0;

@@ -28,7 +28,7 @@ bool LowRankSystem::formAndFactor(double c1, double c2, double c3, TangentKind k
   const bool gWasValid = gValid_;
   gValid_ = false;
   // A symmetric solver must not meet a nonsymmetric A: the block sum is assembled to check.
-  const bool checkSymmetry = general_->requiresSymmetric();
+  const bool checkSymmetry = factor_.namedRequiresSymmetric();
   auto B = B_.topLeftCorner(m_, m_);
   if (checkSymmetry) B.setZero();
 
@@ -171,7 +171,7 @@ bool LowRankSystem::planCapacitance() {
   sepEqs_.clear();
   poolUsed_ = 0;
   const int nBlocks = static_cast<int>(blocks_.size());
-  const bool split = split_ && hierarchical_ && k_ > kLeafOrder && linSolver_->requiresSymmetric();
+  const bool split = split_ && hierarchical_ && k_ > kLeafOrder && factor_.solver().requiresSymmetric();
   buildTree(0, nBlocks, split ? 0 : -1);
   return !(m_ > kMaxEquations && hnodes_.size() == 1);
 }
@@ -209,15 +209,15 @@ void LowRankSystem::gatherActiveSet() {
   auto G = G_.topLeftCorner(m_, m_);
   if (!gValid_) {
     for (int b = 0; b < m_; ++b) {
-      const int slot = eqSlot_[J_[b]];
-      for (int a = 0; a < m_; ++a) G(a, b) = Z_(J_[a], slot);
+      const int slot = columns_.slotOf(J_[b]);
+      for (int a = 0; a < m_; ++a) G(a, b) = columns_.at(J_[a], slot);
     }
   } else {
     for (int a : changed_) {
-      const int eq = J_[a], slot = eqSlot_[eq];
+      const int eq = J_[a], slot = columns_.slotOf(eq);
       for (int b = 0; b < m_; ++b) {
-        G(b, a) = Z_(J_[b], slot);
-        G(a, b) = Z_(eq, eqSlot_[J_[b]]);
+        G(b, a) = columns_.at(J_[b], slot);
+        G(a, b) = columns_.at(eq, columns_.slotOf(J_[b]));
       }
     }
   }
@@ -230,21 +230,21 @@ void LowRankSystem::gatherActiveSet() {
     if (!gValid_ || sepEqs_ != gatheredSeps_) {
       auto SS = sepSS_.topLeftCorner(ns, ns);
       for (int i = 0; i < ns; ++i) {
-        const int slot = eqSlot_[sepEqs_[i]];
-        for (int a = 0; a < m_; ++a) JS(a, i) = Z_(J_[a], slot);
-        for (int j = 0; j < ns; ++j) SS(j, i) = Z_(sepEqs_[j], slot);
+        const int slot = columns_.slotOf(sepEqs_[i]);
+        for (int a = 0; a < m_; ++a) JS(a, i) = columns_.at(J_[a], slot);
+        for (int j = 0; j < ns; ++j) SS(j, i) = columns_.at(sepEqs_[j], slot);
       }
       for (int a = 0; a < m_; ++a) {
-        const int slot = eqSlot_[J_[a]];
-        for (int i = 0; i < ns; ++i) SJ(i, a) = Z_(sepEqs_[i], slot);
+        const int slot = columns_.slotOf(J_[a]);
+        for (int i = 0; i < ns; ++i) SJ(i, a) = columns_.at(sepEqs_[i], slot);
       }
       gatheredSeps_ = sepEqs_;
     } else {
       for (int a : changed_) {
-        const int eq = J_[a], slot = eqSlot_[eq];
+        const int eq = J_[a], slot = columns_.slotOf(eq);
         for (int i = 0; i < ns; ++i) {
-          JS(a, i) = Z_(eq, eqSlot_[sepEqs_[i]]);
-          SJ(i, a) = Z_(sepEqs_[i], slot);
+          JS(a, i) = columns_.at(eq, columns_.slotOf(sepEqs_[i]));
+          SJ(i, a) = columns_.at(sepEqs_[i], slot);
         }
       }
     }

@@ -41,7 +41,7 @@ double LowRankSystem::pendingAt(int eq) const {
 
 double LowRankSystem::pendingFromColumns(int eq) const {
   double v = 0.0;
-  for (int slot : pendSlots_) v += pendCoef_[slot] * Z_(eq, slot);
+  for (int slot : pendSlots_) v += pendCoef_[slot] * columns_.at(eq, slot);
   return v;
 }
 
@@ -59,11 +59,11 @@ void LowRankSystem::flushPending() {
     pendCoef_[slot] = 0.0;
     pendListed_[slot] = 0;
     if (c == 0.0) continue;
-    if (bySolve) x[slotEq_[slot]] += c;
-    else x.noalias() += c * Z_.col(slot);
+    if (bySolve) x[columns_.equationOf(slot)] += c;
+    else x.noalias() += c * columns_.column(slot);
   }
   if (bySolve) {
-    linSolver_->solve(pendX_, pendSolved_);
+    factor_.solver().solve(pendX_, pendSolved_);
     ++stats_.combinationSolves;
   }
   const Eigen::VectorXd& inc = bySolve ? pendSolved_ : x;

@@ -15,7 +15,7 @@
 namespace wrisees {
 
 void LowRankSystem::solve(const Eigen::VectorXd& r, Eigen::VectorXd& x) {
-  linSolver_->solve(r, x);
+  factor_.solver().solve(r, x);
   auto yJ = yJ_.head(m_);
   for (int a = 0; a < m_; ++a) yJ[a] = x[J_[a]];
   auto w = w_.head(m_);
@@ -24,11 +24,11 @@ void LowRankSystem::solve(const Eigen::VectorXd& r, Eigen::VectorXd& x) {
     // x = A_lin⁻¹ (r − E_J w): one more solve instead of reading m columns of n.
     pendX_ = r;
     for (int a = 0; a < m_; ++a) pendX_[J_[a]] -= w[a];
-    linSolver_->solve(pendX_, x);
+    factor_.solver().solve(pendX_, x);
     ++stats_.combinationSolves;
   } else {
     for (int a = 0; a < m_; ++a)
-      if (w[a] != 0.0) x.noalias() -= w[a] * Z_.col(eqSlot_[J_[a]]);
+      if (w[a] != 0.0) x.noalias() -= w[a] * columns_.column(columns_.slotOf(J_[a]));
   }
   // x_J = y_J − G w, kept for addBlockProduct.
   auto xJ = xJ_.head(m_);
@@ -47,7 +47,7 @@ void LowRankSystem::solveOnActiveSet(const Eigen::VectorXd& r, Eigen::VectorXd& 
   capacitanceSolve(xJ, w);
   rJ -= w;
   x.setZero();
-  for (int a = 0; a < m_; ++a) x.noalias() += rJ[a] * Z_.col(eqSlot_[J_[a]]);
+  for (int a = 0; a < m_; ++a) x.noalias() += rJ[a] * columns_.column(columns_.slotOf(J_[a]));
   gProduct(rJ, xJ, false);  // x_J
   blockProduct(xJ);
 }
@@ -65,7 +65,7 @@ bool LowRankSystem::solveOnActiveSetImplicit(const Eigen::VectorXd& r) {
   bool finite = true;
   for (int a = 0; a < m_; ++a) {
     lastQ_[a] = rJ[a];
-    lastSlot_[a] = eqSlot_[J_[a]];
+    lastSlot_[a] = columns_.slotOf(J_[a]);
     finite = finite && std::isfinite(rJ[a]);
   }
   gProduct(rJ, xJ, false);
@@ -78,7 +78,7 @@ bool LowRankSystem::solveOnActiveSetImplicit(const Eigen::VectorXd& r) {
 void LowRankSystem::expandLast(Eigen::VectorXd& x) const {
   x.setZero(neq_);
   for (int a = 0; a < lastM_; ++a)
-    if (lastQ_[a] != 0.0) x.noalias() += lastQ_[a] * Z_.col(lastSlot_[a]);
+    if (lastQ_[a] != 0.0) x.noalias() += lastQ_[a] * columns_.column(lastSlot_[a]);
 }
 
 }  // namespace wrisees
