@@ -12,6 +12,7 @@
 #include "wrisees/SystemStrategy.h"
 #include "wrisees/lowrank/ColumnCache.h"
 #include "wrisees/lowrank/LinearPartFactor.h"
+#include "wrisees/lowrank/PendingCorrections.h"
 
 namespace wrisees {
 
@@ -71,20 +72,16 @@ class LowRankSystem : public SystemStrategy {
   /// columns until flushPending (the vectors given to attachState; V, A when non-zero cv, ca).
   void addLastToPending(double cv, double ca);
   /// The pending part of U at equation eq (V's is pendingCv() times it, A's pendingCa()).
-  double pendingAt(int eq) const;
-  double pendingCv() const { return pendCv_; }
-  double pendingCa() const { return pendCa_; }
-  bool hasPending() const { return !pendSlots_.empty(); }
+  double pendingAt(int eq) const { return pending_.at(eq, pos_[eq]); }
+  double pendingCv() const { return pending_.cv(); }
+  double pendingCa() const { return pending_.ca(); }
+  bool hasPending() const { return !pending_.empty(); }
   /// Add the pending increments into U, V, A (O(n) per pending column).
-  void flushPending();
+  void flushPending() { pending_.flush(); }
   /// Forget them (the state they were for was reverted).
-  void discardPending();
+  void discardPending() { pending_.discard(); }
   /// Where pending increments go: the analysis' equation vectors.
-  void attachState(Eigen::VectorXd* U, Eigen::VectorXd* V, Eigen::VectorXd* A) {
-    stU_ = U;
-    stV_ = V;
-    stA_ = A;
-  }
+  void attachState(Eigen::VectorXd* U, Eigen::VectorXd* V, Eigen::VectorXd* A) { pending_.attachState(U, V, A); }
   /// True when equation eq is in the active set J of the last formation.
   bool inActiveSet(int eq) const { return pos_[eq] >= 0; }
   /// After a solve x = A⁻¹ r: R = r + (B x_J on J) − A x is what the residual's linear part
@@ -287,20 +284,10 @@ class LowRankSystem : public SystemStrategy {
   int lastM_ = 0;
   Eigen::VectorXd lastXJ_;  ///< its x_J = G q
   long lastGeneration_ = -1;
-  // The pending part of U on J (Σ of the solves' x_J while J is unchanged; docs/fe-core.md §5d).
-  Eigen::VectorXd pendJ_;
-  bool pendJValid_ = true;
-  double pendingFromColumns(int eq) const;
-  void resetPendingOnJ();
-  // Pending increments: U += Σ pendCoef_[slot] Z(:, slot) (V, A with pendCv_, pendCa_).
-  std::vector<double> pendCoef_;
-  std::vector<char> pendListed_;
-  Eigen::VectorXd pendX_, pendSolved_;
-  std::vector<int> pendSlots_;
-  double pendCv_ = 0.0, pendCa_ = 0.0;
-  Eigen::VectorXd *stU_ = nullptr, *stV_ = nullptr, *stA_ = nullptr;
+  Eigen::VectorXd combination_;  ///< r − E_J w for a solve with many columns
 
   ColumnCache columns_;
+  PendingCorrections pending_{columns_, factor_, stats_.combinationSolves};
 
   LowRankStats stats_;
 };

@@ -35,7 +35,7 @@ void LowRankSystem::build(Domain& d, const DofMap& map, const Assembler& all, co
 // all its segments (always active); the linear ones listed for their updates.
 void LowRankSystem::collectNonlinear(Domain& d, const Assembler& all) {
   inSupport_.assign(neq_, 0);
-  pendSlots_.clear();
+  pending_.discard();
   lastM_ = 0;
   nonlinear_.clear();
   alwaysActive_.clear();
@@ -158,8 +158,6 @@ void LowRankSystem::sizeBuffers() {
   oldJ_.assign(maxM_, -1);
   changed_.reserve(maxM_);
   gValid_ = false;
-  pendJ_.setZero(maxM_);
-  pendJValid_ = true;
   lastXJ_.resize(maxM_);
   shiftPos_.reserve(alwaysActive_.size());
   work_.resize(neq_, maxM_);
@@ -258,7 +256,7 @@ bool LowRankSystem::factorLinear(double c1, double c2, double c3) {
 void LowRankSystem::ensureColumns() {
   // J's columns and the separators' (§5f); a column a pending increment needs is added first.
   stats_.columnSolves += columns_.ensure(J_.data(), m_, sepEqs_, factor_.solver(), work_, [this](int slot) {
-    if (pendListed_[slot]) flushPending();
+    if (pending_.listed(slot)) pending_.flush();
   });
 }
 
@@ -271,12 +269,8 @@ void LowRankSystem::sizeColumnCache() {
   lastQ_.assign(maxM_, 0.0);
   lastSlot_.assign(maxM_, -1);
   lastM_ = 0;
-  pendCoef_.assign(capacity, 0.0);
-  pendListed_.assign(capacity, 0);
-  pendX_.resize(neq_);
-  pendSolved_.resize(neq_);
-  pendSlots_.clear();
-  pendSlots_.reserve(capacity);
+  pending_.resize(neq_, capacity, maxM_, kColumnsPerSolve);
+  combination_.resize(neq_);
 }
 
 }  // namespace wrisees

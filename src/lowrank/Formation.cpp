@@ -87,8 +87,7 @@ void LowRankSystem::assembleActiveSet() {
   for (int a = 0; a < m_; ++a)
     if (a >= oldM || J_[a] != oldJ_[a]) changed_.push_back(a);
   if (!changed_.empty() || m_ != oldM) ++jGeneration_;
-  if (pendJValid_ && !pendSlots_.empty())
-    for (int a : changed_) pendJ_[a] = pendingFromColumns(J_[a]);
+  pending_.activeSetChanged(changed_, J_);
 }
 
 // One element's block of B = Σ P_b U_b V_bᵀ P_bᵀ: on a tangent subspace of dimension kc when its

@@ -22,9 +22,9 @@ void LowRankSystem::solve(const Eigen::VectorXd& r, Eigen::VectorXd& x) {
   capacitanceSolve(yJ, w);
   if (m_ > kColumnsPerSolve) {
     // x = A_lin⁻¹ (r − E_J w): one more solve instead of reading m columns of n.
-    pendX_ = r;
-    for (int a = 0; a < m_; ++a) pendX_[J_[a]] -= w[a];
-    factor_.solver().solve(pendX_, x);
+    combination_ = r;
+    for (int a = 0; a < m_; ++a) combination_[J_[a]] -= w[a];
+    factor_.solver().solve(combination_, x);
     ++stats_.combinationSolves;
   } else {
     for (int a = 0; a < m_; ++a)
