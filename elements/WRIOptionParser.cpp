@@ -182,16 +182,14 @@ void checkFlangeSide(OptionWords& a, const wri::Profile& w, const std::string& w
   }
 }
 
-}  // namespace
-
-WRISpec parseWRI(OptionWords& a) {
+/// The parse in progress: the element's spec and the words that decide its profiles and
+/// network, read in any order and checked together at the end.
+struct WRIParse {
+  explicit WRIParse(OptionWords& words) : a(words) { st.cant = std::atan(1.0 / 40); }
+  OptionWords& a;
   WRISpec spec;
-  spec.wheel = a.integer("wheelNode");
-  const int wheel = spec.wheel;
-  std::vector<int>& rails = spec.rails;
   WRIOptions& o = spec.options;
-  wri::ContactSetup& st = o.setup;
-  st.cant = std::atan(1.0 / 40);
+  wri::ContactSetup& st = spec.options.setup;
   std::string wheelKind = "S1002", railKind = "UIC60", wheelFile, railFile, units, wheelDatum, railDatum;
   double tanGamma = 0, railRadius = 0;
   bool flipY = false;
@@ -199,6 +197,8 @@ WRISpec parseWRI(OptionWords& a) {
   // A repeated option used to take its last value silently (-mu twice, or a vehicle script's
   // -wri {-v 10} contradicting its own speed): an error.
   std::vector<std::string> given;
+  bool has(const char* opt) const { return std::find(given.begin(), given.end(), opt) != given.end(); }
+
   // The options: a keyword's words and a number's range in two tables, the rest by hand; each
   // keeps its own error text.
   struct Keyword {
@@ -206,7 +206,23 @@ WRISpec parseWRI(OptionWords& a) {
     const char* expected;  // "expected …" in the error for an unknown word
     std::vector<std::pair<const char*, std::function<void()>>> words;
   };
-  const std::map<std::string, Keyword> keywords = {
+  struct Number {
+    double* field;
+    std::function<bool(double)> ok;  // empty: any finite number
+    const char* range;               // the error when not ok
+  };
+  std::map<std::string, Keyword> keywordOptions();
+  std::map<std::string, Number> numberOptions();
+  std::map<std::string, std::function<void()>> otherOptions();
+  void readOptions();
+  void checkCombinations();
+  void makeProfiles();
+};
+
+}  // namespace
+
+std::map<std::string, WRIParse::Keyword> WRIParse::keywordOptions() {
+  return {
       {"-side", {"-side (left or right)", "left or right",
                  {{"left", [&] { st.side = +1; }}, {"right", [&] { st.side = -1; }}}}},
       {"-datum", {"-datum (contact or nodes)",
@@ -242,12 +258,10 @@ WRISpec parseWRI(OptionWords& a) {
       {"-fileUnits", {"-fileUnits (mm or m)", "mm or m",
                       {{"mm", [&] { units = "mm"; }}, {"m", [&] { units = "m"; }}}}},
   };
-  struct Number {
-    double* field;
-    std::function<bool(double)> ok;  // empty: any finite number
-    const char* range;               // the error when not ok
-  };
-  const std::map<std::string, Number> numbers = {
+}
+
+std::map<std::string, WRIParse::Number> WRIParse::numberOptions() {
+  return {
       {"-v", {&st.V, [](double x) { return x >= 0; }, "-v must be >= 0 (the train speed in m/s)"}},
       {"-r0", {&st.r0, [](double x) { return x > 0; }, "-r0 must be > 0"}},
       {"-E", {&st.E, [](double x) { return x > 0; }, "-E must be > 0"}},
@@ -258,8 +272,11 @@ WRISpec parseWRI(OptionWords& a) {
       {"-railTop", {&st.railTop, {}, ""}},
       {"-railOffset", {&o.railOffset, {}, ""}},
   };
-  const std::map<std::string, std::function<void()>> special = {
-      {"-rail", [&] { rails = a.integerList("-rail node tags"); }},
+}
+
+std::map<std::string, std::function<void()>> WRIParse::otherOptions() {
+  return {
+      {"-rail", [&] { spec.rails = a.integerList("-rail node tags"); }},
       {"-wheel", [&] {
          wheelKind = a.str("-wheel (S1002, conical or file)");
          if (wheelKind == "conical") tanGamma = a.number("-wheel conical tanGamma");
@@ -332,6 +349,12 @@ WRISpec parseWRI(OptionWords& a) {
        }},
       {"-fileFlipY", [&] { flipY = true; }},
   };
+}
+
+void WRIParse::readOptions() {
+  const auto keywords = keywordOptions();
+  const auto numbers = numberOptions();
+  const auto special = otherOptions();
   while (a.more()) {
     const std::string f = a.str("option");
     if (!f.empty() && f[0] == '-') {
@@ -355,10 +378,12 @@ WRISpec parseWRI(OptionWords& a) {
       a.fail("unknown option '" + f + "'");
     }
   }
-  // which options were given (each at most once: checked above)
-  auto has = [&](const char* opt) { return std::find(given.begin(), given.end(), opt) != given.end(); };
+}
+
+// The options that need or exclude others, in the order the errors were always reported.
+void WRIParse::checkCombinations() {
   o.railOffsetGiven = has("-railOffset");
-  if (rails.size() < 2) a.fail("-rail needs at least two rail node tags, in increasing x");
+  if (spec.rails.size() < 2) a.fail("-rail needs at least two rail node tags, in increasing x");
   // -reference names the tangent a BP step falls back to; with CTS or perturb it would silently
   // replace the tangent asked for.
   if (has("-reference") && !o.usesNetwork())
@@ -381,6 +406,9 @@ WRISpec parseWRI(OptionWords& a) {
       a.fail(std::string(opt) + " applies to profile files (-wheel file, -railProfile file), which are not given");
   if (wheelFile.empty() && !wheelDatum.empty()) a.fail("-wheelFileDatum applies to -wheel file, which is not given");
   if (railFile.empty() && !railDatum.empty()) a.fail("-railFileDatum applies to -railProfile file, which is not given");
+}
+
+void WRIParse::makeProfiles() {
   if (wheelKind == "S1002") st.wheel = wri::makeS1002();
   else if (wheelKind == "conical") st.wheel = wri::makeConicalWheel(tanGamma);
   else st.wheel = profileFromFile(a, wheelFile, true, st.r0, st.railTop, units, flipY, wheelDatum);
@@ -391,9 +419,18 @@ WRISpec parseWRI(OptionWords& a) {
   } else st.rail = profileFromFile(a, railFile, false, st.r0, st.railTop, units, flipY, railDatum);
   if (wheelKind == "file") checkFlangeSide(a, *st.wheel, wheelFile);
   o.standardGauge = wheelKind == "S1002" && railKind == "UIC60";
-  for (int r : rails)
-    if (r == wheel) a.fail("-rail: the wheel node " + std::to_string(wheel) + " is also listed as a rail node");
-  return spec;
+}
+
+WRISpec parseWRI(OptionWords& a) {
+  WRIParse p(a);
+  p.spec.wheel = a.integer("wheelNode");
+  p.readOptions();
+  p.checkCombinations();
+  p.makeProfiles();
+  for (int r : p.spec.rails)
+    if (r == p.spec.wheel)
+      a.fail("-rail: the wheel node " + std::to_string(p.spec.wheel) + " is also listed as a rail node");
+  return std::move(p.spec);
 }
 
 }  // namespace wrisees
