@@ -10,6 +10,7 @@
 #include "wrisees/GraphSeparators.h"
 #include "wrisees/LinearSolver.h"
 #include "wrisees/SystemStrategy.h"
+#include "wrisees/lowrank/BlockFactors.h"
 #include "wrisees/lowrank/ColumnCache.h"
 #include "wrisees/lowrank/LinearPartFactor.h"
 #include "wrisees/lowrank/PendingCorrections.h"
@@ -171,26 +172,11 @@ class LowRankSystem : public SystemStrategy {
   Eigen::MatrixXd B_, G_, T_, cap_, work_, elem_, basis_, left_, right_;
   Eigen::VectorXd yJ_, xJ_, w_, t_, s_, bx_;  ///< bx_: B_true x_J of the last solve
   std::vector<int> shiftPos_;         ///< positions in J of the shifted equations
-  // Ũ and Ṽ by block: columns col0 .. col0 + kc of both are zero outside the block's nS
-  // positions in J, where they are the dense nS × kc matrices U_b, V_b.
-  struct FactorBlock {
-    int col0, kc, nS, posOff;
-    std::size_t valOff;
-    bool vIdentity;  ///< V_b = I (a block taken whole)
-  };
-  std::vector<FactorBlock> blocks_;
-  std::vector<int> blkPos_;
-  std::vector<double> blkU_, blkV_;
-  int posUsed_ = 0;
-  std::size_t valUsed_ = 0;
+  // Ũ and Ṽ by block (the element blocks' factors and the shift).
+  using FactorBlock = BlockFactors::Block;
+  BlockFactors factors_;
   Eigen::MatrixXd gathered_, rowsT_;  ///< G's columns / T's rows at a block's positions
-  Eigen::VectorXd smallIn_;
-  FactorBlock& newBlock(int nS, int kc, bool vIdentity);
-  Eigen::Map<Eigen::MatrixXd> blockU(const FactorBlock& b) { return {blkU_.data() + b.valOff, b.nS, b.kc}; }
-  Eigen::Map<Eigen::MatrixXd> blockV(const FactorBlock& b) { return {blkV_.data() + b.valOff, b.nS, b.kc}; }
-  Eigen::Map<const Eigen::MatrixXd> blockU(const FactorBlock& b) const { return {blkU_.data() + b.valOff, b.nS, b.kc}; }
-  Eigen::Map<const Eigen::MatrixXd> blockV(const FactorBlock& b) const { return {blkV_.data() + b.valOff, b.nS, b.kc}; }
-  int k_ = 0, maxK_ = 0;
+  int maxK_ = 0;
   bool useSubspaces_ = true;
   bool split_ = true;
   std::vector<Element*> linearElements_;
@@ -230,7 +216,7 @@ class LowRankSystem : public SystemStrategy {
   // halves' own (recursive) solves and a 2|I| × 2|I| matrix S = [I, Q_b Y_b; Q_a Y_a, I],
   // Y_a = C_aa⁻¹ P_a, Y_b = C_bb⁻¹ P_b.
   struct HNode {
-    int b0, b1, c0, c1;      ///< blocks [b0, b1) of blocks_, capacitance columns [c0, c1)
+    int b0, b1, c0, c1;      ///< blocks [b0, b1) of factors_, capacitance columns [c0, c1)
     int p0 = 0, p1 = 0;      ///< positions [p0, p1) of J its blocks hold (when treeProduct_)
     int left = -1, right = -1;
     int lu = 0;              ///< index in leafLU_ (leaves) or sLU_ and xLU_ (internal nodes)

@@ -122,7 +122,6 @@ void LowRankSystem::sizeBuffers() {
   J_.assign(maxM_, -1);
   pos_.assign(neq_, -1);
   m_ = 0;
-  k_ = 0;
   B_.resize(maxM_, maxM_);
   G_.resize(maxM_, maxM_);
   T_.resize(maxM_, maxK_);
@@ -144,17 +143,13 @@ void LowRankSystem::sizeBuffers() {
     valRoom += static_cast<std::size_t>(g) * std::max(g, ne.size);
     maxGroups = std::max(maxGroups, g);
   }
-  blocks_.reserve(2 * nonlinear_.size() + 1);
   shiftSeen_.assign(maxM_, 0);
   leafMark_.assign(maxM_, -1);
   gt_.resize(kMaxSeparator);
   treeProduct_ = false;
-  blkPos_.assign(posRoom, 0);
-  blkU_.assign(valRoom, 0.0);
-  blkV_.assign(valRoom, 0.0);
+  factors_.reserve(2 * nonlinear_.size() + 1, posRoom, valRoom, std::max(maxGroups, maxK_), maxK_);
   gathered_.resize(maxM_, maxGroups);
   rowsT_.resize(maxGroups, maxK_);
-  smallIn_.resize(std::max(maxGroups, maxK_));
   oldJ_.assign(maxM_, -1);
   changed_.reserve(maxM_);
   gValid_ = false;

@@ -40,8 +40,8 @@ int LowRankSystem::buildTree(int b0, int b1, int depth) {
   HNode node;
   node.b0 = b0;
   node.b1 = b1;
-  node.c0 = b1 > b0 ? blocks_[b0].col0 : 0;
-  node.c1 = b1 > b0 ? blocks_[b1 - 1].col0 + blocks_[b1 - 1].kc : 0;
+  node.c0 = b1 > b0 ? factors_.block(b0).col0 : 0;
+  node.c1 = b1 > b0 ? factors_.block(b1 - 1).col0 + factors_.block(b1 - 1).kc : 0;
   hnodes_.push_back(node);
   const int order = node.c1 - node.c0;
   int leafCount = 0, internalCount = 0;
@@ -64,19 +64,19 @@ int LowRankSystem::buildTree(int b0, int b1, int depth) {
   NoSplit& failed = noSplit_[idx];
   if (failed.generation == jGeneration_ && failed.b0 == b0 && failed.b1 == b1) return makeLeaf();
   int mid = b0 + 1;
-  while (mid < b1 - 1 && blocks_[mid].col0 - node.c0 < order / 2) ++mid;
+  while (mid < b1 - 1 && factors_.block(mid).col0 - node.c0 < order / 2) ++mid;
   int split = -1;
   for (int d = 0; split < 0 && d < std::min(b1 - b0, kSplitTries); ++d) {
     for (int sign : {-1, 1}) {
       const int s = mid + sign * d;
       if (split >= 0 || s <= b0 || s >= b1 || (d == 0 && sign > 0)) continue;
-      const int ka = blocks_[s].col0 - node.c0;
+      const int ka = factors_.block(s).col0 - node.c0;
       if (4 * ka < order || 4 * (order - ka) < order) continue;
       sideA_.clear();
       sideB_.clear();
       for (int b = b0; b < b1; ++b) {
         std::vector<int>& side = b < s ? sideA_ : sideB_;
-        for (int g = 0; g < blocks_[b].nS; ++g) side.push_back(J_[blkPos_[blocks_[b].posOff + g]]);
+        for (int g = 0; g < factors_.block(b).nS; ++g) side.push_back(J_[factors_.positions(factors_.block(b))[g]]);
       }
       if (GraphSeparators::stillSeparates(seps_[idx], sideA_, sideB_)) {
         split = s;
@@ -91,7 +91,7 @@ int LowRankSystem::buildTree(int b0, int b1, int depth) {
     return makeLeaf();
   }
   const int r = static_cast<int>(seps_[idx].eqs.size());
-  const int ka = blocks_[split].col0 - node.c0, kb = order - ka;
+  const int ka = factors_.block(split).col0 - node.c0, kb = order - ka;
   // Pool room: P_a, Q_a, Y_a (ka × r each), the same for b, the 2r × r scratch of solves.
   const std::size_t need = 3 * static_cast<std::size_t>(r) * (ka + kb) + 2 * static_cast<std::size_t>(r) * kMaxSeparator;
   if (poolUsed_ + need > pool_.size() || sepEqs_.size() + r > static_cast<std::size_t>(sepBudget_)) return makeLeaf();
@@ -133,31 +133,31 @@ bool LowRankSystem::factorLeaf(int node) {
   // block, else the range of positions the leaf's blocks hold (contiguous but for lifted-off
   // elements', as J follows the blocks' order, §5f).
   int rmin = 0, rmax = m_ - 1;
-  if (h.b0 != 0 || h.b1 != static_cast<int>(blocks_.size())) {
+  if (h.b0 != 0 || h.b1 != factors_.count()) {
     rmin = m_;
     rmax = -1;
     for (int b = h.b0; b < h.b1; ++b)
-      for (int g = 0; g < blocks_[b].nS; ++g) {
-        rmin = std::min(rmin, blkPos_[blocks_[b].posOff + g]);
-        rmax = std::max(rmax, blkPos_[blocks_[b].posOff + g]);
+      for (int g = 0; g < factors_.block(b).nS; ++g) {
+        rmin = std::min(rmin, factors_.positions(factors_.block(b))[g]);
+        rmax = std::max(rmax, factors_.positions(factors_.block(b))[g]);
       }
   }
   const int nr = rmax - rmin + 1;
   auto T = T_.topLeftCorner(nr, kl);
   for (int b = h.b0; b < h.b1; ++b) {
-    const FactorBlock& blk = blocks_[b];
+    const FactorBlock& blk = factors_.block(b);
     auto GS = gathered_.topLeftCorner(nr, blk.nS);
-    const int* p = &blkPos_[blk.posOff];
+    const int* p = factors_.positions(blk);
     for (int c = 0; c < blk.nS; ++c) GS.col(c) = G.col(p[c]).segment(rmin, nr);
-    T.middleCols(blk.col0 - h.c0, blk.kc).noalias() = GS * blockU(blk);
+    T.middleCols(blk.col0 - h.c0, blk.kc).noalias() = GS * factors_.U(blk);
   }
   for (int b = h.b0; b < h.b1; ++b) {
-    const FactorBlock& blk = blocks_[b];
+    const FactorBlock& blk = factors_.block(b);
     auto TS = rowsT_.topLeftCorner(blk.nS, kl);
-    const int* p = &blkPos_[blk.posOff];
+    const int* p = factors_.positions(blk);
     for (int r = 0; r < blk.nS; ++r) TS.row(r) = T.row(p[r] - rmin);
     if (blk.vIdentity) cap.middleRows(blk.col0 - h.c0, blk.kc) = TS;
-    else cap.middleRows(blk.col0 - h.c0, blk.kc).noalias() = blockV(blk).transpose() * TS;
+    else cap.middleRows(blk.col0 - h.c0, blk.kc).noalias() = factors_.V(blk).transpose() * TS;
   }
   cap.diagonal().array() += 1.0;
   Eigen::PartialPivLU<Eigen::MatrixXd>& lu = leafLU_[h.lu];
@@ -184,8 +184,8 @@ bool LowRankSystem::factorNode(int node) {
     auto P = poolMat(pOff, k, r);
     auto Q = poolMat(qOff, r, k);
     for (int b = bFrom; b < bTo; ++b) {
-      const FactorBlock& blk = blocks_[b];
-      const int* p = &blkPos_[blk.posOff];
+      const FactorBlock& blk = factors_.block(b);
+      const int* p = factors_.positions(blk);
       auto XJI = xji_.topLeftCorner(blk.nS, r);
       auto XIJ = xij_.topLeftCorner(r, blk.nS);
       for (int g = 0; g < blk.nS; ++g) {
@@ -193,8 +193,8 @@ bool LowRankSystem::factorNode(int node) {
         XIJ.col(g) = sepSJ_.block(h.sepOff, p[g], r, 1);
       }
       if (blk.vIdentity) P.middleRows(blk.col0 - c0, blk.kc) = XJI;
-      else P.middleRows(blk.col0 - c0, blk.kc).noalias() = blockV(blk).transpose() * XJI;
-      Q.middleCols(blk.col0 - c0, blk.kc).noalias() = XIJ * blockU(blk);
+      else P.middleRows(blk.col0 - c0, blk.kc).noalias() = factors_.V(blk).transpose() * XJI;
+      Q.middleCols(blk.col0 - c0, blk.kc).noalias() = XIJ * factors_.U(blk);
     }
     Q = xlu.permutationP() * Q;
     xlu.matrixLU().triangularView<Eigen::UnitLower>().solveInPlace(Q);
@@ -247,43 +247,25 @@ void LowRankSystem::solveNode(int node, Eigen::Ref<Eigen::MatrixXd> X) {
 
 void LowRankSystem::capacitanceSolve(const Eigen::Ref<const Eigen::VectorXd>& yJ, Eigen::Ref<Eigen::VectorXd> w) {
   w.setZero();
-  if (k_ == 0) return;
-  auto t = t_.head(k_);
-  for (const FactorBlock& blk : blocks_) {
-    auto in = smallIn_.head(blk.nS);
-    const int* p = &blkPos_[blk.posOff];
-    for (int r = 0; r < blk.nS; ++r) in[r] = yJ[p[r]];
-    t.segment(blk.col0, blk.kc).noalias() = blockV(blk).transpose() * in;
-  }
-  auto s = s_.head(k_);
+  if (factors_.columns() == 0) return;
+  auto t = t_.head(factors_.columns());
+  factors_.applyVt(yJ, t);
+  auto s = s_.head(factors_.columns());
   if (hnodes_[0].left == -1) {
     // One leaf: the LU's own vector solve (its triangular kernels for one right-hand side;
     // solveNode's matrix ones round differently, and the one-LU path stays bitwise as it was).
     s = leafLU_[hnodes_[0].lu].solve(t);
   } else {
     s = t;
-    solveNode(0, Eigen::Map<Eigen::MatrixXd>(s_.data(), k_, 1));
+    solveNode(0, Eigen::Map<Eigen::MatrixXd>(s_.data(), factors_.columns(), 1));
   }
-  for (const FactorBlock& blk : blocks_) {
-    auto out = smallIn_.head(blk.nS);
-    out.noalias() = blockU(blk) * s.segment(blk.col0, blk.kc);
-    const int* p = &blkPos_[blk.posOff];
-    for (int r = 0; r < blk.nS; ++r) w[p[r]] += out[r];
-  }
+  factors_.addU(s, w);
 }
 
 void LowRankSystem::blockProduct(const Eigen::Ref<const Eigen::VectorXd>& xJ) {
   auto bx = bx_.head(m_);
   bx.setZero();
-  for (const FactorBlock& blk : blocks_) {
-    auto in = smallIn_.head(blk.nS);
-    const int* p = &blkPos_[blk.posOff];
-    for (int r = 0; r < blk.nS; ++r) in[r] = xJ[p[r]];
-    auto tv = t_.head(blk.kc);
-    tv.noalias() = blockV(blk).transpose() * in;
-    in.noalias() = blockU(blk) * tv;
-    for (int r = 0; r < blk.nS; ++r) bx[p[r]] += in[r];
-  }
+  factors_.addProduct(xJ, bx);
   // B_true = B + δ on the shifted equations.
   for (int a : shiftPos_) bx[a] += shift_ * xJ[a];
 }
@@ -302,8 +284,8 @@ void LowRankSystem::planTreeProduct() {
     h.p0 = m_;
     h.p1 = 0;
     for (int b = h.b0; b < h.b1; ++b)
-      for (int g = 0; g < blocks_[b].nS; ++g) {
-        const int a = blkPos_[blocks_[b].posOff + g];
+      for (int g = 0; g < factors_.block(b).nS; ++g) {
+        const int a = factors_.positions(factors_.block(b))[g];
         if (leafMark_[a] >= 0 && leafMark_[a] != i) return;  // shared with another leaf
         leafMark_[a] = i;
         h.p0 = std::min(h.p0, a);

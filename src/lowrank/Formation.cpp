@@ -35,10 +35,7 @@ bool LowRankSystem::formAndFactor(double c1, double c2, double c3, TangentKind k
   // B = Σ blocks P_b U_b V_bᵀ P_bᵀ (P_b: the block's positions in J). An element whose tangent
   // has its rows (or columns) in a subspace of dimension kc gives kc columns: W = (W Q) Qᵀ (or
   // Q (Qᵀ W)); otherwise the block is taken whole, W = W Iᵀ.
-  k_ = 0;
-  blocks_.clear();
-  posUsed_ = 0;
-  valUsed_ = 0;
+  factors_.clear();
   shiftPos_.clear();
   // With a hierarchy the shift goes in by element, next to the element's block (it is
   // diagonal, so its pieces are blocks of their own and the split can cut between wheels, §5f);
@@ -52,7 +49,7 @@ bool LowRankSystem::formAndFactor(double c1, double c2, double c3, TangentKind k
   if (checkSymmetry && (B - B.transpose()).cwiseAbs().maxCoeff() > 1e-10 * B.cwiseAbs().maxCoeff())
     return false;  // J changed without G following (gValid_ stays false)
   appendShiftBlock(shiftByElement);
-  stats_.capacitanceSize = k_;
+  stats_.capacitanceSize = factors_.columns();
   if (!planCapacitance()) return false;
   ensureColumns();
   gValid_ = gWasValid;
@@ -155,11 +152,11 @@ void LowRankSystem::appendShiftBlock(bool shiftByElement) {
     // −δ Σ e eᵀ over the shifted equations: one block, U = −δ I, V = I.
     for (int eq : alwaysActive_) shiftPos_.push_back(pos_[eq]);
     const int ns = static_cast<int>(shiftPos_.size());
-    FactorBlock& blk = newBlock(ns, ns, true);
-    std::copy(shiftPos_.begin(), shiftPos_.end(), blkPos_.begin() + blk.posOff);
-    blockU(blk).setIdentity();
-    blockU(blk) *= -shift_;
-    blockV(blk).setIdentity();
+    FactorBlock& blk = factors_.add(ns, ns, true);
+    std::copy(shiftPos_.begin(), shiftPos_.end(), factors_.positions(blk));
+    factors_.U(blk).setIdentity();
+    factors_.U(blk) *= -shift_;
+    factors_.V(blk).setIdentity();
   }
 }
 
@@ -169,8 +166,8 @@ bool LowRankSystem::planCapacitance() {
   hnodes_.clear();
   sepEqs_.clear();
   poolUsed_ = 0;
-  const int nBlocks = static_cast<int>(blocks_.size());
-  const bool split = split_ && hierarchical_ && k_ > kLeafOrder && factor_.solver().requiresSymmetric();
+  const int nBlocks = factors_.count();
+  const bool split = split_ && hierarchical_ && factors_.columns() > kLeafOrder && factor_.solver().requiresSymmetric();
   buildTree(0, nBlocks, split ? 0 : -1);
   return !(m_ > kMaxEquations && hnodes_.size() == 1);
 }
@@ -179,12 +176,12 @@ bool LowRankSystem::planCapacitance() {
 // ill-conditioned separator block or half) falls back to the whole matrix by one LU, as
 // without the split.
 bool LowRankSystem::factorPlanned() {
-  if (k_ > 0 && !factorCapacitance()) {
+  if (factors_.columns() > 0 && !factorCapacitance()) {
     if (hnodes_.size() == 1) return false;
     hnodes_.clear();
     sepEqs_.clear();
     poolUsed_ = 0;
-    buildTree(0, static_cast<int>(blocks_.size()), -1);
+    buildTree(0, factors_.count(), -1);
     if (!factorCapacitance()) return false;
   }
   planTreeProduct();
@@ -197,7 +194,7 @@ bool LowRankSystem::factorPlanned() {
 }
 
 bool LowRankSystem::factorCapacitance() {
-  if (k_ == 0) return true;
+  if (factors_.columns() == 0) return true;
   return factorNode(0);
 }
 
@@ -253,28 +250,19 @@ void LowRankSystem::gatherActiveSet() {
   gValid_ = true;
 }
 
-LowRankSystem::FactorBlock& LowRankSystem::newBlock(int nS, int kc, bool vIdentity) {
-  FactorBlock blk{k_, kc, nS, posUsed_, valUsed_, vIdentity};
-  posUsed_ += nS;
-  valUsed_ += static_cast<std::size_t>(nS) * kc;
-  k_ += kc;
-  blocks_.push_back(blk);
-  return blocks_.back();
-}
-
 void LowRankSystem::appendFactors(const NonlinearElement& ne, const Eigen::Ref<const Eigen::MatrixXd>& L,
                                  const Eigen::Ref<const Eigen::MatrixXd>& R) {
   // Row g of U_b (V_b): Σ over the terms of the g-th equation of c · L (R) at the term's DOF.
   const std::vector<Term>& terms = ne.active();
   const auto& groups = ne.activeGroups();
   const int nS = static_cast<int>(groups.size());
-  FactorBlock& blk = newBlock(nS, static_cast<int>(L.cols()), false);
-  auto U = blockU(blk);
-  auto V = blockV(blk);
+  FactorBlock& blk = factors_.add(nS, static_cast<int>(L.cols()), false);
+  auto U = factors_.U(blk);
+  auto V = factors_.V(blk);
   U.setZero();
   V.setZero();
   for (int g = 0; g < nS; ++g) {
-    blkPos_[blk.posOff + g] = pos_[terms[groups[g].front()].eq];
+    factors_.positions(blk)[g] = pos_[terms[groups[g].front()].eq];
     for (int i : groups[g]) {
       U.row(g) += terms[i].c * L.row(terms[i].local);
       V.row(g) += terms[i].c * R.row(terms[i].local);
@@ -291,18 +279,18 @@ void LowRankSystem::appendShift(const NonlinearElement& ne) {
     if (a >= 0 && !shiftSeen_[a]) ++ns;
   }
   if (ns == 0) return;
-  FactorBlock& blk = newBlock(ns, ns, true);
+  FactorBlock& blk = factors_.add(ns, ns, true);
   int g = 0;
   for (int eq : ne.common) {
     const int a = pos_[eq];
     if (a < 0 || shiftSeen_[a]) continue;
     shiftSeen_[a] = 1;
     shiftPos_.push_back(a);
-    blkPos_[blk.posOff + g++] = a;
+    factors_.positions(blk)[g++] = a;
   }
-  blockU(blk).setIdentity();
-  blockU(blk) *= -shift_;
-  blockV(blk).setIdentity();
+  factors_.U(blk).setIdentity();
+  factors_.U(blk) *= -shift_;
+  factors_.V(blk).setIdentity();
 }
 
 void LowRankSystem::appendWhole(const NonlinearElement& ne, const Eigen::Ref<const Eigen::MatrixXd>& W) {
@@ -311,12 +299,12 @@ void LowRankSystem::appendWhole(const NonlinearElement& ne, const Eigen::Ref<con
   const std::vector<Term>& terms = ne.active();
   const auto& groups = ne.activeGroups();
   const int nS = static_cast<int>(groups.size());
-  FactorBlock& blk = newBlock(nS, nS, true);
-  auto U = blockU(blk);
+  FactorBlock& blk = factors_.add(nS, nS, true);
+  auto U = factors_.U(blk);
   U.setZero();
-  blockV(blk).setIdentity();
+  factors_.V(blk).setIdentity();
   for (int ga = 0; ga < nS; ++ga) {
-    blkPos_[blk.posOff + ga] = pos_[terms[groups[ga].front()].eq];
+    factors_.positions(blk)[ga] = pos_[terms[groups[ga].front()].eq];
     for (int gb = 0; gb < nS; ++gb)
       for (int ia : groups[ga])
         for (int ib : groups[gb])
