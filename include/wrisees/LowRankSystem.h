@@ -11,6 +11,7 @@
 #include "wrisees/LinearSolver.h"
 #include "wrisees/SystemStrategy.h"
 #include "wrisees/lowrank/BlockFactors.h"
+#include "wrisees/lowrank/CapacitanceTree.h"
 #include "wrisees/lowrank/ColumnCache.h"
 #include "wrisees/lowrank/LinearPartFactor.h"
 #include "wrisees/lowrank/PendingCorrections.h"
@@ -116,9 +117,9 @@ class LowRankSystem : public SystemStrategy {
   static constexpr int kColumnsPerSolve = 48;
   /// Capacitance orders beyond this are split at a separator of the linear part's graph
   /// (docs/fe-core.md §5f); the dense diagonal blocks keep at most about this order.
-  static constexpr int kLeafOrder = 72;
+  static constexpr int kLeafOrder = CapacitanceTree::kLeafOrder;
   /// Separators with more equations than this are not used (the split would not pay).
-  static constexpr int kMaxSeparator = 48;
+  static constexpr int kMaxSeparator = CapacitanceTree::kMaxSeparator;
   /// Largest m this method takes on with one dense capacitance LU (beyond it the dense work
   /// outgrows a refactorisation).
   static constexpr int kMaxEquations = 600;
@@ -169,13 +170,12 @@ class LowRankSystem : public SystemStrategy {
   // Active set J and its blocks; all buffers sized at build for the largest m.
   std::vector<int> J_, pos_;  ///< pos_[eq]: index of eq in J, -1 if absent
   int m_ = 0;
-  Eigen::MatrixXd B_, G_, T_, cap_, work_, elem_, basis_, left_, right_;
-  Eigen::VectorXd yJ_, xJ_, w_, t_, s_, bx_;  ///< bx_: B_true x_J of the last solve
+  Eigen::MatrixXd B_, G_, work_, elem_, basis_, left_, right_;
+  Eigen::VectorXd yJ_, xJ_, w_, bx_;  ///< bx_: B_true x_J of the last solve
   std::vector<int> shiftPos_;         ///< positions in J of the shifted equations
   // Ũ and Ṽ by block (the element blocks' factors and the shift).
   using FactorBlock = BlockFactors::Block;
   BlockFactors factors_;
-  Eigen::MatrixXd gathered_, rowsT_;  ///< G's columns / T's rows at a block's positions
   int maxK_ = 0;
   bool useSubspaces_ = true;
   bool split_ = true;
@@ -200,69 +200,22 @@ class LowRankSystem : public SystemStrategy {
   std::vector<int> oldJ_, changed_;  ///< J before this formation; positions changed since
   bool gValid_ = false;              ///< G holds the last formation's J
   long jGeneration_ = 0;  ///< counts the formations that changed J
-  /// w = Ũ (I + Ṽᵀ G Ũ)⁻¹ Ṽᵀ y_J (m-vector).
-  void capacitanceSolve(const Eigen::Ref<const Eigen::VectorXd>& yJ, Eigen::Ref<Eigen::VectorXd> w);
-  /// Form and factorise the capacitance matrix of the current formation; false when singular.
-  bool factorCapacitance();
   /// bx_ = B_true x_J.
   void blockProduct(const Eigen::Ref<const Eigen::VectorXd>& xJ);
 
-  // Hierarchical capacitance solve (docs/fe-core.md §5f). The blocks are ordered along the
-  // linear part's level structure; a range of blocks whose order exceeds kLeafOrder is split
-  // where a level of that structure separates the two halves' equations I: then, exactly,
-  // G[J_a, J_b] = X[J_a, I] X[I, I]⁻¹ X[I, J_b] (X = A_lin⁻¹), so the capacitance matrix's
-  // off-diagonal blocks are C_ab = P_a Q_b, C_ba = P_b Q_a of rank |I|, and
-  // C = diag(C_aa, C_bb) + [P_a 0; 0 P_b] [0 Q_b; Q_a 0] is solved by Woodbury with the two
-  // halves' own (recursive) solves and a 2|I| × 2|I| matrix S = [I, Q_b Y_b; Q_a Y_a, I],
-  // Y_a = C_aa⁻¹ P_a, Y_b = C_bb⁻¹ P_b.
-  struct HNode {
-    int b0, b1, c0, c1;      ///< blocks [b0, b1) of factors_, capacitance columns [c0, c1)
-    int p0 = 0, p1 = 0;      ///< positions [p0, p1) of J its blocks hold (when treeProduct_)
-    int left = -1, right = -1;
-    int lu = 0;              ///< index in leafLU_ (leaves) or sLU_ and xLU_ (internal nodes)
-    int r = 0;               ///< separator size (internal nodes)
-    int sepOff = 0;          ///< its equations: sepEqs_[sepOff, sepOff + r)
-    std::size_t pa = 0, qa = 0, pb = 0, qb = 0, ya = 0, yb = 0, scratch = 0;  ///< offsets in pool_
-  };
+  // The capacitance solve (docs/fe-core.md §5f): the blocks ordered along the linear part's
+  // level structure (order_), split at its separators when there are many.
   GraphSeparators graph_;
   bool hierarchical_ = false;      ///< more elements than one leaf holds: order and split
   std::vector<int> order_;         ///< nonlinear_ indices along the bridge (J and blocks follow it)
   std::vector<double> orderKey_;
-  std::vector<HNode> hnodes_;
-  std::vector<GraphSeparators::Separator> seps_;  ///< per node index, kept while it still separates
-  GraphSeparators::Separator trySep_;
-  struct NoSplit {
-    long generation = -1;
-    int b0 = -1, b1 = -1;
-  };
-  std::vector<NoSplit> noSplit_;  ///< per node index: the J generation and blocks no separator was found for
-  /// Split points tried per node, from the middle outward (each a breadth-first search).
-  static constexpr int kSplitTries = 3;
-  std::vector<int> sepEqs_, sideA_, sideB_;
-  int sepBudget_ = 0;  ///< room for all separators' equations together
-  std::vector<Eigen::PartialPivLU<Eigen::MatrixXd>> leafLU_, sLU_, xLU_;
-  std::vector<double> pool_;
-  std::size_t poolUsed_ = 0;
-  Eigen::MatrixXd smat_, xji_, xij_;
-  Eigen::MatrixXd sepJS_, sepSJ_, sepSS_;  ///< X[J, I], X[I, J], X[I, I] for all separators I
-  std::vector<int> gatheredSeps_;           ///< the separators they hold
   /// order_ along the largest component's levels (one end of the bridge to the other).
   void orderElements();
-  /// The node for blocks [b0, b1), split at a separator while its order exceeds kLeafOrder
-  /// (depth < 0: one leaf whatever the order); returns its index in hnodes_.
-  int buildTree(int b0, int b1, int depth);
-  /// Factorise a node (children first); false when a leaf, X[I, I] or S is singular.
-  bool factorNode(int node);
-  bool factorLeaf(int node);
-  /// X = C_node⁻¹ X in place (the node's rows of the capacitance system).
-  void solveNode(int node, Eigen::Ref<Eigen::MatrixXd> X);
-  /// y = G q (or y −= G q), by the tree when every position of J is in one leaf's range.
-  void gProduct(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::VectorXd> y, bool subtract);
-  void planTreeProduct();
-  bool treeProduct_ = false;
-  std::vector<int> leafMark_;
-  Eigen::VectorXd gt_;
-  Eigen::Map<Eigen::MatrixXd> poolMat(std::size_t off, int rows, int cols) { return {pool_.data() + off, rows, cols}; }
+  CapacitanceTree tree_{factors_, graph_};
+  std::vector<int> gatheredSeps_;  ///< the separators whose X rows and columns the tree holds
+  void gProduct(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::VectorXd> y, bool subtract) {
+    tree_.gProduct(q, y, subtract);
+  }
 
   // The last implicit solve: its coefficients and the Z slots they multiply.
   std::vector<double> lastQ_;

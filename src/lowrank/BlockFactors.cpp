@@ -31,7 +31,7 @@ BlockFactors::Block& BlockFactors::add(int nS, int kc, bool vIdentity) {
   return blocks_.back();
 }
 
-void BlockFactors::applyVt(const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> t) {
+void BlockFactors::applyVt(const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> t) const {
   for (const Block& blk : blocks_) {
     auto in = in_.head(blk.nS);
     const int* p = positions(blk);
@@ -40,7 +40,7 @@ void BlockFactors::applyVt(const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Re
   }
 }
 
-void BlockFactors::addU(const Eigen::Ref<const Eigen::VectorXd>& s, Eigen::Ref<Eigen::VectorXd> w) {
+void BlockFactors::addU(const Eigen::Ref<const Eigen::VectorXd>& s, Eigen::Ref<Eigen::VectorXd> w) const {
   for (const Block& blk : blocks_) {
     auto out = in_.head(blk.nS);
     out.noalias() = U(blk) * s.segment(blk.col0, blk.kc);
@@ -49,7 +49,7 @@ void BlockFactors::addU(const Eigen::Ref<const Eigen::VectorXd>& s, Eigen::Ref<E
   }
 }
 
-void BlockFactors::addProduct(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> bx) {
+void BlockFactors::addProduct(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> bx) const {
   for (const Block& blk : blocks_) {
     auto in = in_.head(blk.nS);
     const int* p = positions(blk);

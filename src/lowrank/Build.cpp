@@ -124,14 +124,10 @@ void LowRankSystem::sizeBuffers() {
   m_ = 0;
   B_.resize(maxM_, maxM_);
   G_.resize(maxM_, maxM_);
-  T_.resize(maxM_, maxK_);
-  cap_.resize(maxK_, maxK_);
   yJ_.resize(maxM_);
   xJ_.resize(maxM_);
   w_.resize(maxM_);
   bx_.resize(maxM_);
-  t_.resize(maxK_);
-  s_.resize(maxK_);
   // Each block: at most its element's distinct equations (the groups) as positions, and a
   // dense groups × columns factor pair (columns: its size on a subspace, the groups whole).
   std::size_t posRoom = alwaysActive_.size(), valRoom = alwaysActive_.size() * alwaysActive_.size();
@@ -144,49 +140,15 @@ void LowRankSystem::sizeBuffers() {
     maxGroups = std::max(maxGroups, g);
   }
   shiftSeen_.assign(maxM_, 0);
-  leafMark_.assign(maxM_, -1);
-  gt_.resize(kMaxSeparator);
-  treeProduct_ = false;
   factors_.reserve(2 * nonlinear_.size() + 1, posRoom, valRoom, std::max(maxGroups, maxK_), maxK_);
-  gathered_.resize(maxM_, maxGroups);
-  rowsT_.resize(maxGroups, maxK_);
   oldJ_.assign(maxM_, -1);
   changed_.reserve(maxM_);
   gValid_ = false;
   lastXJ_.resize(maxM_);
   shiftPos_.reserve(alwaysActive_.size());
   work_.resize(neq_, maxM_);
-  // The hierarchy's buffers: at most maxInternal splits (each half keeps more than a quarter of
-  // kLeafOrder), each with a separator of at most kMaxSeparator equations.
-  const int maxInternal = hierarchical_ ? 4 * maxK_ / kLeafOrder + 1 : 0;
-  int depth = 1;
-  while ((1 << depth) <= maxInternal + 1) ++depth;
-  hnodes_.clear();
-  hnodes_.reserve(2 * maxInternal + 1);
-  seps_.assign(2 * maxInternal + 1, GraphSeparators::Separator{});
-  noSplit_.assign(2 * maxInternal + 1, NoSplit{});
-  leafLU_.resize(maxInternal + 1);
-  sLU_.resize(maxInternal);
-  xLU_.resize(maxInternal);
-  sepEqs_.clear();
-  // All separators together get a quarter of the active equations' room (a cross-section of
-  // 18-24 equations per split of ~144 active ones is what a bridge takes, §5f).
-  sepBudget_ = hierarchical_ ? std::max(kMaxSeparator, maxM_ / 4) : 0;
-  sepEqs_.reserve(sepBudget_);
-  sideA_.reserve(maxM_);
-  sideB_.reserve(maxM_);
-  if (hierarchical_) {
-    const std::size_t r = kMaxSeparator;
-    pool_.assign(static_cast<std::size_t>(depth + 1) * 3 * r * maxK_ + maxInternal * 2 * r * r, 0.0);
-    const std::size_t ns = sepEqs_.capacity();
-    sepJS_.resize(maxM_, ns);
-    sepSJ_.resize(ns, maxM_);
-    sepSS_.resize(ns, ns);
-    gatheredSeps_.reserve(ns);
-    smat_.resize(2 * r, 2 * r);
-    xji_.resize(maxGroups, r);
-    xij_.resize(r, maxGroups);
-  }
+  tree_.reserve(maxM_, maxK_, maxGroups, hierarchical_);
+  gatheredSeps_.reserve(tree_.separatorCapacity());
   sizeColumnCache();
 }
 
@@ -250,7 +212,7 @@ bool LowRankSystem::factorLinear(double c1, double c2, double c3) {
 
 void LowRankSystem::ensureColumns() {
   // J's columns and the separators' (§5f); a column a pending increment needs is added first.
-  stats_.columnSolves += columns_.ensure(J_.data(), m_, sepEqs_, factor_.solver(), work_, [this](int slot) {
+  stats_.columnSolves += columns_.ensure(J_.data(), m_, tree_.separatorEquations(), factor_.solver(), work_, [this](int slot) {
     if (pending_.listed(slot)) pending_.flush();
   });
 }
@@ -259,8 +221,8 @@ void LowRankSystem::ensureColumns() {
 void LowRankSystem::sizeColumnCache() {
   // Room for the active set and the previous one (the next rail nodes are a few columns each),
   // and for the separators.
-  const int capacity = std::min(neq_, std::max(2 * maxM_ + sepBudget_, 64));
-  columns_.resize(neq_, capacity, maxM_ + static_cast<int>(sepEqs_.capacity()));
+  const int capacity = std::min(neq_, std::max(2 * maxM_ + tree_.separatorBudget(), 64));
+  columns_.resize(neq_, capacity, maxM_ + static_cast<int>(tree_.separatorCapacity()));
   lastQ_.assign(maxM_, 0.0);
   lastSlot_.assign(maxM_, -1);
   lastM_ = 0;

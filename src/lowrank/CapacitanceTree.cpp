@@ -1,41 +1,78 @@
-// LowRankSystem, the capacitance solve: dense, or split at separators of the linear part into
-// a tree of leaves and Schur complements (docs/fe-core.md §5f).
-#include "wrisees/LowRankSystem.h"
+// CapacitanceTree: the capacitance matrix's plan (one leaf or a split tree), its factorisation,
+// solve and the tree product G q (docs/fe-core.md §5f).
+#include "wrisees/lowrank/CapacitanceTree.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <iterator>
-
-#include "wrisees/DofMap.h"
-#include "wrisees/Domain.h"
-#include "wrisees/Element.h"
-#include "wrisees/Node.h"
 
 namespace wrisees {
 
-void LowRankSystem::orderElements() {
-  // Along the level structure of the largest component (the bridge and its track): the mean
-  // level of an element's active equations there; elements with none go last, in their order.
-  const int nNonlinear = static_cast<int>(nonlinear_.size());
-  const int main = graph_.largestComponent();
-  for (int i = 0; i < nNonlinear; ++i) {
-    double sum = 0.0;
-    int count = 0;
-    for (const Term& t : nonlinear_[i].active())
-      if (graph_.component(t.eq) == main) {
-        sum += graph_.level(t.eq);
-        ++count;
-      }
-    orderKey_[i] = count > 0 ? sum / count : std::numeric_limits<double>::infinity();
-    order_[i] = i;
+void CapacitanceTree::reserve(int maxM, int maxK, int maxGroups, bool hierarchical) {
+  T_.resize(maxM, maxK);
+  cap_.resize(maxK, maxK);
+  gathered_.resize(maxM, maxGroups);
+  rowsT_.resize(maxGroups, maxK);
+  t_.resize(maxK);
+  s_.resize(maxK);
+  leafMark_.assign(maxM, -1);
+  gt_.resize(kMaxSeparator);
+  treeProduct_ = false;
+  // At most maxInternal splits (each half keeps more than a quarter of kLeafOrder), each with a
+  // separator of at most kMaxSeparator equations.
+  const int maxInternal = hierarchical ? 4 * maxK / kLeafOrder + 1 : 0;
+  int depth = 1;
+  while ((1 << depth) <= maxInternal + 1) ++depth;
+  hnodes_.clear();
+  hnodes_.reserve(2 * maxInternal + 1);
+  seps_.assign(2 * maxInternal + 1, GraphSeparators::Separator{});
+  noSplit_.assign(2 * maxInternal + 1, NoSplit{});
+  leafLU_.resize(maxInternal + 1);
+  sLU_.resize(maxInternal);
+  xLU_.resize(maxInternal);
+  sepEqs_.clear();
+  // All separators together get a quarter of the active equations' room (a cross-section of
+  // 18-24 equations per split of ~144 active ones is what a bridge takes, §5f).
+  sepBudget_ = hierarchical ? std::max(kMaxSeparator, maxM / 4) : 0;
+  sepEqs_.reserve(sepBudget_);
+  sideA_.reserve(maxM);
+  sideB_.reserve(maxM);
+  if (hierarchical) {
+    const std::size_t r = kMaxSeparator;
+    pool_.assign(static_cast<std::size_t>(depth + 1) * 3 * r * maxK + maxInternal * 2 * r * r, 0.0);
+    const std::size_t ns = sepEqs_.capacity();
+    sepJS_.resize(maxM, ns);
+    sepSJ_.resize(ns, maxM);
+    sepSS_.resize(ns, ns);
+    smat_.resize(2 * r, 2 * r);
+    xji_.resize(maxGroups, r);
+    xij_.resize(r, maxGroups);
   }
-  std::sort(order_.begin(), order_.end(), [&](int a, int b) {
-    return orderKey_[a] < orderKey_[b] || (orderKey_[a] == orderKey_[b] && a < b);
-  });
 }
 
-int LowRankSystem::buildTree(int b0, int b1, int depth) {
+void CapacitanceTree::plan(const std::vector<int>& J, long generation, bool split) {
+  J_ = &J;
+  generation_ = generation;
+  hnodes_.clear();
+  sepEqs_.clear();
+  poolUsed_ = 0;
+  buildTree(0, factors_.count(), split ? 0 : -1);
+}
+
+int CapacitanceTree::leaves() const {
+  int n = 0;
+  for (const HNode& h : hnodes_) n += h.left == -1;
+  return n;
+}
+
+bool CapacitanceTree::factor(const Eigen::MatrixXd& G, int m) {
+  G_ = &G;
+  m_ = m;
+  if (factors_.columns() == 0) return true;
+  return factorNode(0);
+}
+
+int CapacitanceTree::buildTree(int b0, int b1, int depth) {
   const int idx = static_cast<int>(hnodes_.size());
   HNode node;
   node.b0 = b0;
@@ -62,7 +99,7 @@ int LowRankSystem::buildTree(int b0, int b1, int depth) {
   // A search that failed for this node's blocks with this J fails again: not repeated until J
   // changes (each attempt is a breadth-first search of the linear part's graph).
   NoSplit& failed = noSplit_[idx];
-  if (failed.generation == jGeneration_ && failed.b0 == b0 && failed.b1 == b1) return makeLeaf();
+  if (failed.generation == generation_ && failed.b0 == b0 && failed.b1 == b1) return makeLeaf();
   int mid = b0 + 1;
   while (mid < b1 - 1 && factors_.block(mid).col0 - node.c0 < order / 2) ++mid;
   int split = -1;
@@ -76,7 +113,7 @@ int LowRankSystem::buildTree(int b0, int b1, int depth) {
       sideB_.clear();
       for (int b = b0; b < b1; ++b) {
         std::vector<int>& side = b < s ? sideA_ : sideB_;
-        for (int g = 0; g < factors_.block(b).nS; ++g) side.push_back(J_[factors_.positions(factors_.block(b))[g]]);
+        for (int g = 0; g < factors_.block(b).nS; ++g) side.push_back((*J_)[factors_.positions(factors_.block(b))[g]]);
       }
       if (GraphSeparators::stillSeparates(seps_[idx], sideA_, sideB_)) {
         split = s;
@@ -87,7 +124,7 @@ int LowRankSystem::buildTree(int b0, int b1, int depth) {
     }
   }
   if (split < 0) {
-    failed = NoSplit{jGeneration_, b0, b1};
+    failed = NoSplit{generation_, b0, b1};
     return makeLeaf();
   }
   const int r = static_cast<int>(seps_[idx].eqs.size());
@@ -122,10 +159,10 @@ int LowRankSystem::buildTree(int b0, int b1, int depth) {
   return idx;
 }
 
-bool LowRankSystem::factorLeaf(int node) {
+bool CapacitanceTree::factorLeaf(int node) {
   const HNode& h = hnodes_[node];
   const int kl = h.c1 - h.c0;
-  auto G = G_.topLeftCorner(m_, m_);
+  auto G = G_->topLeftCorner(m_, m_);
   auto cap = cap_.block(h.c0, h.c0, kl, kl);
   // T = G[rows, :] Ũ_leaf block by block (G's columns at the block's positions times U_b),
   // then cap = I + Ṽᵀ T (V_bᵀ times T's rows at the block's positions): dense products of
@@ -165,7 +202,7 @@ bool LowRankSystem::factorLeaf(int node) {
   return lu.rcond() > 10 * std::numeric_limits<double>::epsilon();
 }
 
-bool LowRankSystem::factorNode(int node) {
+bool CapacitanceTree::factorNode(int node) {
   const HNode& h = hnodes_[node];
   if (h.left < 0) return factorLeaf(node);
   if (!factorNode(h.left) || !factorNode(h.right)) return false;
@@ -217,7 +254,7 @@ bool LowRankSystem::factorNode(int node) {
   return slu.rcond() > 10 * std::numeric_limits<double>::epsilon();
 }
 
-void LowRankSystem::solveNode(int node, Eigen::Ref<Eigen::MatrixXd> X) {
+void CapacitanceTree::solveNode(int node, Eigen::Ref<Eigen::MatrixXd> X) {
   const HNode& h = hnodes_[node];
   if (h.left < 0) {
     const Eigen::PartialPivLU<Eigen::MatrixXd>& lu = leafLU_[h.lu];
@@ -245,7 +282,7 @@ void LowRankSystem::solveNode(int node, Eigen::Ref<Eigen::MatrixXd> X) {
   Xb.noalias() -= poolMat(h.yb, kb, r) * W.bottomRows(r);
 }
 
-void LowRankSystem::capacitanceSolve(const Eigen::Ref<const Eigen::VectorXd>& yJ, Eigen::Ref<Eigen::VectorXd> w) {
+void CapacitanceTree::solve(const Eigen::Ref<const Eigen::VectorXd>& yJ, Eigen::Ref<Eigen::VectorXd> w) {
   w.setZero();
   if (factors_.columns() == 0) return;
   auto t = t_.head(factors_.columns());
@@ -262,15 +299,7 @@ void LowRankSystem::capacitanceSolve(const Eigen::Ref<const Eigen::VectorXd>& yJ
   factors_.addU(s, w);
 }
 
-void LowRankSystem::blockProduct(const Eigen::Ref<const Eigen::VectorXd>& xJ) {
-  auto bx = bx_.head(m_);
-  bx.setZero();
-  factors_.addProduct(xJ, bx);
-  // B_true = B + δ on the shifted equations.
-  for (int a : shiftPos_) bx[a] += shift_ * xJ[a];
-}
-
-void LowRankSystem::planTreeProduct() {
+void CapacitanceTree::planProduct() {
   // G q by the tree (§5f) needs every position of J in exactly one leaf, each leaf's positions
   // one range (J follows the blocks): then G's block between two subtrees is X[J_a, I]
   // X[I, I]⁻¹ X[I, J_b] through their parent's separator, which was checked for exactly those
@@ -310,9 +339,9 @@ void LowRankSystem::planTreeProduct() {
   treeProduct_ = true;
 }
 
-void LowRankSystem::gProduct(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::VectorXd> y,
+void CapacitanceTree::gProduct(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::VectorXd> y,
                             bool subtract) {
-  auto G = G_.topLeftCorner(m_, m_);
+  auto G = G_->topLeftCorner(m_, m_);
   if (!treeProduct_) {
     if (subtract) y.noalias() -= G * q;
     else y.noalias() = G * q;

@@ -15,7 +15,7 @@
 namespace wrisees {
 
 bool LowRankSystem::formAndFactor(double c1, double c2, double c3, TangentKind kind) {
-  treeProduct_ = false;  // until this formation's tree is planned
+  tree_.resetProduct();  // until this formation's tree is planned
   if (!applicable_ || !factorLinear(c1, c2, c3)) return false;
 
   assembleActiveSet();
@@ -57,6 +57,27 @@ bool LowRankSystem::formAndFactor(double c1, double c2, double c3, TangentKind k
   if (!factorPlanned()) return false;
   ++stats_.formations;
   return true;
+}
+
+void LowRankSystem::orderElements() {
+  // Along the level structure of the largest component (the bridge and its track): the mean
+  // level of an element's active equations there; elements with none go last, in their order.
+  const int nNonlinear = static_cast<int>(nonlinear_.size());
+  const int main = graph_.largestComponent();
+  for (int i = 0; i < nNonlinear; ++i) {
+    double sum = 0.0;
+    int count = 0;
+    for (const Term& t : nonlinear_[i].active())
+      if (graph_.component(t.eq) == main) {
+        sum += graph_.level(t.eq);
+        ++count;
+      }
+    orderKey_[i] = count > 0 ? sum / count : std::numeric_limits<double>::infinity();
+    order_[i] = i;
+  }
+  std::sort(order_.begin(), order_.end(), [&](int a, int b) {
+    return orderKey_[a] < orderKey_[b] || (orderKey_[a] == orderKey_[b] && a < b);
+  });
 }
 
 // J from the nonlinear elements' active terms, in the elements' order along the bridge (§5f),
@@ -163,39 +184,26 @@ void LowRankSystem::appendShiftBlock(bool shiftByElement) {
 // The capacitance solve's hierarchy (§5f): its separators' columns are needed with J's. False
 // when beyond kMaxEquations the matrix would not split (only a split one pays there).
 bool LowRankSystem::planCapacitance() {
-  hnodes_.clear();
-  sepEqs_.clear();
-  poolUsed_ = 0;
-  const int nBlocks = factors_.count();
   const bool split = split_ && hierarchical_ && factors_.columns() > kLeafOrder && factor_.solver().requiresSymmetric();
-  buildTree(0, nBlocks, split ? 0 : -1);
-  return !(m_ > kMaxEquations && hnodes_.size() == 1);
+  tree_.plan(J_, jGeneration_, split);
+  return !(m_ > kMaxEquations && tree_.oneLeaf());
 }
 
 // The capacitance matrix factorised as planned; a split whose pieces did not factorise (an
 // ill-conditioned separator block or half) falls back to the whole matrix by one LU, as
 // without the split.
 bool LowRankSystem::factorPlanned() {
-  if (factors_.columns() > 0 && !factorCapacitance()) {
-    if (hnodes_.size() == 1) return false;
-    hnodes_.clear();
-    sepEqs_.clear();
-    poolUsed_ = 0;
-    buildTree(0, factors_.count(), -1);
-    if (!factorCapacitance()) return false;
+  if (factors_.columns() > 0 && !tree_.factor(G_, m_)) {
+    if (tree_.oneLeaf()) return false;
+    tree_.plan(J_, jGeneration_, false);
+    if (!tree_.factor(G_, m_)) return false;
   }
-  planTreeProduct();
-  int leaves = 0;
-  for (const HNode& h : hnodes_) leaves += h.left == -1;
+  tree_.planProduct();
+  const int leaves = tree_.leaves();
   stats_.capacitanceLeaves = leaves;
-  stats_.separatorEquations = static_cast<int>(sepEqs_.size());
+  stats_.separatorEquations = static_cast<int>(tree_.separatorEquations().size());
   if (leaves > 1) ++stats_.hierarchicalFormations;
   return true;
-}
-
-bool LowRankSystem::factorCapacitance() {
-  if (factors_.columns() == 0) return true;
-  return factorNode(0);
 }
 
 void LowRankSystem::gatherActiveSet() {
@@ -219,12 +227,13 @@ void LowRankSystem::gatherActiveSet() {
   }
   // The separators' rows and columns of X = A_lin⁻¹ at J and at themselves (§5f), kept the same
   // way while the separators stay: each entry is a cache miss in Z, too many to read per formation.
+  const std::vector<int>& sepEqs_ = tree_.separatorEquations();
   const int ns = static_cast<int>(sepEqs_.size());
   if (ns > 0) {
-    auto JS = sepJS_.topLeftCorner(m_, ns);
-    auto SJ = sepSJ_.topLeftCorner(ns, m_);
+    auto JS = tree_.xJS().topLeftCorner(m_, ns);
+    auto SJ = tree_.xSJ().topLeftCorner(ns, m_);
     if (!gValid_ || sepEqs_ != gatheredSeps_) {
-      auto SS = sepSS_.topLeftCorner(ns, ns);
+      auto SS = tree_.xSS().topLeftCorner(ns, ns);
       for (int i = 0; i < ns; ++i) {
         const int slot = columns_.slotOf(sepEqs_[i]);
         for (int a = 0; a < m_; ++a) JS(a, i) = columns_.at(J_[a], slot);

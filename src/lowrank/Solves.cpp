@@ -19,7 +19,7 @@ void LowRankSystem::solve(const Eigen::VectorXd& r, Eigen::VectorXd& x) {
   auto yJ = yJ_.head(m_);
   for (int a = 0; a < m_; ++a) yJ[a] = x[J_[a]];
   auto w = w_.head(m_);
-  capacitanceSolve(yJ, w);
+  tree_.solve(yJ, w);
   if (m_ > kColumnsPerSolve) {
     // x = A_lin⁻¹ (r − E_J w): one more solve instead of reading m columns of n.
     combination_ = r;
@@ -44,7 +44,7 @@ void LowRankSystem::solveOnActiveSet(const Eigen::VectorXd& r, Eigen::VectorXd& 
   auto xJ = xJ_.head(m_);
   gProduct(rJ, xJ, false);  // y_J
   auto w = w_.head(m_);
-  capacitanceSolve(xJ, w);
+  tree_.solve(xJ, w);
   rJ -= w;
   x.setZero();
   for (int a = 0; a < m_; ++a) x.noalias() += rJ[a] * columns_.column(columns_.slotOf(J_[a]));
@@ -59,7 +59,7 @@ bool LowRankSystem::solveOnActiveSetImplicit(const Eigen::VectorXd& r) {
   auto xJ = xJ_.head(m_);
   gProduct(rJ, xJ, false);
   auto w = w_.head(m_);
-  capacitanceSolve(xJ, w);
+  tree_.solve(xJ, w);
   rJ -= w;
   lastM_ = m_;
   bool finite = true;
@@ -79,6 +79,14 @@ void LowRankSystem::expandLast(Eigen::VectorXd& x) const {
   x.setZero(neq_);
   for (int a = 0; a < lastM_; ++a)
     if (lastQ_[a] != 0.0) x.noalias() += lastQ_[a] * columns_.column(lastSlot_[a]);
+}
+
+void LowRankSystem::blockProduct(const Eigen::Ref<const Eigen::VectorXd>& xJ) {
+  auto bx = bx_.head(m_);
+  bx.setZero();
+  factors_.addProduct(xJ, bx);
+  // B_true = B + δ on the shifted equations.
+  for (int a : shiftPos_) bx[a] += shift_ * xJ[a];
 }
 
 }  // namespace wrisees

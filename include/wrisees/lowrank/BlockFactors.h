@@ -37,11 +37,11 @@ class BlockFactors {
   Eigen::Map<const Eigen::MatrixXd> V(const Block& b) const { return {v_.data() + b.valOff, b.nS, b.kc}; }
 
   /// t = Ṽᵀ y (y indexed by position in J; t of order columns()).
-  void applyVt(const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> t);
+  void applyVt(const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> t) const;
   /// w += Ũ s.
-  void addU(const Eigen::Ref<const Eigen::VectorXd>& s, Eigen::Ref<Eigen::VectorXd> w);
+  void addU(const Eigen::Ref<const Eigen::VectorXd>& s, Eigen::Ref<Eigen::VectorXd> w) const;
   /// bx += Ũ Ṽᵀ x, block by block.
-  void addProduct(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> bx);
+  void addProduct(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> bx) const;
 
  private:
   std::vector<Block> blocks_;
@@ -49,7 +49,7 @@ class BlockFactors {
   std::vector<double> u_, v_;
   int posUsed_ = 0, k_ = 0;
   std::size_t valUsed_ = 0;
-  Eigen::VectorXd in_, tv_;  ///< a block's rows, its columns
+  mutable Eigen::VectorXd in_, tv_;  ///< scratch: a block's rows, its columns
 };
 
 }  // namespace wrisees
