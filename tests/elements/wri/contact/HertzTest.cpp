@@ -54,7 +54,10 @@ TEST(Hertz, TableH1Coefficients) {
 TEST(Hertz, ADDerivativesMatchFiniteDifferences) {
   const double Estar = 1.13e11;
   const double A0 = 1.16, B0 = 3.7, d0 = 8e-5;
-  AD A(A0, 36, 0), B(B0, 36, 1), d(d0, 36, 2);
+  // As many derivatives as the kernel's scalar carries (a fixed size: another count is an
+  // out-of-range write, caught by Eigen's assertions in the sanitizer build).
+  constexpr int nDer = AD::DerType::SizeAtCompileTime;
+  AD A(A0, nDer, 0), B(B0, nDer, 1), d(d0, nDer, 2);
   auto h = hertzFromPenetration(A, B, d, Estar);
   const double hA = 1e-6 * A0, hB = 1e-6 * B0, hd = 1e-6 * d0;
   auto f = [&](double a, double b, double dd) { return hertzFromPenetration(a, b, dd, Estar); };
