@@ -4,7 +4,7 @@
 # an output folder in ml95.tcl's form, so that the safety verdict of every wheel and car is
 # `examples/vehicle/safety_report.tcl outDir/carK`.
 #
-#   wrisees examples/vehicle/train.tcl ?cars? ?speed? ?tangent? ?nSteps|crossing|whole? ?outDir? ?vehicleFile? ?coupler?
+#   wrisees examples/vehicle/train.tcl ?cars? ?speed? ?tangent? ?nSteps|crossing|whole|whole:n? ?outDir? ?vehicleFile? ?coupler?
 #
 # cars      number of cars (default 8: 32 wheelsets, 64 WRI elements)
 # speed     m/s (default 30)
@@ -12,7 +12,8 @@
 # nSteps    steps of 1 ms; `crossing` (default): the train starts on the bridge and runs as long
 #           as its leading wheelset stays 3 m before the bridge's end; `whole`: the rails run on
 #           beyond both abutments (buildSevenSpan's approaches) and the train runs from 5 m
-#           before the bridge until its last wheelset is 5 m past it (it enters and leaves)
+#           before the bridge until its last wheelset is 5 m past it (it enters and leaves);
+#           `whole:n`: that layout for n steps only (timing a train longer than the bridge)
 # outDir    default results/train_<cars>_<speed>_<tangent>
 # vehicleFile  default (or "") examples/vehicles/ml95.vehicle (every car the same)
 # coupler   default none; {k {kx ky kz} c {cx cy cz} h height}: spring-dampers between
@@ -32,8 +33,16 @@ set vehicle [expr {$argc > 5 && [lindex $argv 5] ne "" ? [lindex $argv 5] : [fil
 if {![string is integer -strict $cars] || $cars < 1 || $cars > 16} { trainFail "cars must be an integer in \[1, 16\], got '$cars'" }
 if {![isFiniteNumber $speed] || $speed < 0.05 || $speed > 150} { trainFail "speed must be a number of m/s in \[0.05, 150\], got '$speed'" }
 if {$tangent ni {CTS perturb}} { trainFail "tangent must be CTS or perturb, got '$tangent'" }
-if {$nSteps ni {crossing whole} && (![string is integer -strict $nSteps] || $nSteps < 1)} {
-  trainFail "nSteps must be a positive integer, 'crossing' or 'whole', got '$nSteps'"
+# whole:n — the whole crossing's layout (approach rails, the train before the bridge), n steps only:
+# for timing a train longer than the bridge (bench/train_scaling.sh).
+set wholeSteps ""
+if {[regexp {^whole:(.*)$} $nSteps -> wholeSteps]} {
+  if {![string is integer -strict $wholeSteps] || $wholeSteps < 1} {
+    trainFail "nSteps whole:n needs a positive integer n, got '$nSteps'"
+  }
+  set nSteps whole
+} elseif {$nSteps ni {crossing whole} && (![string is integer -strict $nSteps] || $nSteps < 1)} {
+  trainFail "nSteps must be a positive integer, 'crossing', 'whole' or 'whole:n', got '$nSteps'"
 }
 set coupler [expr {$argc > 6 ? [lindex $argv 6] : ""}]
 set v [readVehicle $vehicle]   ;# a bad file fails here, before anything is built
@@ -49,6 +58,7 @@ if {$nSteps eq "whole"} {
   set bridgeLength [expr {$nSpan * $Ls}]
   set x0 [expr {-$trainSpan - 5.0}]
   set nSteps [expr {int(ceil(($bridgeLength + 10.0 + $trainSpan) / $speed / $dt))}]
+  if {$wholeSteps ne "" && $wholeSteps < $nSteps} { set nSteps $wholeSteps }
 } else {
   buildSevenSpan 0.6
   set bridgeLength [expr {$nSpan * $Ls}]

@@ -123,9 +123,10 @@ class LowRankSystem : public SystemStrategy {
   /// Largest m this method takes on with one dense capacitance LU (beyond it the dense work
   /// outgrows a refactorisation).
   static constexpr int kMaxEquations = 600;
-  /// Largest m with the split (§5f; 64 wheels, an eight-car train): a formation beyond
+  /// Largest m with the split (§5f; 128 wheels, a sixteen-car train, m = 2304 — at 1200 the
+  /// sixteen cars took the full path, ~60 s a step against 0.13 s): a formation beyond
   /// kMaxEquations whose capacitance matrix cannot be split takes the full path.
-  static constexpr int kMaxSplitEquations = 1200;
+  static constexpr int kMaxSplitEquations = 2400;
   /// Condition estimate of the last linear factorisation attempted (0: none).
   double linearCondition() const { return factor_.condition(); }
 
