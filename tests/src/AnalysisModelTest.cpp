@@ -25,6 +25,17 @@ void buildCantilever(Domain& d) {
   d.addPattern(std::move(p));
 }
 
+/// Move the state off equilibrium (so that the correction is not round-off), form R and the
+/// factorisation (kept: the model is linear), solve; the solve's correction.
+Eigen::VectorXd solveOffEquilibrium(AnalysisModel& m) {
+  m.U[0] += 1e-4;
+  m.pushTrial(false);
+  m.formResidual(false);
+  m.formAndFactor(1.0, 0.0, 0.0, TangentKind::Current);
+  m.solve();
+  return m.increment();
+}
+
 }  // namespace
 
 TEST(AnalysisModel, ReplacedCorrectionTakesNoShortcut) {
@@ -35,14 +46,7 @@ TEST(AnalysisModel, ReplacedCorrectionTakesNoShortcut) {
   an.setTest(std::make_unique<ConvergenceTest>(ConvergenceTest::Kind::NormUnbalance, 1e-6, 10, 0, 2, 1e300));
   ASSERT_EQ(an.analyze(1, 0.0), 0);
   AnalysisModel& m = an.model();
-  // Move the state off equilibrium so that the corrections are not round-off.
-  m.U[0] += 1e-4;
-  m.pushTrial(false);
-  m.formResidual(false);
-  m.formAndFactor(1.0, 0.0, 0.0, TangentKind::Current);
-
-  m.solve();
-  const Eigen::VectorXd x = m.increment();
+  const Eigen::VectorXd x = solveOffEquilibrium(m);
   ASSERT_GT(x.lpNorm<Eigen::Infinity>(), 0.0);
   Eigen::VectorXd U0 = m.U;
   m.applyCorrection(false, 1.0, 0.0, 0.0);
@@ -54,11 +58,7 @@ TEST(AnalysisModel, ReplacedCorrectionTakesNoShortcut) {
   EXPECT_LT(m.R.lpNorm<Eigen::Infinity>(), 1e-6);
 
   // The same vector written back by an algorithm is its correction, not the solve's.
-  m.U[0] += 1e-4;
-  m.pushTrial(false);
-  m.formResidual(false);
-  m.solve();
-  const Eigen::VectorXd y = m.increment();
+  const Eigen::VectorXd y = solveOffEquilibrium(m);
   m.replaceCorrection() = y;
   U0 = m.U;
   m.applyCorrection(false, 1.0, 0.0, 0.0);
@@ -68,11 +68,7 @@ TEST(AnalysisModel, ReplacedCorrectionTakesNoShortcut) {
   EXPECT_LT(m.R.lpNorm<Eigen::Infinity>(), 1e-6);
 
   // A half step (a line search's) applies exactly half.
-  m.U[0] += 1e-4;
-  m.pushTrial(false);
-  m.formResidual(false);
-  m.solve();
-  const Eigen::VectorXd z = m.increment();
+  const Eigen::VectorXd z = solveOffEquilibrium(m);
   m.replaceCorrection() = 0.5 * z;
   U0 = m.U;
   m.applyCorrection(false, 1.0, 0.0, 0.0);
