@@ -4,7 +4,7 @@
 # an output folder in ml95.tcl's form, so that the safety verdict of every wheel and car is
 # `examples/vehicle/safety_report.tcl outDir/carK`.
 #
-#   wrisees examples/vehicle/train.tcl ?cars? ?speed? ?tangent? ?nSteps|crossing|whole|whole:n? ?outDir? ?vehicleFile? ?coupler?
+#   wrisees examples/vehicle/train.tcl ?cars? ?speed? ?tangent? ?nSteps|crossing|whole|whole:n? ?outDir? ?vehicleFile? ?coupler? ?options?
 #
 # cars      number of cars (default 8: 32 wheelsets, 64 WRI elements)
 # speed     m/s (default 30)
@@ -18,11 +18,16 @@
 # vehicleFile  default (or "") examples/vehicles/ml95.vehicle (every car the same)
 # coupler   default none; {k {kx ky kz} c {cx cy cz} h height}: spring-dampers between
 #           consecutive car bodies (buildTrain, docs/vehicle.md §6)
+# options   option/value pairs:
+#   -predictor extrapolated  Newmark's predictor (default extrapolated: U_n + dt V_n + dt^2/2 A_n,
+#             about 2.1 Newton iterations a step instead of ~5.9, the same converged steps to the
+#             0.1 N tolerance; docs/fe-core.md §4, docs/vehicle.md §8); kept is OpenSees' own
+#             (U of the last step), as examples/vehicle/ml95.tcl runs for the paper's protocol
 source [file join [file dirname [info script]] .. common vehicle.tcl]
 source [file join [file dirname [info script]] .. bridge seven_span_model.tcl]
 source [file join [file dirname [info script]] .. common transient_driver.tcl]
 proc trainFail {msg} { error "train.tcl: $msg" }
-if {$argc > 7} { trainFail "at most 7 arguments (cars speed tangent nSteps outDir vehicleFile coupler), got $argc" }
+if {$argc > 8} { trainFail "at most 8 arguments (cars speed tangent nSteps outDir vehicleFile coupler options), got $argc" }
 set cars [expr {$argc > 0 ? [lindex $argv 0] : 8}]
 set speed 30.0
 if {$argc > 1} { set speed [lindex $argv 1] }
@@ -45,6 +50,17 @@ if {[regexp {^whole:(.*)$} $nSteps -> wholeSteps]} {
   trainFail "nSteps must be a positive integer, 'crossing', 'whole' or 'whole:n', got '$nSteps'"
 }
 set coupler [expr {$argc > 6 ? [lindex $argv 6] : ""}]
+set opts [expr {$argc > 7 ? [lindex $argv 7] : {}}]
+if {[llength $opts] % 2} { trainFail "options must be option/value pairs, got '$opts'" }
+array set o {-predictor extrapolated}
+set given {}
+foreach {k val} $opts {
+  if {![info exists o($k)]} { trainFail "unknown option '$k' (expected one of [join [lsort [array names o]] {, }])" }
+  if {$k in $given} { trainFail "$k is given twice" }
+  lappend given $k
+  set o($k) $val
+}
+if {$o(-predictor) ni {kept extrapolated}} { trainFail "-predictor must be kept or extrapolated, got '$o(-predictor)'" }
 set v [readVehicle $vehicle]   ;# a bad file fails here, before anything is built
 if {$coupler ne ""} { set coupler [checkCoupler $coupler] }
 if {$outDir eq ""} { set outDir "results/train_${cars}_[expr {int($speed)}]_$tangent" }
@@ -75,7 +91,7 @@ set wri [list -v $speed -E 2.06e11 -nu 0.296 -mu $mu -creep polach -tangent $tan
 set train [buildTrain [lrepeat $cars $vehicle] $x0 $zRail [list $leftRail $rightRail] $wri {} $coupler]
 set allWri {}; set allCentres {}
 foreach car $train { lappend allWri {*}[dict get $car wri]; lappend allCentres {*}[dict get $car centres] }
-puts "train: $cars cars[expr {$coupler eq "" ? "" : " coupled"}], [llength $allCentres] wheelsets, [llength $allWri] WRI elements, [llength [getNodeTags]] nodes, V = $speed m/s, $nSteps steps"
+puts "train: $cars cars[expr {$coupler eq "" ? "" : " coupled"}], [llength $allCentres] wheelsets, [llength $allWri] WRI elements, [llength [getNodeTags]] nodes, V = $speed m/s, $nSteps steps, Newmark predictor $o(-predictor)"
 
 # --- static stage: gravity, 1 mm lateral misalignment of every wheelset, yaw held ---
 # (a vehicle of plane vertical holds its wheelsets laterally: no misalignment, docs/vehicle.md §7)
@@ -117,7 +133,7 @@ foreach car $train {
   recorder Node -file $d/deck_accel.out -precision 10 -time -node {*}$midNodes -dof 3 accel
 }
 constraints Transformation; numberer RCM; system SparseGeneral
-test NormUnbalance 0.1 20; algorithm Newton; integrator Newmark 0.5 0.25
+test NormUnbalance 0.1 20; algorithm Newton; integrator Newmark 0.5 0.25 -predictor $o(-predictor)
 analysis Transient
 set result [runTransient $nSteps $dt $outDir/unbalance_norms.out "train ($tangent, $cars cars, $speed m/s)" $allWri]
 dict with result {}
@@ -126,7 +142,7 @@ set st [analysisStats]
 puts "train ($tangent): $done steps, $iters iterations, [format %.2f [expr {double($iters)/max(1,$done)}]] per step, $retries steps retried with a line search, $substepped sub-stepped, wall time [format %.1f $wall] s ([format %.1f [expr {1e3 * $wall / max(1,$done)}]] ms a step)[expr {$failed ? " -- step $failed did not converge" : ""}]"
 puts "train: time in element state [format %.2f [dict get $st elementSeconds]] s, residual [format %.2f [dict get $st residualSeconds]] s, tangent + factorisation [format %.2f [dict get $st tangentSeconds]] s, solves [format %.2f [dict get $st solveSeconds]] s, commit + recorders [format %.2f [dict get $st commitSeconds]] s; capacitance order [dict get $st capacitanceSize], hierarchical formations [dict get $st hierarchicalFormations]"
 # the run's summary, last (the safety report reads a car folder's as "the run reached its end")
-set summary [dict create cars $cars tangent $tangent speed $speed steps $done requested $nSteps iterations $iters \
+set summary [dict create cars $cars tangent $tangent predictor $o(-predictor) speed $speed steps $done requested $nSteps iterations $iters \
     retries $retries substepped $substepped failedStep $failed wall $wall \
     elementSeconds [dict get $st elementSeconds] residualSeconds [dict get $st residualSeconds] \
     tangentSeconds [dict get $st tangentSeconds] solveSeconds [dict get $st solveSeconds] \

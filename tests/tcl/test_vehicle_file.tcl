@@ -135,11 +135,45 @@ set exe [info nameofexecutable]
 set d $::outDir/train2
 file delete -force $d
 set rc [catch {exec $exe [file join .. .. examples vehicle train.tcl] 2 30 CTS 60 $d 2>@1} msg]
+set trainMsg $msg
 assertTrue "train.tcl: runs ($msg)" {$rc == 0 && [regexp {train \(CTS\): 60 steps} $msg]}
 assertTrue "train.tcl: the static loads carry the weight" {[regexp {static wheel loads ([0-9.]+) N, the train's weight ([0-9.]+) N} $msg -> a b] && $a == $b}
 foreach k {1 2} {
   set rc [catch {exec $exe [file join .. .. examples vehicle safety_report.tcl] $d/car$k "car $k" 0.5 2>@1} msg]
   assertTrue "train.tcl: car $k's safety report ($msg)" {$rc == 0 && [file exists $d/car$k/safety.md] && ![string match *INCOMPLETE* $msg]}
+}
+# the example's default predictor is the extrapolated one (docs/vehicle.md §8); OpenSees' kept
+# predictor converges to the same steps (the 0.1 N tolerance: every record within 1e-4 of its
+# range; measured 1e-6 to 4e-6) in more iterations
+assertTrue "train.tcl: the predictor is named" {[string match "*Newmark predictor extrapolated*" $trainMsg]}
+regexp {train \(CTS\): 60 steps, ([0-9]+) iterations} $trainMsg -> itExtrapolated
+set dk $::outDir/train2_kept
+file delete -force $dk
+set rc [catch {exec $exe [file join .. .. examples vehicle train.tcl] 2 30 CTS 60 $dk "" "" {-predictor kept} 2>@1} msg]
+assertTrue "train.tcl -predictor kept: runs ($msg)" {$rc == 0 && [regexp {train \(CTS\): 60 steps, ([0-9]+) iterations} $msg -> itKept]}
+assertTrue "the extrapolated predictor takes fewer iterations ($itExtrapolated against $itKept)" {$itExtrapolated < 0.6 * $itKept}
+proc recordRows {file} {
+  set h [open $file]; set rows [split [string trim [read $h]] \n]; close $h
+  return $rows
+}
+foreach f {wheel_force.out car_disp.out car_accel.out deck_accel.out} {
+  set a [recordRows $d/car1/$f]; set b [recordRows $dk/car1/$f]
+  set diff 0.0; set range 0.0
+  foreach ra $a rb $b {
+    foreach x [lrange $ra 1 end] y [lrange $rb 1 end] {
+      set diff [expr {max($diff, abs($x - $y))}]; set range [expr {max($range, abs($y))}]
+    }
+  }
+  assertTrue "predictors: car 1 $f agrees ([llength $a] rows, $diff of $range)" {[llength $a] == 60 && [llength $a] == [llength $b] && $diff <= 1e-4 * $range}
+}
+foreach {opts expected} {
+  {-predictor foo} "*-predictor must be kept or extrapolated, got 'foo'*"
+  {-pred kept} "*unknown option '-pred' (expected one of -predictor)*"
+  {-predictor} "*options must be option/value pairs*"
+  {-predictor kept -predictor kept} "*-predictor is given twice*"
+} {
+  set rc [catch {exec $exe [file join .. .. examples vehicle train.tcl] 2 30 CTS 60 $dk "" "" $opts 2>@1} msg]
+  assertTrue "train.tcl options '$opts' refused ($msg)" {$rc == 1 && [string match $expected $msg]}
 }
 # a library vehicle of plane vertical (docs/vehicle.md §7) through the same example: two AVE
 # S-103 coaches at 50 m/s, no lateral misalignment, every step by Newton alone, a safety report
