@@ -6,18 +6,22 @@
 # ratio to N times one car's.
 # One run of this script gives the comparable figures (the machines are noisy).
 #
-#   bench/train_scaling.sh ?wrisees=build/wrisees? ?steps=100? ?outDir=results/train_scaling?
+# The example's default predictor is the extrapolated one; options (train.tcl's eighth argument)
+# e.g. "-predictor kept" for OpenSees' own.
+#
+#   bench/train_scaling.sh ?wrisees=build/wrisees? ?steps=100? ?outDir=results/train_scaling? ?options?
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 exe=${1:-$root/build/wrisees}
 steps=${2:-100}
 out=${3:-results/train_scaling}
+opts=${4:-}
 mkdir -p "$out"
 printf '%5s %6s %12s %14s %12s\n' cars WRI "ms a step" "per car (ms)" "vs N x 1 car"
 one=""
 for n in 1 2 4 8 16; do
   log="$out/train_$n.log"
-  "$exe" "$root/examples/vehicle/train.tcl" "$n" 30 CTS "whole:$steps" "$out/train_$n" > "$log" 2>&1 ||
+  "$exe" "$root/examples/vehicle/train.tcl" "$n" 30 CTS "whole:$steps" "$out/train_$n" "" "" "$opts" > "$log" 2>&1 ||
     { echo "train_scaling: $n cars failed ($log)" >&2; exit 1; }
   ms=$(sed -n 's/.*wall time [0-9.]* s (\([0-9.]*\) ms a step).*/\1/p' "$log" | tail -1)
   [ -n "$ms" ] || { echo "train_scaling: no summary line in $log" >&2; exit 1; }

@@ -19,10 +19,11 @@
 # coupler   default none; {k {kx ky kz} c {cx cy cz} h height}: spring-dampers between
 #           consecutive car bodies (buildTrain, docs/vehicle.md §6)
 # options   option/value pairs:
-#   -predictor extrapolated  Newmark's predictor (default extrapolated: U_n + dt V_n + dt^2/2 A_n,
-#             about 2.1 Newton iterations a step instead of ~5.9, the same converged steps to the
-#             0.1 N tolerance; docs/fe-core.md §4, docs/vehicle.md §8); kept is OpenSees' own
-#             (U of the last step), as examples/vehicle/ml95.tcl runs for the paper's protocol
+#   -predictor extrapolated  Newmark's predictor (default extrapolated: Newton starts from
+#             U_n + dt V_n, ~2.1 iterations a step instead of ~5.9, the same converged steps to
+#             the 0.1 N tolerance; docs/fe-core.md §4, docs/vehicle.md §8); kept is OpenSees'
+#             own (U of the last step), which examples/vehicle/ml95.tcl keeps for the paper's
+#             protocol
 source [file join [file dirname [info script]] .. common vehicle.tcl]
 source [file join [file dirname [info script]] .. bridge seven_span_model.tcl]
 source [file join [file dirname [info script]] .. common transient_driver.tcl]
