@@ -56,6 +56,17 @@ class WRIContact {
   bool useReferenceTangent(bool on);
   /// True while the network's tangent is in use (BP mode, or auto mode once trained).
   bool usingBP() const { return bp_ && moving_ && !reference_; }
+  /// True when the state update and the tangent touch this contact's own state only: the
+  /// kernel's tangents (CTS, perturbation) without sample recording (a BP network may be shared
+  /// by several wheels, and training writes files and the console).
+  bool concurrentSafe() const {
+    return !bp_ && !recorder_ &&
+           (opt_.tangent == WRITangent::CTS || opt_.tangent == WRITangent::Perturb ||
+            opt_.tangent == WRITangent::PerturbForward);
+  }
+  /// Form the tangent now (tangent() and damping() then return it); an error is raised again by
+  /// them.
+  void prepareTangent() { ensureTangent(); }
   /// -fallback n with an interpreter that cannot redo a step (OpenSees): the (n+1)-th BP
   /// formation of a step switches to the reference tangent for the rest of the step instead of
   /// failing it (same converged answer: R is the kernel's). Counted as a fallback step.

@@ -22,6 +22,8 @@ class WRIElement : public Element {
   VecRef resistingForce() override { return contact_.force(); }
   VecRef resistingForceIncInertia() override { return contact_.force(); }
   bool isLinear() const override { return false; }
+  bool concurrentUpdate() const override { return contact_.concurrentSafe(); }
+  void prepareTangent() override { contact_.prepareTangent(); }
   bool tangentSubspace(Eigen::Ref<Eigen::MatrixXd> Q, int& k, int candidate) const override;
   bool hasElementDamping() const override { return contact_.hasDamping(); }
   bool takesRayleigh() const override { return false; }

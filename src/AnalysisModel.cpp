@@ -10,6 +10,7 @@
 
 #include "wrisees/Domain.h"
 #include "wrisees/Error.h"
+#include "wrisees/WorkerPool.h"
 #include "AnalysisModelDetail.h"
 
 namespace wrisees {
@@ -66,6 +67,13 @@ void AnalysisModel::setUp(const HandlerOptions& h, NumbererType n) {
     if (e->dependsOnRates()) rateElements_.push_back(e);
     if (!e->isLinear()) nonlinearElements_.push_back(e);
   }
+  const std::size_t nn = nonlinearElements_.size();
+  concurrent_.clear();
+  concurrent_.reserve(nn);
+  concurrentBefore_.assign(nn, std::vector<Node*>());
+  for (auto& b : concurrentBefore_) b.reserve(8);  // a WRI element's 3 active nodes, with room
+  concurrentOk_.assign(nn, 0);
+  concurrentIndex_.assign(nn, -1);
   lowRank_.discardPending();
   nodesStale_ = false;
   correction_ = Correction();
@@ -202,27 +210,74 @@ bool AnalysisModel::syncAndCommitNodes() {
   return true;
 }
 
-void AnalysisModel::updateNonlinearFromState(bool withRates) {
+void AnalysisModel::updateUntilSettled(Element* e, bool withRates) {
   const bool pending = lowRank_.hasPending();
   const double cv = lowRank_.pendingCv(), ca = lowRank_.pendingCa();
   auto extra = [&](int eq) { return pending ? lowRank_.pendingAt(eq) : 0.0; };
   const Eigen::VectorXd* v = withRates ? &V : nullptr;
   const Eigen::VectorXd* a = withRates ? &A : nullptr;
-  for (Element* e : nonlinearElements_) {
-    // The active nodes are those of the last update; an update that moves them (the wheel
-    // crossing a rail node) read stale nodes: push the new ones and update again.
-    bool settled = false;
-    for (int pass = 0; pass < 4 && !settled; ++pass) {
-      nodeScratch_.assign(e->activeNodes().begin(), e->activeNodes().end());
-      for (Node* n : nodeScratch_) map.setNodeTrial(*n, U, v, a, extra, cv, ca);
-      e->update();
-      settled = e->activeNodes() == nodeScratch_;
+  // The active nodes are those of the last update; an update that moves them (the wheel
+  // crossing a rail node) read stale nodes: push the new ones and update again.
+  bool settled = false;
+  for (int pass = 0; pass < 4 && !settled; ++pass) {
+    nodeScratch_.assign(e->activeNodes().begin(), e->activeNodes().end());
+    for (Node* n : nodeScratch_) map.setNodeTrial(*n, U, v, a, extra, cv, ca);
+    e->update();
+    settled = e->activeNodes() == nodeScratch_;
+  }
+  if (!settled) {
+    // Never seen; the safe answer: every node current, the element updated from them.
+    syncNodes();
+    e->update();
+  }
+}
+
+void AnalysisModel::updateNonlinearFromState(bool withRates) {
+  WorkerPool& pool = WorkerPool::shared();
+  concurrent_.clear();
+  if (pool.threads() > 1)
+    for (std::size_t k = 0; k < nonlinearElements_.size(); ++k) {
+      concurrentIndex_[k] = -1;
+      if (nonlinearElements_[k]->concurrentUpdate()) {
+        concurrentIndex_[k] = static_cast<int>(concurrent_.size());
+        concurrent_.push_back(nonlinearElements_[k]);
+      }
     }
-    if (!settled) {
-      // Never seen; the safe answer: every node current, the element updated from them.
-      syncNodes();
-      e->update();
+  if (concurrent_.size() < 2) {
+    for (Element* e : nonlinearElements_) updateUntilSettled(e, withRates);
+    return;
+  }
+  // §5g. Every element's active nodes are pushed first (a node's pushed values are the same
+  // whichever element pushes it), then the concurrent elements update on the team, each
+  // reading only its own nodes; then, in the elements' order, the others update, and a
+  // concurrent one whose update moved its active nodes or raised an error is done again here
+  // as above (the error then raised on this thread, as without the team).
+  {
+    const bool pending = lowRank_.hasPending();
+    const double cv = lowRank_.pendingCv(), ca = lowRank_.pendingCa();
+    auto extra = [&](int eq) { return pending ? lowRank_.pendingAt(eq) : 0.0; };
+    const Eigen::VectorXd* v = withRates ? &V : nullptr;
+    const Eigen::VectorXd* a = withRates ? &A : nullptr;
+    for (std::size_t i = 0; i < concurrent_.size(); ++i) {
+      const std::vector<Node*>& act = concurrent_[i]->activeNodes();
+      concurrentBefore_[i].assign(act.begin(), act.end());
+      for (Node* n : act) map.setNodeTrial(*n, U, v, a, extra, cv, ca);
     }
+  }
+  auto task = [this](int i, int /*thread*/) {
+    try {
+      concurrent_[i]->update();
+      concurrentOk_[i] = 1;
+    } catch (...) {
+      concurrentOk_[i] = 0;  // raised again below, on this thread
+    }
+  };
+  pool.forEach(static_cast<int>(concurrent_.size()), task);
+  for (std::size_t k = 0; k < nonlinearElements_.size(); ++k) {
+    Element* e = nonlinearElements_[k];
+    const int i = concurrentIndex_[k];
+    if (i >= 0 && concurrentOk_[i] && e->activeNodes() == concurrentBefore_[i]) continue;
+    updateUntilSettled(e, withRates);
   }
 }
 

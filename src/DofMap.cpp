@@ -178,6 +178,7 @@ void DofMap::build(Domain& d, const HandlerOptions& h, NumbererType numberer) {
 
   // Prescribed-value slots (Transformation) and penalty rows (Penalty).
   slotSP_.clear();
+  slotPtrVersion_ = -1;  // the slots change with the handler too, not only with the domain
   penalty_.clear();
   std::vector<int> slotOfFlat(nflat, -1);
   for (int f = 0; f < nflat; ++f)
@@ -245,9 +246,14 @@ void DofMap::build(Domain& d, const HandlerOptions& h, NumbererType numberer) {
 }
 
 bool DofMap::refreshPrescribed(const Domain& d) {
+  if (slotPtrVersion_ != d.version() || slotPtr_.size() != slotSP_.size()) {
+    slotPtr_.clear();
+    for (int tag : slotSP_) slotPtr_.push_back(&d.sps().at(tag));
+    slotPtrVersion_ = d.version();
+  }
   bool changed = false;
   for (std::size_t s = 0; s < slotSP_.size(); ++s) {
-    const double v = d.sps().at(slotSP_[s]).currentValue;
+    const double v = slotPtr_[s]->currentValue;
     changed = changed || v != g_[s];
     g_[s] = v;
   }

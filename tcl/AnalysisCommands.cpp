@@ -8,6 +8,7 @@
 #include "CommandRegistry.h"
 #include "Session.h"
 #include "wrisees/Error.h"
+#include "wrisees/WorkerPool.h"
 
 namespace wrisees {
 
@@ -368,6 +369,10 @@ void cmdAnalysisStats(Session& s, Args& a) {
   put("wholeBlocks", lr.wholeBlocks);
   put("shiftedFactorizations", lr.shiftedFactorizations);
   put("lowRankDeclines", lr.declines);
+  // The worker team (docs/fe-core.md §5g): its size, and the jobs shared out since the process
+  // started (every analysis' and model's together).
+  put("workerThreads", WorkerPool::shared().threads());
+  put("teamRuns", WorkerPool::shared().sharedRuns());
   Tcl_DictObjPut(a.interp(), d, Tcl_NewStringObj("lowRankLastDecline", -1), Tcl_NewStringObj(lr.lastDecline, -1));
   const TimeBreakdown& tb = s.analysis->model().times;
   auto putD = [&](const char* k, double v) {

@@ -223,6 +223,14 @@ class AnalysisModel {
   long condensedCorrections_ = 0;
   std::vector<Element*> nonlinearElements_;
   std::vector<Node*> nodeScratch_;
+  // The nonlinear elements updated on the worker team (§5g): their active nodes before the
+  // update, and whether it returned; sized at set-up, so a Newton iteration allocates nothing.
+  std::vector<Element*> concurrent_;
+  std::vector<std::vector<Node*>> concurrentBefore_;
+  std::vector<char> concurrentOk_;
+  std::vector<int> concurrentIndex_;  ///< per nonlinear element: its index in concurrent_, or -1
+  /// One element's update until its active nodes stay put (pushing them first each time).
+  void updateUntilSettled(Element* e, bool withRates);
   /// The node push of the shortcut paths (a kept predictor, an exact correction): with
   /// condensed iterations only the nonlinear elements' nodes, else every node; then those
   /// elements are updated when updateNonlinear.

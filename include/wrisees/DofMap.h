@@ -90,6 +90,10 @@ class DofMap {
   std::vector<std::pair<int, int>> eqOwner_;
   std::vector<Node*> eqOwnerNode_;
   std::vector<int> slotSP_;  ///< SP tag of each prescribed slot
+  // The slots' constraints, looked up once per domain version (every change of the sp set
+  // bumps it): refreshPrescribed runs every step.
+  std::vector<const SPConstraint*> slotPtr_;
+  int slotPtrVersion_ = -1;
   std::vector<double> g_;
   std::vector<PenaltyRow> penalty_;
 };

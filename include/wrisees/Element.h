@@ -31,6 +31,13 @@ class Element {
 
   /// Recompute the trial state from the nodes' trial response.
   virtual void update() {}
+  /// True when update() and prepareTangent() touch only this element's own state and read only
+  /// its nodes and the domain's time: the analysis may run them for several such elements at
+  /// once, on different threads (docs/fe-core.md §5g).
+  virtual bool concurrentUpdate() const { return false; }
+  /// Form now what tangent() and damping() will return, for an element that forms them on
+  /// demand; an error here is left for tangent() to raise again.
+  virtual void prepareTangent() {}
   virtual MatRef tangent() = 0;
   virtual MatRef initialTangent() { return tangent(); }
   /// Damping matrix: Rayleigh part (if the element takes part) plus element damping.

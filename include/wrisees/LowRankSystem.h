@@ -198,6 +198,9 @@ class LowRankSystem : public SystemStrategy {
   /// Append an element block whole: its matrix on its equations, V_b = I.
   void appendWhole(const NonlinearElement& ne, const Eigen::Ref<const Eigen::MatrixXd>& W);
   // formAndFactor()'s steps
+  /// The elements that may form their tangents at once do so on the worker team (§5g).
+  void prepareTangents(TangentKind kind);
+  std::vector<Element*> concurrentTangents_;
   void assembleActiveSet();
   void appendElementBlock(const NonlinearElement& ne, double c1, double c2, double c3, TangentKind kind,
                           bool checkSymmetry);

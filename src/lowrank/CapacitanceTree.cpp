@@ -4,7 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
+#include <utility>
+
+#include "wrisees/WorkerPool.h"
 
 namespace wrisees {
 
@@ -69,6 +73,36 @@ bool CapacitanceTree::factor(const Eigen::MatrixXd& G, int m) {
   G_ = &G;
   m_ = m;
   if (factors_.columns() == 0) return true;
+  // The leaves are independent (their own rows of G, block of C and LU): on the team first,
+  // then the internal nodes in order as before. Either way the same arithmetic per leaf.
+  leavesFactored_ = false;
+  WorkerPool& pool = WorkerPool::shared();
+  leafNodes_.clear();
+  for (int i = 0; i < static_cast<int>(hnodes_.size()); ++i)
+    if (hnodes_[i].left < 0) leafNodes_.push_back(i);
+  const int nl = static_cast<int>(leafNodes_.size());
+  if (nl >= 2 && pool.threads() > 1) {
+    if (static_cast<int>(scratch_.size()) < pool.threads()) scratch_.resize(pool.threads());
+    if (static_cast<int>(leafOk_.size()) < nl) leafOk_.resize(nl);
+    std::exception_ptr error;
+    auto task = [&](int i, int t) {
+      try {
+        leafOk_[i] = factorLeaf(leafNodes_[i], t);
+      } catch (...) {  // (an allocation failing): raised on this thread below
+        leafOk_[i] = 0;
+        if (t == 0) error = std::current_exception();
+        else scratchError_[t] = std::current_exception();
+      }
+    };
+    if (static_cast<int>(scratchError_.size()) < pool.threads()) scratchError_.resize(pool.threads());
+    pool.forEach(nl, task);
+    if (error) std::rethrow_exception(error);
+    for (std::exception_ptr& e : scratchError_)
+      if (e) std::rethrow_exception(std::exchange(e, nullptr));
+    for (int i = 0; i < nl; ++i)
+      if (!leafOk_[i]) return false;
+    leavesFactored_ = true;
+  }
   return factorNode(0);
 }
 
@@ -159,9 +193,12 @@ int CapacitanceTree::buildTree(int b0, int b1, int depth) {
   return idx;
 }
 
-bool CapacitanceTree::factorLeaf(int node) {
+bool CapacitanceTree::factorLeaf(int node, int t) {
   const HNode& h = hnodes_[node];
   const int kl = h.c1 - h.c0;
+  Eigen::MatrixXd& T_ = t == 0 ? this->T_ : scratch_[t].T;
+  Eigen::MatrixXd& gathered_ = t == 0 ? this->gathered_ : scratch_[t].gathered;
+  Eigen::MatrixXd& rowsT_ = t == 0 ? this->rowsT_ : scratch_[t].rowsT;
   auto G = G_->topLeftCorner(m_, m_);
   auto cap = cap_.block(h.c0, h.c0, kl, kl);
   // T = G[rows, :] Ũ_leaf block by block (G's columns at the block's positions times U_b),
@@ -180,6 +217,15 @@ bool CapacitanceTree::factorLeaf(int node) {
       }
   }
   const int nr = rmax - rmin + 1;
+  if (t != 0) {  // another thread's scratch grows to the leaves it meets (first formations)
+    int nsMax = 0;
+    for (int b = h.b0; b < h.b1; ++b) nsMax = std::max(nsMax, factors_.block(b).nS);
+    if (T_.rows() < nr || T_.cols() < kl) T_.resize(std::max<Eigen::Index>(nr, T_.rows()), std::max<Eigen::Index>(kl, T_.cols()));
+    if (gathered_.rows() < nr || gathered_.cols() < nsMax)
+      gathered_.resize(std::max<Eigen::Index>(nr, gathered_.rows()), std::max<Eigen::Index>(nsMax, gathered_.cols()));
+    if (rowsT_.rows() < nsMax || rowsT_.cols() < kl)
+      rowsT_.resize(std::max<Eigen::Index>(nsMax, rowsT_.rows()), std::max<Eigen::Index>(kl, rowsT_.cols()));
+  }
   auto T = T_.topLeftCorner(nr, kl);
   for (int b = h.b0; b < h.b1; ++b) {
     const FactorBlock& blk = factors_.block(b);
@@ -204,7 +250,7 @@ bool CapacitanceTree::factorLeaf(int node) {
 
 bool CapacitanceTree::factorNode(int node) {
   const HNode& h = hnodes_[node];
-  if (h.left < 0) return factorLeaf(node);
+  if (h.left < 0) return leavesFactored_ || factorLeaf(node);
   if (!factorNode(h.left) || !factorNode(h.right)) return false;
   const int r = h.r;
   if (r == 0) return true;  // the halves are not coupled at all (G's block between them is 0)

@@ -11,6 +11,7 @@
 #include "wrisees/Domain.h"
 #include "wrisees/Element.h"
 #include "wrisees/Node.h"
+#include "wrisees/WorkerPool.h"
 
 namespace wrisees {
 
@@ -49,6 +50,7 @@ bool LowRankSystem::formAndFactor(double c1, double c2, double c3, TangentKind k
   // diagonal, so its pieces are blocks of their own and the split can cut between wheels, §5f);
   // without, one block after all (as it always was).
   const bool shiftByElement = shift_ != 0.0 && hierarchical_;
+  prepareTangents(kind);
   for (const int ei : order_) {
     const NonlinearElement& ne = nonlinear_[ei];
     if (shiftByElement) appendShift(ne);
@@ -66,6 +68,24 @@ bool LowRankSystem::formAndFactor(double c1, double c2, double c3, TangentKind k
   if (!factorPlanned()) return declined(stats_, "the capacitance matrix is singular");
   ++stats_.formations;
   return true;
+}
+
+void LowRankSystem::prepareTangents(TangentKind kind) {
+  WorkerPool& pool = WorkerPool::shared();
+  if (kind != TangentKind::Current || pool.threads() < 2) return;
+  concurrentTangents_.clear();
+  for (const NonlinearElement& ne : nonlinear_)
+    if (ne.element->concurrentUpdate()) concurrentTangents_.push_back(ne.element);
+  if (concurrentTangents_.size() < 2) return;
+  // An element whose tangent fails here has none formed: the block loop's tangent() forms it
+  // again on this thread and raises the error there, in the elements' order (§5g).
+  auto task = [this](int i, int /*thread*/) {
+    try {
+      concurrentTangents_[i]->prepareTangent();
+    } catch (...) {
+    }
+  };
+  pool.forEach(static_cast<int>(concurrentTangents_.size()), task);
 }
 
 void LowRankSystem::orderElements() {

@@ -3,6 +3,7 @@
 #pragma once
 #include <Eigen/Dense>
 #include <cstddef>
+#include <exception>
 #include <vector>
 
 #include "wrisees/GraphSeparators.h"
@@ -86,7 +87,8 @@ class CapacitanceTree {
   int buildTree(int b0, int b1, int depth);
   /// Factorise a node (children first); false when a leaf, X[I, I] or S is singular.
   bool factorNode(int node);
-  bool factorLeaf(int node);
+  /// A leaf's C and its LU; thread t's scratch (0: the caller's, sized at reserve).
+  bool factorLeaf(int node, int t = 0);
   /// X = C_node⁻¹ X in place (the node's rows of the capacitance system).
   void solveNode(int node, Eigen::Ref<Eigen::MatrixXd> X);
   Eigen::Map<Eigen::MatrixXd> poolMat(std::size_t off, int rows, int cols) { return {pool_.data() + off, rows, cols}; }
@@ -107,6 +109,16 @@ class CapacitanceTree {
   std::vector<double> pool_;
   std::size_t poolUsed_ = 0;
   Eigen::MatrixXd T_, cap_, gathered_, rowsT_;  ///< a leaf's T = G Ũ, C; G's columns / T's rows at a block
+  // The leaves on the worker team (docs/fe-core.md §5g): the other threads' T, gathered and
+  // rowsT (grown to the leaves they meet), each leaf's result, an error raised in one.
+  struct LeafScratch {
+    Eigen::MatrixXd T, gathered, rowsT;
+  };
+  std::vector<LeafScratch> scratch_;
+  std::vector<int> leafNodes_;
+  std::vector<char> leafOk_;
+  std::vector<std::exception_ptr> scratchError_;  ///< per thread ≥ 1
+  bool leavesFactored_ = false;  ///< factorNode finds the leaves done
   Eigen::MatrixXd smat_, xji_, xij_;
   Eigen::MatrixXd sepJS_, sepSJ_, sepSS_;  ///< X[J, I], X[I, J], X[I, I] for all separators I
   Eigen::VectorXd t_, s_, gt_;

@@ -1,0 +1,61 @@
+// A fixed team of worker threads that shares out the independent per-element work of a Newton
+// iteration (the WRI elements' state updates and tangents) between the machine's cores.
+#pragma once
+#include <atomic>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace wrisees {
+
+/// forEach(n, f) calls f(i, t) once for every i in [0, n), on the caller's thread (t = 0) and the
+/// workers' (t = 1 … threads() − 1), and returns when all calls have returned. f must not throw
+/// (callers catch inside it) and the calls must touch disjoint state, or state of their thread t:
+/// which thread runs which i, and in what order, is not fixed.
+/// No allocation per call. The team's size is WRISEES_THREADS (1: everything on the caller's
+/// thread) or else min(2, the hardware's threads); docs/fe-core.md §5g.
+class WorkerPool {
+ public:
+  /// The process' team, made at the first use.
+  static WorkerPool& shared();
+  explicit WorkerPool(int threads);
+  ~WorkerPool();
+  WorkerPool(const WorkerPool&) = delete;
+  WorkerPool& operator=(const WorkerPool&) = delete;
+
+  /// Threads that take part in a forEach, the caller's included.
+  int threads() const { return static_cast<int>(workers_.size()) + 1; }
+  /// forEach calls that were shared out (n ≥ 2 and more than one thread).
+  long sharedRuns() const { return sharedRuns_; }
+
+  template <class F>
+  void forEach(int n, F& f) {
+    if (workers_.empty() || n < 2) {
+      for (int i = 0; i < n; ++i) f(i, 0);
+      return;
+    }
+    run(n, [](void* c, int i, int t) { (*static_cast<F*>(c))(i, t); }, &f);
+  }
+
+ private:
+  using Task = void (*)(void*, int, int);
+  void run(int n, Task task, void* ctx);
+  void work(int thread);
+  void workerLoop(unsigned seen, int thread);
+
+  std::vector<std::thread> workers_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::atomic<unsigned> generation_{0};  ///< one more for every job published
+  std::atomic<int> sleeping_{0};         ///< workers blocked on wake_
+  std::atomic<int> next_{0};             ///< the next index to claim
+  std::atomic<int> finished_{0};         ///< workers done with the current job
+  std::atomic<bool> stop_{false};
+  int n_ = 0;
+  Task task_ = nullptr;
+  void* ctx_ = nullptr;
+  long sharedRuns_ = 0;
+};
+
+}  // namespace wrisees
