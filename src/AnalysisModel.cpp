@@ -247,11 +247,12 @@ void AnalysisModel::updateNonlinearFromState(bool withRates) {
     for (Element* e : nonlinearElements_) updateUntilSettled(e, withRates);
     return;
   }
-  // §5g. Every element's active nodes are pushed first (a node's pushed values are the same
-  // whichever element pushes it), then the concurrent elements update on the team, each
-  // reading only its own nodes; then, in the elements' order, the others update, and a
-  // concurrent one whose update moved its active nodes or raised an error is done again here
-  // as above (the error then raised on this thread, as without the team).
+  // §5g. The concurrent elements' active nodes are pushed first (a node's pushed values are the
+  // same whichever element pushes it, so the order of pushes does not matter), then those
+  // elements update on the team, each reading only its own nodes; then, in the elements'
+  // order, the others update, and a concurrent one whose update moved its active nodes or
+  // raised an error is done again here as above (the error then raised on this thread, as
+  // without the team).
   {
     const bool pending = lowRank_.hasPending();
     const double cv = lowRank_.pendingCv(), ca = lowRank_.pendingCa();
