@@ -196,9 +196,9 @@ int CapacitanceTree::buildTree(int b0, int b1, int depth) {
 bool CapacitanceTree::factorLeaf(int node, int t) {
   const HNode& h = hnodes_[node];
   const int kl = h.c1 - h.c0;
-  Eigen::MatrixXd& T_ = t == 0 ? this->T_ : scratch_[t].T;
-  Eigen::MatrixXd& gathered_ = t == 0 ? this->gathered_ : scratch_[t].gathered;
-  Eigen::MatrixXd& rowsT_ = t == 0 ? this->rowsT_ : scratch_[t].rowsT;
+  Eigen::MatrixXd& Tt = t == 0 ? T_ : scratch_[t].T;
+  Eigen::MatrixXd& gatheredT = t == 0 ? gathered_ : scratch_[t].gathered;
+  Eigen::MatrixXd& rowsTt = t == 0 ? rowsT_ : scratch_[t].rowsT;
   auto G = G_->topLeftCorner(m_, m_);
   auto cap = cap_.block(h.c0, h.c0, kl, kl);
   // T = G[rows, :] Ũ_leaf block by block (G's columns at the block's positions times U_b),
@@ -220,23 +220,23 @@ bool CapacitanceTree::factorLeaf(int node, int t) {
   if (t != 0) {  // another thread's scratch grows to the leaves it meets (first formations)
     int nsMax = 0;
     for (int b = h.b0; b < h.b1; ++b) nsMax = std::max(nsMax, factors_.block(b).nS);
-    if (T_.rows() < nr || T_.cols() < kl) T_.resize(std::max<Eigen::Index>(nr, T_.rows()), std::max<Eigen::Index>(kl, T_.cols()));
-    if (gathered_.rows() < nr || gathered_.cols() < nsMax)
-      gathered_.resize(std::max<Eigen::Index>(nr, gathered_.rows()), std::max<Eigen::Index>(nsMax, gathered_.cols()));
-    if (rowsT_.rows() < nsMax || rowsT_.cols() < kl)
-      rowsT_.resize(std::max<Eigen::Index>(nsMax, rowsT_.rows()), std::max<Eigen::Index>(kl, rowsT_.cols()));
+    if (Tt.rows() < nr || Tt.cols() < kl) Tt.resize(std::max<Eigen::Index>(nr, Tt.rows()), std::max<Eigen::Index>(kl, Tt.cols()));
+    if (gatheredT.rows() < nr || gatheredT.cols() < nsMax)
+      gatheredT.resize(std::max<Eigen::Index>(nr, gatheredT.rows()), std::max<Eigen::Index>(nsMax, gatheredT.cols()));
+    if (rowsTt.rows() < nsMax || rowsTt.cols() < kl)
+      rowsTt.resize(std::max<Eigen::Index>(nsMax, rowsTt.rows()), std::max<Eigen::Index>(kl, rowsTt.cols()));
   }
-  auto T = T_.topLeftCorner(nr, kl);
+  auto T = Tt.topLeftCorner(nr, kl);
   for (int b = h.b0; b < h.b1; ++b) {
     const FactorBlock& blk = factors_.block(b);
-    auto GS = gathered_.topLeftCorner(nr, blk.nS);
+    auto GS = gatheredT.topLeftCorner(nr, blk.nS);
     const int* p = factors_.positions(blk);
     for (int c = 0; c < blk.nS; ++c) GS.col(c) = G.col(p[c]).segment(rmin, nr);
     T.middleCols(blk.col0 - h.c0, blk.kc).noalias() = GS * factors_.U(blk);
   }
   for (int b = h.b0; b < h.b1; ++b) {
     const FactorBlock& blk = factors_.block(b);
-    auto TS = rowsT_.topLeftCorner(blk.nS, kl);
+    auto TS = rowsTt.topLeftCorner(blk.nS, kl);
     const int* p = factors_.positions(blk);
     for (int r = 0; r < blk.nS; ++r) TS.row(r) = T.row(p[r] - rmin);
     if (blk.vIdentity) cap.middleRows(blk.col0 - h.c0, blk.kc) = TS;
