@@ -210,18 +210,22 @@ bool AnalysisModel::syncAndCommitNodes() {
   return true;
 }
 
-void AnalysisModel::updateUntilSettled(Element* e, bool withRates) {
+void AnalysisModel::pushNodes(const std::vector<Node*>& nodes, bool withRates) {
   const bool pending = lowRank_.hasPending();
   const double cv = lowRank_.pendingCv(), ca = lowRank_.pendingCa();
   auto extra = [&](int eq) { return pending ? lowRank_.pendingAt(eq) : 0.0; };
   const Eigen::VectorXd* v = withRates ? &V : nullptr;
   const Eigen::VectorXd* a = withRates ? &A : nullptr;
+  for (Node* n : nodes) map.setNodeTrial(*n, U, v, a, extra, cv, ca);
+}
+
+void AnalysisModel::updateUntilSettled(Element* e, bool withRates) {
   // The active nodes are those of the last update; an update that moves them (the wheel
   // crossing a rail node) read stale nodes: push the new ones and update again.
   bool settled = false;
   for (int pass = 0; pass < 4 && !settled; ++pass) {
     nodeScratch_.assign(e->activeNodes().begin(), e->activeNodes().end());
-    for (Node* n : nodeScratch_) map.setNodeTrial(*n, U, v, a, extra, cv, ca);
+    pushNodes(nodeScratch_, withRates);
     e->update();
     settled = e->activeNodes() == nodeScratch_;
   }
@@ -253,17 +257,10 @@ void AnalysisModel::updateNonlinearFromState(bool withRates) {
   // order, the others update, and a concurrent one whose update moved its active nodes or
   // raised an error is done again here as above (the error then raised on this thread, as
   // without the team).
-  {
-    const bool pending = lowRank_.hasPending();
-    const double cv = lowRank_.pendingCv(), ca = lowRank_.pendingCa();
-    auto extra = [&](int eq) { return pending ? lowRank_.pendingAt(eq) : 0.0; };
-    const Eigen::VectorXd* v = withRates ? &V : nullptr;
-    const Eigen::VectorXd* a = withRates ? &A : nullptr;
-    for (std::size_t i = 0; i < concurrent_.size(); ++i) {
-      const std::vector<Node*>& act = concurrent_[i]->activeNodes();
-      concurrentBefore_[i].assign(act.begin(), act.end());
-      for (Node* n : act) map.setNodeTrial(*n, U, v, a, extra, cv, ca);
-    }
+  for (std::size_t i = 0; i < concurrent_.size(); ++i) {
+    const std::vector<Node*>& act = concurrent_[i]->activeNodes();
+    concurrentBefore_[i].assign(act.begin(), act.end());
+    pushNodes(concurrentBefore_[i], withRates);
   }
   auto task = [this](int i, int /*thread*/) {
     try {

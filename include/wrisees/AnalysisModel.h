@@ -229,6 +229,8 @@ class AnalysisModel {
   std::vector<std::vector<Node*>> concurrentBefore_;
   std::vector<char> concurrentOk_;
   std::vector<int> concurrentIndex_;  ///< per nonlinear element: its index in concurrent_, or -1
+  /// Push these nodes' trial state from U, V, A and the pending corrections (§5d).
+  void pushNodes(const std::vector<Node*>& nodes, bool withRates);
   /// One element's update until its active nodes stay put (pushing them first each time).
   void updateUntilSettled(Element* e, bool withRates);
   /// The node push of the shortcut paths (a kept predictor, an exact correction): with

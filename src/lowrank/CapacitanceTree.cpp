@@ -84,20 +84,17 @@ bool CapacitanceTree::factor(const Eigen::MatrixXd& G, int m) {
   if (nl >= 2 && pool.threads() > 1) {
     if (static_cast<int>(scratch_.size()) < pool.threads()) scratch_.resize(pool.threads());
     if (static_cast<int>(leafOk_.size()) < nl) leafOk_.resize(nl);
-    std::exception_ptr error;
+    if (static_cast<int>(leafError_.size()) < pool.threads()) leafError_.resize(pool.threads());
     auto task = [&](int i, int t) {
       try {
         leafOk_[i] = factorLeaf(leafNodes_[i], t);
       } catch (...) {  // (an allocation failing): raised on this thread below
         leafOk_[i] = 0;
-        if (t == 0) error = std::current_exception();
-        else scratchError_[t] = std::current_exception();
+        leafError_[t] = std::current_exception();
       }
     };
-    if (static_cast<int>(scratchError_.size()) < pool.threads()) scratchError_.resize(pool.threads());
     pool.forEach(nl, task);
-    if (error) std::rethrow_exception(error);
-    for (std::exception_ptr& e : scratchError_)
+    for (std::exception_ptr& e : leafError_)
       if (e) std::rethrow_exception(std::exchange(e, nullptr));
     for (int i = 0; i < nl; ++i)
       if (!leafOk_[i]) return false;

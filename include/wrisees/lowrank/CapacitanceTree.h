@@ -117,7 +117,7 @@ class CapacitanceTree {
   std::vector<LeafScratch> scratch_;
   std::vector<int> leafNodes_;
   std::vector<char> leafOk_;
-  std::vector<std::exception_ptr> scratchError_;  ///< per thread ≥ 1
+  std::vector<std::exception_ptr> leafError_;  ///< per thread: an error its leaves raised
   bool leavesFactored_ = false;  ///< factorNode finds the leaves done
   Eigen::MatrixXd smat_, xji_, xij_;
   Eigen::MatrixXd sepJS_, sepSJ_, sepSS_;  ///< X[J, I], X[I, J], X[I, I] for all separators I
