@@ -10,6 +10,7 @@
 
 #include "CommandRegistry.h"
 #include "Session.h"
+#include "wrisees/SharedProducts.h"
 
 namespace {
 
@@ -95,6 +96,36 @@ void BM_SpMVRows(benchmark::State& st) {
   setCounters(st);
 }
 
+// The same two products on the worker team (SharedProducts, docs/fe-core.md §5g), bit for bit
+// the one-thread sums; WRISEES_THREADS=1 runs them on one thread for comparison.
+void BM_SpMVColumnsShared(benchmark::State& st) {
+  auto& m = model().am();
+  m.assembler.assembleMatrix(1.0, 2000.0, 4.0e6, wrisees::TangentKind::Current);
+  const Eigen::VectorXd x = Eigen::VectorXd::Ones(m.R.size());
+  wrisees::SharedProducts p;
+  p.prepare({&m.assembler.matrix()});
+  for (auto _ : st) {
+    p.subtract({&x}, m.R);
+    benchmark::DoNotOptimize(m.R.data());
+  }
+  setCounters(st);
+  st.counters["parts"] = p.lastParts();
+}
+
+void BM_SpMVRowsShared(benchmark::State& st) {
+  auto& m = model().am();
+  m.assembler.assembleMatrix(1.0, 2000.0, 4.0e6, wrisees::TangentKind::Current);
+  const Eigen::VectorXd x = Eigen::VectorXd::Ones(m.R.size());
+  wrisees::SharedProducts p;
+  p.prepare({&m.assembler.matrix()});
+  for (auto _ : st) {
+    p.subtractTransposed(x, m.R);
+    benchmark::DoNotOptimize(m.R.data());
+  }
+  setCounters(st);
+  st.counters["parts"] = p.lastParts();
+}
+
 // The constant SPD matrix of a linear model is solved thousands of times: CHOLMOD's supernodal
 // factor (BLAS-2 per supernode) against its simplicial one (plain loops), one solve each.
 template <class Factor>
@@ -162,6 +193,8 @@ BENCHMARK(BM_SolveCholmodSimplicialLLT)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SolveCholmodSimplicialLDLT)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SpMVColumns)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SpMVRows)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SpMVColumnsShared)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SpMVRowsShared)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CapacitanceLU)->Arg(18)->Arg(24)->Arg(36)->Arg(48)->Arg(72)->Arg(96)->Arg(144)->Arg(192)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_UpdateElements)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StepLinear)->Unit(benchmark::kMillisecond);

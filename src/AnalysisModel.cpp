@@ -78,9 +78,12 @@ void AnalysisModel::setUp(const HandlerOptions& h, NumbererType n) {
   nodesStale_ = false;
   correction_ = Correction();
   syncValid_ = false;
+  fullProduct_.clear();  // (before the new pattern: it may reuse the old one's memory)
+  linearProducts_.clear();
   assembler.build(domain, map);
   const int neq = map.numEquations();
-  for (Eigen::VectorXd* v : {&U, &V, &A, &Uc, &Vc, &Ac, &R, &dU, &rnl_, &Ur_, &Vr_, &Ar_, &Pr_, &P_, &dRate_})
+  for (Eigen::VectorXd* v :
+       {&U, &V, &A, &Uc, &Vc, &Ac, &R, &dU, &rnl_, &Ur_, &Vr_, &Ar_, &Pr_, &P_, &dRate_, &dRateV_, &dRateA_})
     v->setZero(neq);
   lowRank_.attachState(&U, &V, &A);
   residualAtState_ = residualKept_ = linearMatricesBuilt_ = keptUsable_ = loadsAssembled_ = false;
@@ -387,8 +390,10 @@ void AnalysisModel::formResidual(bool dynamic) {
   if (next == ResidualForm::MatrixProduct) {
     // dU is the exact solve's answer as it was applied (pushCorrection took the shortcut on it).
     ScopeTimer timer(times.residual);
-    if (full_.matrixExactlySymmetric()) R.noalias() -= assembler.matrix().transpose() * dU;
-    else R.noalias() -= assembler.matrix() * dU;
+    // On the worker team by rows (§5g), bit for bit R −= Aᵀ dU or R −= A dU on one thread.
+    if (!fullProduct_.prepared()) fullProduct_.prepare({&assembler.matrix()});
+    if (full_.matrixExactlySymmetric()) fullProduct_.subtractTransposed(dU, R);
+    else fullProduct_.subtract({&dU}, R);
     residualForm_ = ResidualForm::MatrixProduct;
     residualAtState_ = true;
     return;

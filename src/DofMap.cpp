@@ -7,6 +7,7 @@
 
 #include "wrisees/Domain.h"
 #include "wrisees/Error.h"
+#include "wrisees/WorkerPool.h"
 
 namespace wrisees {
 
@@ -68,9 +69,11 @@ int DofMap::nodeBase(int nodeTag) const {
 void DofMap::build(Domain& d, const HandlerOptions& h, NumbererType numberer) {
   nodeList_.clear();
   nodeBase_.clear();
+  nodeFlat_.clear();
   int nflat = 0;
   for (auto& [tag, n] : d.nodes()) {
     nodeBase_[tag] = nflat;
+    nodeFlat_.push_back(nflat);
     nodeList_.push_back(n.get());
     nflat += n->ndf();
   }
@@ -260,32 +263,48 @@ bool DofMap::refreshPrescribed(const Domain& d) {
   return changed;
 }
 
+template <class PerNode>
+void DofMap::forNodeRanges(PerNode& perNode) const {
+  // A model's ~2 000 nodes (each behind six pointers) on the worker team (docs/fe-core.md §5g):
+  // every node is written by one call, so the values are the one-thread pass's.
+  const int nn = static_cast<int>(nodeList_.size());
+  WorkerPool& pool = WorkerPool::shared();
+  const int parts = nn >= kSharedNodes ? pool.threads() : 1;
+  auto part = [&](int p, int) {
+    const int first = static_cast<int>(static_cast<long>(nn) * p / parts);
+    const int last = static_cast<int>(static_cast<long>(nn) * (p + 1) / parts);
+    int f = first < nn ? nodeFlat_[first] : 0;
+    for (int i = first; i < last; ++i) perNode(*nodeList_[i], f);
+  };
+  pool.forEach(parts, part);
+}
+
 void DofMap::setNodeTrial(const Eigen::VectorXd& U, const Eigen::VectorXd* V,
                           const Eigen::VectorXd* A) const {
-  int f = 0;
-  for (Node* n : nodeList_) {
-    for (int k = 0; k < n->ndf(); ++k, ++f) {
+  auto perNode = [&](Node& n, int& f) {
+    for (int k = 0; k < n.ndf(); ++k, ++f) {
       double u, v, a;
       dofValues(f, U, V, A, NoExtra{}, 0.0, 0.0, u, v, a);
-      n->trialDisp[k] = u;
-      if (V) n->trialVel[k] = v;
-      if (A) n->trialAccel[k] = a;
+      n.trialDisp[k] = u;
+      if (V) n.trialVel[k] = v;
+      if (A) n.trialAccel[k] = a;
     }
-  }
+  };
+  forNodeRanges(perNode);
 }
 
 void DofMap::setNodeTrialAndCommit(const Eigen::VectorXd& U, const Eigen::VectorXd* V,
                                    const Eigen::VectorXd* A) const {
-  int f = 0;
-  for (Node* n : nodeList_) {
-    for (int k = 0; k < n->ndf(); ++k, ++f) {
+  auto perNode = [&](Node& n, int& f) {
+    for (int k = 0; k < n.ndf(); ++k, ++f) {
       double u, v, a;
       dofValues(f, U, V, A, NoExtra{}, 0.0, 0.0, u, v, a);
-      n->trialDisp[k] = n->commitDisp[k] = u;
-      n->commitVel[k] = V ? (n->trialVel[k] = v) : n->trialVel[k];
-      n->commitAccel[k] = A ? (n->trialAccel[k] = a) : n->trialAccel[k];
+      n.trialDisp[k] = n.commitDisp[k] = u;
+      n.commitVel[k] = V ? (n.trialVel[k] = v) : n.trialVel[k];
+      n.commitAccel[k] = A ? (n.trialAccel[k] = a) : n.trialAccel[k];
     }
-  }
+  };
+  forNodeRanges(perNode);
 }
 
 void DofMap::gatherCommitted(Eigen::VectorXd& U, Eigen::VectorXd& V, Eigen::VectorXd& A) const {

@@ -34,6 +34,7 @@ void AnalysisModel::buildLinearMatrices() {
   Klin_ = linearParts_.matrix();
   Klin_.prune(0.0);
   linearParts_ = Assembler();  // its pattern is not needed any more
+  linearProducts_.prepare({&Klin_, &Clin_, &Mlin_});
   linearMatricesBuilt_ = true;
 }
 
@@ -68,16 +69,14 @@ void AnalysisModel::formIncrementalResidual(bool dynamic, bool withK) {
   }
   R += P_;
   R -= Pr_;
-  if (withK) {
-    dRate_ = U - Ur_;
-    R.noalias() -= Klin_ * dRate_;
-  }
+  if (withK) dRate_ = U - Ur_;
   if (dynamic) {
-    dRate_ = V - Vr_;
-    R.noalias() -= Clin_ * dRate_;
-    dRate_ = A - Ar_;
-    R.noalias() -= Mlin_ * dRate_;
+    dRateV_ = V - Vr_;
+    dRateA_ = A - Ar_;
   }
+  // R −= K ΔU; R −= C ΔV; R −= M ΔA, by rows on the worker team (§5g), bit for bit one thread's.
+  linearProducts_.subtract({withK ? &dRate_ : nullptr, dynamic ? &dRateV_ : nullptr, dynamic ? &dRateA_ : nullptr},
+                           R);
   for (std::size_t k = 0; k < rnlKeptEq_.size(); ++k) R[rnlKeptEq_[k]] -= rnlKeptVal_[k];
   for (int eq : rnlSupport_) rnl_[eq] = 0.0;
   rnlSupport_.clear();

@@ -10,6 +10,7 @@
 #include "wrisees/FullSystem.h"
 #include "wrisees/LinearSolver.h"
 #include "wrisees/LowRankSystem.h"
+#include "wrisees/SharedProducts.h"
 #include "wrisees/SolverOptions.h"
 
 namespace wrisees {
@@ -261,8 +262,10 @@ class AnalysisModel {
   /// Domain::syncElements' hook: the model's lists while they match the domain, else the
   /// domain's own linear elements (an element removed since set-up is gone from the lists).
   void syncForQuery();
-  Eigen::VectorXd Ur_, Vr_, Ar_, Pr_, P_, dRate_;
+  Eigen::VectorXd Ur_, Vr_, Ar_, Pr_, P_, dRate_, dRateV_, dRateA_;
   Eigen::SparseMatrix<double> Clin_, Mlin_;
+  SharedProducts linearProducts_;  ///< K_lin, C_lin, M_lin (the residual from the matrices)
+  SharedProducts fullProduct_;     ///< the assembler's matrix (the residual after an exact solve)
   Assembler linearParts_;
   Eigen::VectorXd Usync_;  ///< U of the last update of every element
   bool syncValid_ = false;

@@ -82,8 +82,15 @@ class DofMap {
   void dofValues(int flat, const Eigen::VectorXd& U, const Eigen::VectorXd* V, const Eigen::VectorXd* A,
                  const Extra& extra, double cv, double ca, double& u, double& v, double& a) const;
 
+  /// perNode(node, flat) for every node, flat its first DOF's index (advanced by perNode), the
+  /// nodes in ranges on the worker team when there are kSharedNodes or more.
+  template <class PerNode>
+  void forNodeRanges(PerNode& perNode) const;
+  static constexpr int kSharedNodes = 256;
+
   int neq_ = 0;
   std::vector<Node*> nodeList_;
+  std::vector<int> nodeFlat_;  ///< each node's first DOF in the flat numbering
   std::unordered_map<int, int> nodeBase_;
   std::vector<int> termStart_;
   std::vector<DofTerm> terms_;
