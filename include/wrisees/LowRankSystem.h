@@ -179,7 +179,7 @@ class LowRankSystem : public SystemStrategy {
   // Active set J and its blocks; all buffers sized at build for the largest m.
   std::vector<int> J_, pos_;  ///< pos_[eq]: index of eq in J, -1 if absent
   int m_ = 0;
-  Eigen::MatrixXd B_, G_, work_, elem_, basis_, left_, right_;
+  Eigen::MatrixXd B_, G_, work_;
   Eigen::VectorXd yJ_, xJ_, w_, bx_;  ///< bx_: B_true x_J of the last solve
   std::vector<int> shiftPos_;         ///< positions in J of the shifted equations
   // Ũ and Ṽ by block (the element blocks' factors and the shift).
@@ -198,9 +198,23 @@ class LowRankSystem : public SystemStrategy {
   /// Append an element block whole: its matrix on its equations, V_b = I.
   void appendWhole(const NonlinearElement& ne, const Eigen::Ref<const Eigen::MatrixXd>& W);
   // formAndFactor()'s steps
-  /// The elements that may form their tangents at once do so on the worker team (§5g).
-  void prepareTangents(TangentKind kind);
-  std::vector<Element*> concurrentTangents_;
+  /// An element block's matrix and its factors before they are appended (formBlock): W, and
+  /// (left, basis) as (L, Q) in the rows form or (basis, left) as (Ũ, Ṽ) in the columns form.
+  struct BlockWork {
+    enum class Form { Zero, Rows, Columns, Whole };
+    Eigen::MatrixXd elem, basis, left, right;
+    Form form = Form::Zero;
+    int kc = 0;
+    char ready = 0;  ///< formed on the team in this formation
+  };
+  /// The elements that may form their tangents at once do so on the worker team, with their
+  /// blocks' factors, each into its own BlockWork (§5g).
+  void prepareBlocks(double c1, double c2, double c3, TangentKind kind);
+  std::vector<int> teamBlocks_;          ///< nonlinear_ indices formed on the team
+  std::vector<BlockWork> blockWork_;     ///< per nonlinear element, sized at build
+  BlockWork serialWork_;                 ///< the calling thread's, for the others
+  void formBlock(const NonlinearElement& ne, double c1, double c2, double c3, TangentKind kind,
+                 BlockWork& w) const;
   void assembleActiveSet();
   void appendElementBlock(const NonlinearElement& ne, double c1, double c2, double c3, TangentKind kind,
                           bool checkSymmetry);

@@ -119,10 +119,18 @@ void LowRankSystem::sizeBuffers() {
   // k: at most every block whole (a column per equation, or its size on a subspace) plus one
   // column per shifted equation.
   maxK_ = sumCols + static_cast<int>(alwaysActive_.size());
-  elem_.resize(maxSize * maxSize, 1);
-  basis_.resize(maxSize, maxSize);
-  left_.resize(maxSize, maxSize);
-  right_.resize(maxSize, maxSize);
+  auto sizeWork = [&](BlockWork& w, int n) {
+    w.elem.resize(n * n, 1);
+    w.basis.resize(n, n);
+    w.left.resize(n, n);
+    w.right.resize(n, n);
+    w.ready = 0;
+  };
+  sizeWork(serialWork_, maxSize);
+  blockWork_.resize(nonlinear_.size());
+  for (std::size_t i = 0; i < nonlinear_.size(); ++i) sizeWork(blockWork_[i], nonlinear_[i].size);
+  teamBlocks_.clear();
+  teamBlocks_.reserve(nonlinear_.size());
   J_.assign(maxM_, -1);
   pos_.assign(neq_, -1);
   m_ = 0;

@@ -190,12 +190,10 @@ int CapacitanceTree::buildTree(int b0, int b1, int depth) {
   return idx;
 }
 
-bool CapacitanceTree::factorLeaf(int node, int t) {
+bool CapacitanceTree::factorLeaf(int node, int t, bool shareBlocks) {
   const HNode& h = hnodes_[node];
   const int kl = h.c1 - h.c0;
   Eigen::MatrixXd& Tt = t == 0 ? T_ : scratch_[t].T;
-  Eigen::MatrixXd& gatheredT = t == 0 ? gathered_ : scratch_[t].gathered;
-  Eigen::MatrixXd& rowsTt = t == 0 ? rowsT_ : scratch_[t].rowsT;
   auto G = G_->topLeftCorner(m_, m_);
   auto cap = cap_.block(h.c0, h.c0, kl, kl);
   // T = G[rows, :] Ũ_leaf block by block (G's columns at the block's positions times U_b),
@@ -214,30 +212,56 @@ bool CapacitanceTree::factorLeaf(int node, int t) {
       }
   }
   const int nr = rmax - rmin + 1;
-  if (t != 0) {  // another thread's scratch grows to the leaves it meets (first formations)
-    int nsMax = 0;
-    for (int b = h.b0; b < h.b1; ++b) nsMax = std::max(nsMax, factors_.block(b).nS);
-    if (Tt.rows() < nr || Tt.cols() < kl) Tt.resize(std::max<Eigen::Index>(nr, Tt.rows()), std::max<Eigen::Index>(kl, Tt.cols()));
-    if (gatheredT.rows() < nr || gatheredT.cols() < nsMax)
-      gatheredT.resize(std::max<Eigen::Index>(nr, gatheredT.rows()), std::max<Eigen::Index>(nsMax, gatheredT.cols()));
-    if (rowsTt.rows() < nsMax || rowsTt.cols() < kl)
-      rowsTt.resize(std::max<Eigen::Index>(nsMax, rowsTt.rows()), std::max<Eigen::Index>(kl, rowsTt.cols()));
-  }
+  int nsMax = 0;
+  for (int b = h.b0; b < h.b1; ++b) nsMax = std::max(nsMax, factors_.block(b).nS);
+  // One leaf alone (a single vehicle's matrix, order ≤ kLeafOrder): its blocks' products on the
+  // team instead (each block its own columns of T, then its own rows of C; a thread's own
+  // gathered columns and rows), the LU after on this thread. Either way each block's products
+  // are the same, so C is bit for bit the same.
+  WorkerPool& pool = WorkerPool::shared();
+  const int nb = h.b1 - h.b0;
+  const int team = shareBlocks && nb >= 2 ? pool.threads() : 1;
+  // (A leaf on the team, t ≥ 1, finds scratch_ sized by factor(): only the caller resizes it.)
+  if (t == 0 && static_cast<int>(scratch_.size()) < team) scratch_.resize(team);
+  // Another thread's scratch grows to the leaves it meets (first formations).
+  auto grow = [&](int thread) {
+    LeafScratch& sc = scratch_[thread];
+    if (thread == t && t != 0 && (sc.T.rows() < nr || sc.T.cols() < kl))
+      sc.T.resize(std::max<Eigen::Index>(nr, sc.T.rows()), std::max<Eigen::Index>(kl, sc.T.cols()));
+    if (thread == 0) return;
+    if (sc.gathered.rows() < nr || sc.gathered.cols() < nsMax)
+      sc.gathered.resize(std::max<Eigen::Index>(nr, sc.gathered.rows()), std::max<Eigen::Index>(nsMax, sc.gathered.cols()));
+    if (sc.rowsT.rows() < nsMax || sc.rowsT.cols() < kl)
+      sc.rowsT.resize(std::max<Eigen::Index>(nsMax, sc.rowsT.rows()), std::max<Eigen::Index>(kl, sc.rowsT.cols()));
+  };
+  if (team > 1)
+    for (int thread = 1; thread < team; ++thread) grow(thread);
+  else
+    grow(t);
   auto T = Tt.topLeftCorner(nr, kl);
-  for (int b = h.b0; b < h.b1; ++b) {
-    const FactorBlock& blk = factors_.block(b);
-    auto GS = gatheredT.topLeftCorner(nr, blk.nS);
+  // (With the team, `thread` is the team's; alone, the caller's own t.)
+  auto columnsOfT = [&](int i, int thread) {
+    const FactorBlock& blk = factors_.block(h.b0 + i);
+    auto GS = (thread == 0 ? gathered_ : scratch_[thread].gathered).topLeftCorner(nr, blk.nS);
     const int* p = factors_.positions(blk);
     for (int c = 0; c < blk.nS; ++c) GS.col(c) = G.col(p[c]).segment(rmin, nr);
     T.middleCols(blk.col0 - h.c0, blk.kc).noalias() = GS * factors_.U(blk);
-  }
-  for (int b = h.b0; b < h.b1; ++b) {
-    const FactorBlock& blk = factors_.block(b);
-    auto TS = rowsTt.topLeftCorner(blk.nS, kl);
+  };
+  auto rowsOfC = [&](int i, int thread) {
+    const FactorBlock& blk = factors_.block(h.b0 + i);
+    auto TS = (thread == 0 ? rowsT_ : scratch_[thread].rowsT).topLeftCorner(blk.nS, kl);
     const int* p = factors_.positions(blk);
     for (int r = 0; r < blk.nS; ++r) TS.row(r) = T.row(p[r] - rmin);
     if (blk.vIdentity) cap.middleRows(blk.col0 - h.c0, blk.kc) = TS;
     else cap.middleRows(blk.col0 - h.c0, blk.kc).noalias() = factors_.V(blk).transpose() * TS;
+  };
+  if (team > 1) {
+    // The products write preallocated blocks only: nothing in them throws.
+    pool.forEach(nb, columnsOfT);
+    pool.forEach(nb, rowsOfC);
+  } else {
+    for (int i = 0; i < nb; ++i) columnsOfT(i, t);
+    for (int i = 0; i < nb; ++i) rowsOfC(i, t);
   }
   cap.diagonal().array() += 1.0;
   Eigen::PartialPivLU<Eigen::MatrixXd>& lu = leafLU_[h.lu];
@@ -247,7 +271,7 @@ bool CapacitanceTree::factorLeaf(int node, int t) {
 
 bool CapacitanceTree::factorNode(int node) {
   const HNode& h = hnodes_[node];
-  if (h.left < 0) return leavesFactored_ || factorLeaf(node);
+  if (h.left < 0) return leavesFactored_ || factorLeaf(node, 0, true);
   if (!factorNode(h.left) || !factorNode(h.right)) return false;
   const int r = h.r;
   if (r == 0) return true;  // the halves are not coupled at all (G's block between them is 0)

@@ -50,7 +50,7 @@ bool LowRankSystem::formAndFactor(double c1, double c2, double c3, TangentKind k
   // diagonal, so its pieces are blocks of their own and the split can cut between wheels, §5f);
   // without, one block after all (as it always was).
   const bool shiftByElement = shift_ != 0.0 && hierarchical_;
-  prepareTangents(kind);
+  prepareBlocks(c1, c2, c3, kind);
   for (const int ei : order_) {
     const NonlinearElement& ne = nonlinear_[ei];
     if (shiftByElement) appendShift(ne);
@@ -70,22 +70,31 @@ bool LowRankSystem::formAndFactor(double c1, double c2, double c3, TangentKind k
   return true;
 }
 
-void LowRankSystem::prepareTangents(TangentKind kind) {
+void LowRankSystem::prepareBlocks(double c1, double c2, double c3, TangentKind kind) {
+  for (int i : teamBlocks_) blockWork_[i].ready = 0;
+  teamBlocks_.clear();
   WorkerPool& pool = WorkerPool::shared();
   if (kind != TangentKind::Current || pool.threads() < 2) return;
-  concurrentTangents_.clear();
-  for (const NonlinearElement& ne : nonlinear_)
-    if (ne.element->concurrentUpdate()) concurrentTangents_.push_back(ne.element);
-  if (concurrentTangents_.size() < 2) return;
-  // An element whose tangent fails here has none formed: the block loop's tangent() forms it
-  // again on this thread and raises the error there, in the elements' order (§5g).
-  auto task = [this](int i, int /*thread*/) {
+  for (int i = 0; i < static_cast<int>(nonlinear_.size()); ++i)
+    if (nonlinear_[i].element->concurrentUpdate()) teamBlocks_.push_back(i);
+  if (teamBlocks_.size() < 2) {
+    teamBlocks_.clear();
+    return;
+  }
+  // Each element's tangent and its block's factors into its own scratch. One that fails here
+  // is left unready (a tangent not formed, too): the block loop forms it on this thread and
+  // raises the error there, in the elements' order (§5g).
+  auto task = [&](int i, int /*thread*/) {
+    const NonlinearElement& ne = nonlinear_[teamBlocks_[i]];
+    BlockWork& w = blockWork_[teamBlocks_[i]];
     try {
-      concurrentTangents_[i]->prepareTangent();
+      ne.element->prepareTangent();
+      formBlock(ne, c1, c2, c3, kind, w);
+      w.ready = 1;
     } catch (...) {
     }
   };
-  pool.forEach(static_cast<int>(concurrentTangents_.size()), task);
+  pool.forEach(static_cast<int>(teamBlocks_.size()), task);
 }
 
 void LowRankSystem::orderElements() {
@@ -137,60 +146,85 @@ void LowRankSystem::assembleActiveSet() {
   pending_.activeSetChanged(changed_, J_);
 }
 
-// One element's block of B = Σ P_b U_b V_bᵀ P_bᵀ: on a tangent subspace of dimension kc when its
-// rows (or columns) lie in one, W = (W Q) Qᵀ or Q (Qᵀ W), else whole, W = W Iᵀ; with
-// checkSymmetry its entries summed into B_ for the symmetry check.
+// One element's block of B = Σ P_b U_b V_bᵀ P_bᵀ: formed on the team already (prepareBlocks) or
+// now, then appended; with checkSymmetry its entries summed into B_ for the symmetry check.
 void LowRankSystem::appendElementBlock(const NonlinearElement& ne, double c1, double c2, double c3,
                                       TangentKind kind, bool checkSymmetry) {
+  const int ei = static_cast<int>(&ne - nonlinear_.data());
+  BlockWork& w = blockWork_[ei].ready ? blockWork_[ei] : serialWork_;
+  if (&w == &serialWork_) formBlock(ne, c1, c2, c3, kind, w);
   const int n = ne.size;
-  Eigen::Map<Eigen::MatrixXd> W(elem_.data(), n, n);
-  formElementMatrix(*ne.element, c1, c2, c3, kind, W);
+  const Eigen::Map<const Eigen::MatrixXd> W(w.elem.data(), n, n);
   if (checkSymmetry)
     for (const Term& a : ne.active())
       for (const Term& b : ne.active()) B_(pos_[a.eq], pos_[b.eq]) += a.c * b.c * W(a.local, b.local);
+  switch (w.form) {
+    case BlockWork::Form::Zero:
+      return;  // lift-off: the element adds nothing to A
+    case BlockWork::Form::Rows:
+      appendFactors(ne, w.left.topLeftCorner(n, w.kc), w.basis.topLeftCorner(n, w.kc));
+      ++stats_.subspaceBlocks;
+      return;
+    case BlockWork::Form::Columns:
+      appendFactors(ne, w.basis.topLeftCorner(n, w.kc), w.left.topLeftCorner(n, w.kc));
+      ++stats_.subspaceBlocks;
+      return;
+    case BlockWork::Form::Whole:
+      appendWhole(ne, W);
+      ++stats_.wholeBlocks;
+      return;
+  }
+}
+
+// The element's W = c1 K + c2 C + c3 M and its factors: on a tangent subspace of dimension kc
+// when its rows (or columns) lie in one, W = (W Q) Qᵀ or Q (Qᵀ W), else whole, W = W Iᵀ. Only
+// the element and w are touched (the team forms several at once).
+void LowRankSystem::formBlock(const NonlinearElement& ne, double c1, double c2, double c3, TangentKind kind,
+                              BlockWork& w) const {
+  const int n = ne.size;
+  Eigen::Map<Eigen::MatrixXd> W(w.elem.data(), n, n);
+  formElementMatrix(*ne.element, c1, c2, c3, kind, W);
   const double wmax = W.cwiseAbs().maxCoeff();
-  if (wmax == 0.0) return;  // lift-off: the element adds nothing to A
+  w.kc = 0;
+  if (wmax == 0.0) {
+    w.form = BlockWork::Form::Zero;
+    return;
+  }
   int kc = 0;
-  bool taken = false;
   // A subspace pays only with fewer columns than the block has equations (rigid rails: 6).
   const int neqs = static_cast<int>(ne.activeGroups().size());
-  for (int cand = 0; useSubspaces_ && !taken && ne.element->tangentSubspace(basis_.topLeftCorner(n, n), kc, cand);
-       ++cand) {
+  for (int cand = 0; useSubspaces_ && ne.element->tangentSubspace(w.basis.topLeftCorner(n, n), kc, cand); ++cand) {
     if (kc <= 0 || kc >= neqs) continue;
-    const auto Q = basis_.topLeftCorner(n, kc);
-    auto L = left_.topLeftCorner(n, kc);
-    auto E = right_.topLeftCorner(n, n);
+    const auto Q = w.basis.topLeftCorner(n, kc);
+    auto L = w.left.topLeftCorner(n, kc);
+    auto E = w.right.topLeftCorner(n, n);
     L.noalias() = W * Q;
     E = W;
     E.noalias() -= L * Q.transpose();
     if (E.cwiseAbs().maxCoeff() <= kSubspaceTolerance * wmax) {
-      appendFactors(ne, L, Q);
-      taken = true;
-    } else {
-      auto Rt = left_.topLeftCorner(n, kc);  // (Qᵀ W)ᵀ = Wᵀ Q
-      Rt.noalias() = W.transpose() * Q;
-      E = W;
-      E.noalias() -= Q * Rt.transpose();
-      if (E.cwiseAbs().maxCoeff() <= kSubspaceTolerance * wmax) {
-        // U carries the block's scale, as in the rows form (W Q, Q) and the shift block
-        // (−δ I, I): the capacitance matrix's rows and columns then have like scales. With
-        // (Q, Wᵀ Q) the coupling of a contact block with the static stage's shift differed by
-        // |W|² between the two off-diagonal blocks, its LU's rcond fell to 1e-18 and every
-        // formation took the full path (the wheelset's static stage, 30 full factorisations).
-        auto Qs = basis_.topLeftCorner(n, kc);
-        Qs *= wmax;
-        Rt /= wmax;
-        appendFactors(ne, Qs, Rt);
-        taken = true;
-      }
+      w.form = BlockWork::Form::Rows;  // (L, Q)
+      w.kc = kc;
+      return;
+    }
+    auto Rt = w.left.topLeftCorner(n, kc);  // (Qᵀ W)ᵀ = Wᵀ Q
+    Rt.noalias() = W.transpose() * Q;
+    E = W;
+    E.noalias() -= Q * Rt.transpose();
+    if (E.cwiseAbs().maxCoeff() <= kSubspaceTolerance * wmax) {
+      // U carries the block's scale, as in the rows form (W Q, Q) and the shift block
+      // (−δ I, I): the capacitance matrix's rows and columns then have like scales. With
+      // (Q, Wᵀ Q) the coupling of a contact block with the static stage's shift differed by
+      // |W|² between the two off-diagonal blocks, its LU's rcond fell to 1e-18 and every
+      // formation took the full path (the wheelset's static stage, 30 full factorisations).
+      auto Qs = w.basis.topLeftCorner(n, kc);
+      Qs *= wmax;
+      Rt /= wmax;
+      w.form = BlockWork::Form::Columns;  // (|W| Q, Wᵀ Q / |W|)
+      w.kc = kc;
+      return;
     }
   }
-  if (taken) {
-    ++stats_.subspaceBlocks;
-  } else {
-    appendWhole(ne, W);
-    ++stats_.wholeBlocks;
-  }
+  w.form = BlockWork::Form::Whole;
 }
 
 // The shift −δ Σ e eᵀ over the always-active equations: by element (already in, with the

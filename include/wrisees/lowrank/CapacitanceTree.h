@@ -87,8 +87,9 @@ class CapacitanceTree {
   int buildTree(int b0, int b1, int depth);
   /// Factorise a node (children first); false when a leaf, X[I, I] or S is singular.
   bool factorNode(int node);
-  /// A leaf's C and its LU; thread t's scratch (0: the caller's, sized at reserve).
-  bool factorLeaf(int node, int t = 0);
+  /// A leaf's C and its LU; thread t's scratch (0: the caller's, sized at reserve); with
+  /// shareBlocks (a call from outside the team) its blocks' products on the team.
+  bool factorLeaf(int node, int t = 0, bool shareBlocks = false);
   /// X = C_node⁻¹ X in place (the node's rows of the capacitance system).
   void solveNode(int node, Eigen::Ref<Eigen::MatrixXd> X);
   Eigen::Map<Eigen::MatrixXd> poolMat(std::size_t off, int rows, int cols) { return {pool_.data() + off, rows, cols}; }
