@@ -1,12 +1,15 @@
-// The worker team of WorkerPool.h: a job is published by bumping a generation counter; workers
-// spin on it for a short while (the next job of a Newton iteration follows within ~0.1 ms), then
-// sleep on a condition variable.
+// The worker team of WorkerPool.h: a job is published as a new generation in the ticket; idle
+// workers spin on it for a short while (the next job of a Newton iteration follows within
+// ~0.1 ms), yielding after the first microseconds, then sleep on a condition variable.
 #include "wrisees/WorkerPool.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <string>
+#ifdef __linux__
+#include <sched.h>
+#endif
 
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
@@ -31,8 +34,14 @@ int teamSize() {
     // An environment variable has no command to report to: a bad value keeps one thread.
     return 1;
   }
-  const unsigned hw = std::thread::hardware_concurrency();
-  return static_cast<int>(std::clamp(hw, 1u, 2u));
+  // The CPUs this process may run on (a Slurm task with --cpus-per-task=1, taskset), not the
+  // machine's: a second thread on a process bound to one CPU only waits for the first.
+  unsigned cpus = std::thread::hardware_concurrency();
+#ifdef __linux__
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof set, &set) == 0) cpus = static_cast<unsigned>(CPU_COUNT(&set));
+#endif
+  return static_cast<int>(std::clamp(cpus, 1u, 2u));
 }
 }  // namespace
 
@@ -42,62 +51,87 @@ WorkerPool& WorkerPool::shared() {
 }
 
 WorkerPool::WorkerPool(int threads) {
-  // Each worker starts from generation 0, not from what it reads when it starts running: a job
-  // published before a new thread's first instruction must not be taken for an old one.
-  for (int k = 1; k < threads; ++k) workers_.emplace_back([this, k] { workerLoop(0, k); });
+  for (int k = 1; k < threads; ++k) workers_.emplace_back([this, k] { workerLoop(k); });
 }
 
 WorkerPool::~WorkerPool() {
-  stop_.store(true);
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    generation_.fetch_add(1);
+    stop_.store(true);
   }
   wake_.notify_all();
   for (std::thread& t : workers_) t.join();
 }
 
-void WorkerPool::work(int thread) {
-  for (int i; (i = next_.fetch_add(1)) < n_;) task_(ctx_, i, thread);
+void WorkerPool::work(unsigned job, int thread) {
+  // The job's fields are read after its generation was seen; if the job has been closed or
+  // replaced since, the claim below fails (the ticket is no longer gen | i with i < n).
+  const int n = n_.load();
+  const Task task = task_.load();
+  void* const ctx = ctx_.load();
+  std::uint64_t t = ticket_.load();
+  while ((t >> 32) == job && (t & 0xffffffffu) < static_cast<std::uint64_t>(n)) {
+    if (!ticket_.compare_exchange_weak(t, t + 1)) continue;  // t reloaded
+    task(ctx, static_cast<int>(t & 0xffffffffu), thread);
+    done_.fetch_add(1);
+    t = ticket_.load();
+  }
 }
 
 void WorkerPool::run(int n, Task task, void* ctx) {
   ++sharedRuns_;
-  n_ = n;
-  task_ = task;
-  ctx_ = ctx;
-  next_.store(0);
-  finished_.store(0);
-  generation_.fetch_add(1);  // seq_cst: a worker that reads it sees the job above
+  const unsigned job = ++generation_;
+  n_.store(n);
+  task_.store(task);
+  ctx_.store(ctx);
+  done_.store(0);
+  ticket_.store(static_cast<std::uint64_t>(job) << 32);  // seq_cst: published after the fields
   if (sleeping_.load() > 0) {
     std::lock_guard<std::mutex> lock(mutex_);
     wake_.notify_all();
   }
-  work(0);
-  // Every worker leaves work() only when no index is left and its last call has returned.
-  const int w = static_cast<int>(workers_.size());
-  while (finished_.load() < w) WRISEES_RELAX();
+  work(job, 0);
+  // Only the indices a worker claimed are waited for; a worker descheduled meanwhile (a
+  // loaded machine) gets this core by the yield.
+  for (int spins = 0; done_.load() < n; ++spins) {
+    if (spins < 2000) WRISEES_RELAX();
+    else std::this_thread::yield();
+  }
+  ticket_.store(static_cast<std::uint64_t>(job) << 32 | kClosed);  // late workers claim nothing
 }
 
-void WorkerPool::workerLoop(unsigned seen, int thread) {
+void WorkerPool::workerLoop(int thread) {
+  std::uint64_t seen = kClosed;  // (no job yet: generation 0 is never published)
   for (;;) {
     auto start = std::chrono::steady_clock::now();
     int spins = 0;
-    while (generation_.load() == seen) {
-      WRISEES_RELAX();
-      if (++spins % 64 != 0 || std::chrono::steady_clock::now() - start < kSpin) continue;
+    std::uint64_t t;
+    // A new job: another generation whose ticket is open.
+    auto fresh = [&](std::uint64_t v) { return (v >> 32) != (seen >> 32) && (v & 0xffffffffu) != kClosed; };
+    while (!fresh(t = ticket_.load()) && !stop_.load()) {
+      ++spins;
+      // First a pure spin (the next job of an iteration follows within microseconds), then
+      // spinning with yields (a loaded machine's other threads run), then asleep.
+      if (spins < 512) {
+        WRISEES_RELAX();
+        continue;
+      }
+      if (spins % 64 != 0 || std::chrono::steady_clock::now() - start < kSpin) {
+        std::this_thread::yield();
+        continue;
+      }
       std::unique_lock<std::mutex> lock(mutex_);
       sleeping_.fetch_add(1);
-      // (run() bumps the generation before it reads sleeping_, both seq_cst: a job published
+      // (run() publishes the ticket before it reads sleeping_, both seq_cst: a job published
       // while this worker was going to sleep is seen by this predicate or woken by run.)
-      wake_.wait(lock, [&] { return generation_.load() != seen; });
+      wake_.wait(lock, [&] { return fresh(ticket_.load()) || stop_.load(); });
       sleeping_.fetch_sub(1);
       start = std::chrono::steady_clock::now();
+      spins = 0;
     }
-    seen = generation_.load();
     if (stop_.load()) return;
-    work(thread);
-    finished_.fetch_add(1);
+    seen = t;
+    work(static_cast<unsigned>(t >> 32), thread);
   }
 }
 

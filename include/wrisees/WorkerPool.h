@@ -2,6 +2,7 @@
 // iteration (the WRI elements' state updates and tangents) between the machine's cores.
 #pragma once
 #include <atomic>
+#include <cstdint>
 #include <condition_variable>
 #include <mutex>
 #include <thread>
@@ -41,20 +42,27 @@ class WorkerPool {
  private:
   using Task = void (*)(void*, int, int);
   void run(int n, Task task, void* ctx);
-  void work(int thread);
-  void workerLoop(unsigned seen, int thread);
+  /// Claim and run the current job's indices while it is `job` and open.
+  void work(unsigned job, int thread);
+  void workerLoop(int thread);
 
+  // A job is its generation and the next index to claim, in one word (ticket_): a claim is a
+  // compare-and-swap within the generation, so a worker that arrives late, after the job has
+  // been closed (index kClosed) or replaced, claims nothing of it. The caller waits only for
+  // the indices claimed (done_), never for a worker that is asleep or descheduled.
+  static constexpr std::uint64_t kClosed = 0x7fffffffu;
   std::vector<std::thread> workers_;
   std::mutex mutex_;
   std::condition_variable wake_;
-  std::atomic<unsigned> generation_{0};  ///< one more for every job published
-  std::atomic<int> sleeping_{0};         ///< workers blocked on wake_
-  std::atomic<int> next_{0};             ///< the next index to claim
-  std::atomic<int> finished_{0};         ///< workers done with the current job
+  std::atomic<std::uint64_t> ticket_{kClosed};  ///< generation << 32 | next index
+  std::atomic<int> sleeping_{0};                ///< workers blocked on wake_
+  std::atomic<int> done_{0};                    ///< indices of the current job completed
   std::atomic<bool> stop_{false};
-  int n_ = 0;
-  Task task_ = nullptr;
-  void* ctx_ = nullptr;
+  // The current job (written before its generation is published, read by claimants).
+  std::atomic<int> n_{0};
+  std::atomic<Task> task_{nullptr};
+  std::atomic<void*> ctx_{nullptr};
+  unsigned generation_ = 0;  ///< the caller's count of jobs
   long sharedRuns_ = 0;
 };
 

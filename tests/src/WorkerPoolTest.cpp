@@ -3,6 +3,9 @@
 #include "wrisees/WorkerPool.h"
 
 #include <gtest/gtest.h>
+#ifdef __linux__
+#include <sched.h>
+#endif
 
 #include <atomic>
 #include <chrono>
@@ -57,6 +60,47 @@ TEST(WorkerPool, OneThreadRunsOnTheCaller) {
   EXPECT_EQ(calls, 7);
   EXPECT_EQ(others, 0);
   EXPECT_EQ(pool.sharedRuns(), 0);
+}
+
+// On one CPU (a loaded machine, a process bound by Slurm or taskset) a worker is descheduled
+// between reading a job and claiming an index, and comes back to a job closed or replaced: it
+// must claim nothing of it. Each index once, every job; the caller never waits for a worker
+// that claimed nothing (the protocol before 2026-12-24's second session did: a timeslice per
+// job, 3.1 s for these jobs without their work; now ~30 ms with it).
+TEST(WorkerPool, OneCpuForTwoThreads) {
+#ifdef __linux__
+  cpu_set_t saved, one;
+  ASSERT_EQ(sched_getaffinity(0, sizeof saved, &saved), 0);
+  CPU_ZERO(&one);
+  for (int c = 0; c < CPU_SETSIZE; ++c)
+    if (CPU_ISSET(c, &saved)) {
+      CPU_SET(c, &one);
+      break;
+    }
+  ASSERT_EQ(sched_setaffinity(0, sizeof one, &one), 0);
+  {
+    WorkerPool pool(2);  // its worker inherits the one CPU
+    std::vector<std::atomic<int>> hits(8);
+    int bad = 0;
+    for (int job = 0; job < 5000; ++job) {
+      const int n = 2 + job % 7;
+      for (int i = 0; i < n; ++i) hits[i].store(0);
+      auto f = [&](int i, int) {
+        // ~1 µs of work, so that the scheduler switches threads inside jobs too.
+        const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(1);
+        while (std::chrono::steady_clock::now() < until) {
+        }
+        hits[i].fetch_add(1);
+      };
+      pool.forEach(n, f);
+      for (int i = 0; i < n; ++i) bad += hits[i].load() != 1;
+    }
+    EXPECT_EQ(bad, 0);
+  }
+  ASSERT_EQ(sched_setaffinity(0, sizeof saved, &saved), 0);
+#else
+  GTEST_SKIP() << "CPU affinity is Linux's";
+#endif
 }
 
 TEST(WorkerPool, ADestroyedPoolJoinsItsWorkers) {
