@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <stdexcept>
 #include <string>
 #ifdef __linux__
 #include <sched.h>
@@ -79,6 +80,8 @@ void WorkerPool::work(unsigned job, int thread) {
 }
 
 void WorkerPool::run(int n, Task task, void* ctx) {
+  // A job published from inside a job would replace the running one's ticket under its workers.
+  if (running_.exchange(true)) throw std::logic_error("WorkerPool: forEach called inside a job of the team");
   ++sharedRuns_;
   const unsigned job = ++generation_;
   n_.store(n);
@@ -98,6 +101,7 @@ void WorkerPool::run(int n, Task task, void* ctx) {
     else std::this_thread::yield();
   }
   ticket_.store(static_cast<std::uint64_t>(job) << 32 | kClosed);  // late workers claim nothing
+  running_.store(false);
 }
 
 void WorkerPool::workerLoop(int thread) {

@@ -14,7 +14,7 @@ namespace wrisees {
 /// workers' (t = 1 … threads() − 1), and returns when all calls have returned. f must not throw
 /// (callers catch inside it) and the calls must touch disjoint state, or state of their thread t:
 /// which thread runs which i, and in what order, is not fixed.
-/// No allocation per call. The team's size is WRISEES_THREADS (1: everything on the caller's
+/// f must not call forEach (a logic_error: the team runs one job at a time). No allocation per call. The team's size is WRISEES_THREADS (1: everything on the caller's
 /// thread) or else min(2, the hardware's threads); docs/fe-core.md §5g.
 class WorkerPool {
  public:
@@ -58,6 +58,7 @@ class WorkerPool {
   std::atomic<int> sleeping_{0};                ///< workers blocked on wake_
   std::atomic<int> done_{0};                    ///< indices of the current job completed
   std::atomic<bool> stop_{false};
+  std::atomic<bool> running_{false};  ///< a job is being run (forEach is not reentrant)
   // The current job (written before its generation is published, read by claimants).
   std::atomic<int> n_{0};
   std::atomic<Task> task_{nullptr};

@@ -9,6 +9,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <stdexcept>
 #include <thread>
 #include <vector>
 
@@ -101,6 +102,25 @@ TEST(WorkerPool, OneCpuForTwoThreads) {
 #else
   GTEST_SKIP() << "CPU affinity is Linux's";
 #endif
+}
+
+TEST(WorkerPool, AJobInsideAJobIsALogicError) {
+  WorkerPool pool(2);
+  std::atomic<int> refused{0};
+  auto inner = [](int, int) {};
+  auto outer = [&](int, int) {
+    try {
+      pool.forEach(2, inner);
+    } catch (const std::logic_error&) {
+      refused.fetch_add(1);
+    }
+  };
+  pool.forEach(3, outer);
+  EXPECT_EQ(refused.load(), 3);
+  std::atomic<int> sum{0};
+  auto f = [&](int i, int) { sum.fetch_add(i); };
+  pool.forEach(4, f);  // the team still works
+  EXPECT_EQ(sum.load(), 6);
 }
 
 TEST(WorkerPool, ADestroyedPoolJoinsItsWorkers) {
