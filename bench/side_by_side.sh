@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Two builds of wrisees timed side by side on the regression examples (the wheelset, the ML95
 # vehicle, eight cars, the seven-span moving load): the runs alternate old/new, `repeats` times,
-# and the median wall time of each is printed with the ratio new/old. For "within noise of
-# before" after a refactor (docs/fe-core.md, "The mechanisms of the solve"); the machines are
-# noisy, so compare the ratios of one run of this script, not figures across runs.
+# and the median and the minimum wall time of each are printed with the ratios new/old. For
+# "within noise of before" after a refactor (docs/fe-core.md, "The mechanisms of the solve");
+# the machines are noisy, so compare the ratios of one run of this script, not figures across
+# runs — and a 10 % effect needs ~10 repeats to show (docs/vehicle.md §8).
 #
 #   bench/side_by_side.sh OLD_WRISEES NEW_WRISEES ?repeats=3? ?outDir?
 set -uo pipefail
@@ -19,8 +20,9 @@ runs=(
   "seven-span moving load|$root/examples/bridge/seven_span.tcl 12410 0.6 @"
 )
 median() { sort -g | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
+minimum() { sort -g | head -1; }
 mkdir -p "$out"
-printf '%-26s %10s %10s %8s\n' run "old (s)" "new (s)" new/old
+printf '%-26s %10s %10s %8s %10s %10s %8s\n' run "old (s)" "new (s)" new/old "old min" "new min" new/old
 for r in "${runs[@]}"; do
   name=${r%%|*}; cmd=${r#*|}
   : > "$out/old.times"; : > "$out/new.times"
@@ -35,5 +37,7 @@ for r in "${runs[@]}"; do
     done
   done
   to=$(median < "$out/old.times"); tn=$(median < "$out/new.times")
-  printf '%-26s %10.2f %10.2f %8.3f\n' "$name" "$to" "$tn" "$(awk -v a="$to" -v b="$tn" 'BEGIN {print b / a}')"
+  mo=$(minimum < "$out/old.times"); mn=$(minimum < "$out/new.times")
+  printf '%-26s %10.2f %10.2f %8.3f %10.2f %10.2f %8.3f\n' "$name" "$to" "$tn" \
+    "$(awk -v a="$to" -v b="$tn" 'BEGIN {print b / a}')" "$mo" "$mn" "$(awk -v a="$mo" -v b="$mn" 'BEGIN {print b / a}')"
 done
