@@ -1,9 +1,9 @@
-// A fixed team of worker threads that shares out the independent per-element work of a Newton
-// iteration (the WRI elements' state updates and tangents) between the machine's cores.
+// A fixed team of worker threads that shares out the independent work of a Newton iteration
+// (the WRI elements' updates, tangents and blocks; the linear part's products) between cores.
 #pragma once
 #include <atomic>
-#include <cstdint>
 #include <condition_variable>
+#include <cstdint>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -14,8 +14,9 @@ namespace wrisees {
 /// workers' (t = 1 … threads() − 1), and returns when all calls have returned. f must not throw
 /// (callers catch inside it) and the calls must touch disjoint state, or state of their thread t:
 /// which thread runs which i, and in what order, is not fixed.
-/// f must not call forEach (a logic_error: the team runs one job at a time). No allocation per call. The team's size is WRISEES_THREADS (1: everything on the caller's
-/// thread) or else min(2, the hardware's threads); docs/fe-core.md §5g.
+/// f must not call forEach (a logic_error: the team runs one job at a time). No allocation per
+/// call. The team's size is WRISEES_THREADS (1: everything on the caller's thread) or else
+/// min(2, the CPUs of the process' affinity mask); docs/fe-core.md §5g.
 class WorkerPool {
  public:
   /// The process' team, made at the first use.
