@@ -21,20 +21,40 @@ TEST(WorkerPool, EveryIndexOnceOverManyJobs) {
   ASSERT_EQ(pool.threads(), 2);
   std::vector<std::atomic<int>> hits(64);
   std::atomic<int> badThread{0};
-  std::atomic<int> onWorker{0};
   for (int job = 0; job < 20000; ++job) {
     const int n = job % 64;
     for (int i = 0; i < n; ++i) hits[i].store(0);
     auto f = [&](int i, int t) {
       hits[i].fetch_add(1);
       if (t < 0 || t >= 2) badThread.fetch_add(1);
-      if (t == 1) onWorker.fetch_add(1);
     };
     pool.forEach(n, f);
     for (int i = 0; i < n; ++i) ASSERT_EQ(hits[i].load(), 1) << "job " << job << " index " << i;
   }
   EXPECT_EQ(badThread.load(), 0);
-  EXPECT_GT(onWorker.load(), 0);  // the worker did take part
+}
+
+// Whether a worker takes part in a given job depends on the scheduler (the caller claims what
+// no worker has: on a loaded machine it may do every index itself). A job whose first call
+// waits for the second to start can only finish with the worker taking the second.
+TEST(WorkerPool, TheWorkerTakesPart) {
+  WorkerPool pool(2);
+  std::atomic<int> started{0};
+  std::atomic<int> threadsSeen{0};
+  std::atomic<bool> timedOut{false};
+  auto f = [&](int, int t) {
+    threadsSeen.fetch_or(1 << t);
+    started.fetch_add(1);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (started.load() < 2)
+      if (std::chrono::steady_clock::now() > deadline) {
+        timedOut.store(true);
+        return;
+      }
+  };
+  pool.forEach(2, f);
+  EXPECT_FALSE(timedOut.load());
+  EXPECT_EQ(threadsSeen.load(), 3);  // threads 0 and 1
 }
 
 TEST(WorkerPool, JobsAfterTheWorkersSlept) {
