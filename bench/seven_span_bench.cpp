@@ -98,33 +98,22 @@ void BM_SpMVRows(benchmark::State& st) {
 
 // The same two products on the worker team (SharedProducts, docs/fe-core.md §5g), bit for bit
 // the one-thread sums; WRISEES_THREADS=1 runs them on one thread for comparison.
-void BM_SpMVColumnsShared(benchmark::State& st) {
+void sharedProduct(benchmark::State& st, bool transposed) {
   auto& m = model().am();
   m.assembler.assembleMatrix(1.0, 2000.0, 4.0e6, wrisees::TangentKind::Current);
   const Eigen::VectorXd x = Eigen::VectorXd::Ones(m.R.size());
   wrisees::SharedProducts p;
   p.prepare({&m.assembler.matrix()});
   for (auto _ : st) {
-    p.subtract({&x}, m.R);
+    if (transposed) p.subtractTransposed(x, m.R);
+    else p.subtract({&x}, m.R);
     benchmark::DoNotOptimize(m.R.data());
   }
   setCounters(st);
   st.counters["parts"] = p.lastParts();
 }
-
-void BM_SpMVRowsShared(benchmark::State& st) {
-  auto& m = model().am();
-  m.assembler.assembleMatrix(1.0, 2000.0, 4.0e6, wrisees::TangentKind::Current);
-  const Eigen::VectorXd x = Eigen::VectorXd::Ones(m.R.size());
-  wrisees::SharedProducts p;
-  p.prepare({&m.assembler.matrix()});
-  for (auto _ : st) {
-    p.subtractTransposed(x, m.R);
-    benchmark::DoNotOptimize(m.R.data());
-  }
-  setCounters(st);
-  st.counters["parts"] = p.lastParts();
-}
+void BM_SpMVColumnsShared(benchmark::State& st) { sharedProduct(st, false); }
+void BM_SpMVRowsShared(benchmark::State& st) { sharedProduct(st, true); }
 
 // The constant SPD matrix of a linear model is solved thousands of times: CHOLMOD's supernodal
 // factor (BLAS-2 per supernode) against its simplicial one (plain loops), one solve each.

@@ -223,21 +223,18 @@ bool CapacitanceTree::factorLeaf(int node, int t, bool shareBlocks) {
   const int team = shareBlocks && nb >= 2 ? pool.threads() : 1;
   // (A leaf on the team, t ≥ 1, finds scratch_ sized by factor(): only the caller resizes it.)
   if (t == 0 && static_cast<int>(scratch_.size()) < team) scratch_.resize(team);
-  // Another thread's scratch grows to the leaves it meets (first formations).
-  auto grow = [&](int thread) {
-    LeafScratch& sc = scratch_[thread];
-    if (thread == t && t != 0 && (sc.T.rows() < nr || sc.T.cols() < kl))
+  // Another thread's scratch grows to the leaves it meets (first formations): a leaf's own
+  // thread t ≥ 1 needs its T too, the team's helpers only their gathered columns and rows.
+  auto grow = [&](LeafScratch& sc, bool withT) {
+    if (withT && (sc.T.rows() < nr || sc.T.cols() < kl))
       sc.T.resize(std::max<Eigen::Index>(nr, sc.T.rows()), std::max<Eigen::Index>(kl, sc.T.cols()));
-    if (thread == 0) return;
     if (sc.gathered.rows() < nr || sc.gathered.cols() < nsMax)
       sc.gathered.resize(std::max<Eigen::Index>(nr, sc.gathered.rows()), std::max<Eigen::Index>(nsMax, sc.gathered.cols()));
     if (sc.rowsT.rows() < nsMax || sc.rowsT.cols() < kl)
       sc.rowsT.resize(std::max<Eigen::Index>(nsMax, sc.rowsT.rows()), std::max<Eigen::Index>(kl, sc.rowsT.cols()));
   };
-  if (team > 1)
-    for (int thread = 1; thread < team; ++thread) grow(thread);
-  else
-    grow(t);
+  if (t != 0) grow(scratch_[t], true);
+  for (int thread = 1; thread < team; ++thread) grow(scratch_[thread], false);
   auto T = Tt.topLeftCorner(nr, kl);
   // (With the team, `thread` is the team's; alone, the caller's own t.)
   auto columnsOfT = [&](int i, int thread) {
