@@ -3,10 +3,14 @@
 #include <Eigen/CholmodSupport>
 #include <Eigen/Dense>
 #include <Eigen/UmfPackSupport>
+#include <atomic>
 #include <limits>
+#include <memory>
+#include <vector>
 #include <stdexcept>
 
 #include "wrisees/Error.h"
+#include "wrisees/WorkerPool.h"
 
 extern "C" {
 #include <klu.h>
@@ -56,6 +60,59 @@ class CholmodLLTWithInfo : public Base {
   /// X = A⁻¹ X (several columns) through the same kept workspace: Eigen's solve() allocated
   /// two n × k temporaries a call (the low-rank columns, every few steps of a rolling wheel).
   void solveInPlace(Eigen::Ref<Eigen::MatrixXd> X) {
+    cholmod_dense B = view(X);
+    if (!cholmod_solve2(CHOLMOD_A, this->m_cholmodFactor, &B, nullptr, &x_, nullptr, &y_, &e_, &this->cholmod()))
+      throw std::runtime_error("CHOLMOD: the solve failed (out of memory)");
+    copyOut(x_, X);
+  }
+  /// solveInPlace with X's columns split between the team: CHOLMOD solves with one factor
+  /// concurrently when each thread has its own cholmod_common and workspaces (the factor is
+  /// only read). CHOLMOD's solve takes the columns in groups of four from the first (kChunk),
+  /// and a column's bits depend on its group's size (its four-column kernel rounds otherwise
+  /// than the one-column one); a part that starts at a multiple of four meets the same groups,
+  /// so the result is solveInPlace's bit for bit. Four columns or fewer: one part.
+  void solveInPlaceOnTeam(Eigen::Ref<Eigen::MatrixXd> X) {
+    WorkerPool& pool = WorkerPool::shared();
+    const Eigen::Index chunks = (X.cols() + kChunk - 1) / kChunk;
+    const int parts = static_cast<int>(std::min<Eigen::Index>(pool.threads(), chunks));
+    if (parts < 2) return solveInPlace(X);
+    while (static_cast<int>(team_.size()) < pool.threads() - 1) team_.push_back(std::make_unique<Workspace>());
+    std::atomic<bool> failed{false};
+    auto part = [&](int i, int t) {
+      const Eigen::Index c0 = std::min(X.cols(), kChunk * (chunks * i / parts));
+      const Eigen::Index c1 = std::min(X.cols(), kChunk * (chunks * (i + 1) / parts));
+      auto Xi = X.middleCols(c0, c1 - c0);
+      cholmod_dense B = view(Xi);
+      Workspace* w = t == 0 ? nullptr : team_[t - 1].get();
+      cholmod_dense** x = w ? &w->x : &x_;
+      if (!cholmod_solve2(CHOLMOD_A, this->m_cholmodFactor, &B, nullptr, x, nullptr, w ? &w->y : &y_,
+                          w ? &w->e : &e_, w ? &w->common : &this->cholmod()))
+        failed = true;
+      else
+        copyOut(*x, Xi);
+    };
+    pool.forEach(parts, part);
+    if (failed) throw std::runtime_error("CHOLMOD: the solve failed (out of memory)");
+  }
+
+ private:
+  /// A team thread's own CHOLMOD workspace (thread t ≥ 1 of WorkerPool::shared()).
+  struct Workspace {
+    cholmod_common common;
+    cholmod_dense *x = nullptr, *y = nullptr, *e = nullptr;
+    Workspace() {
+      cholmod_start(&common);
+      common.print = 0;
+    }
+    ~Workspace() {
+      for (cholmod_dense** d : {&x, &y, &e})
+        if (*d) cholmod_free_dense(d, &common);
+      cholmod_finish(&common);
+    }
+    Workspace(const Workspace&) = delete;
+    Workspace& operator=(const Workspace&) = delete;
+  };
+  static cholmod_dense view(Eigen::Ref<Eigen::MatrixXd> X) {
     cholmod_dense B{};
     B.nrow = static_cast<std::size_t>(X.rows());
     B.ncol = static_cast<std::size_t>(X.cols());
@@ -64,15 +121,16 @@ class CholmodLLTWithInfo : public Base {
     B.x = X.data();
     B.xtype = CHOLMOD_REAL;
     B.dtype = CHOLMOD_DOUBLE;
-    if (!cholmod_solve2(CHOLMOD_A, this->m_cholmodFactor, &B, nullptr, &x_, nullptr, &y_, &e_, &this->cholmod()))
-      throw std::runtime_error("CHOLMOD: the solve failed (out of memory)");
-    const double* out = static_cast<const double*>(x_->x);
-    for (Eigen::Index c = 0; c < X.cols(); ++c)
-      X.col(c) = Eigen::Map<const Eigen::VectorXd>(out + c * static_cast<Eigen::Index>(x_->d), X.rows());
+    return B;
   }
-
- private:
+  static void copyOut(const cholmod_dense* x, Eigen::Ref<Eigen::MatrixXd> X) {
+    const double* out = static_cast<const double*>(x->x);
+    for (Eigen::Index c = 0; c < X.cols(); ++c)
+      X.col(c) = Eigen::Map<const Eigen::VectorXd>(out + c * static_cast<Eigen::Index>(x->d), X.rows());
+  }
+  static constexpr Eigen::Index kChunk = 4;  ///< cholmod_solve2's columns per group
   cholmod_dense *x_ = nullptr, *y_ = nullptr, *e_ = nullptr;
+  std::vector<std::unique_ptr<Workspace>> team_;
 };
 using SupernodalLLT = Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower>;
 using SimplicialLLT = Eigen::CholmodSimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower>;
@@ -115,6 +173,7 @@ class CholmodSolver : public LinearSolver {
   }
   void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override { llt_.solveInto(b, x); }
   void solveInPlace(Eigen::Ref<Eigen::MatrixXd> X) override { llt_.solveInPlace(X); }
+  void solveInPlaceOnTeam(Eigen::Ref<Eigen::MatrixXd> X) override { llt_.solveInPlaceOnTeam(X); }
   bool requiresSymmetric() const override { return true; }
   double rcondEstimate() const override { return llt_.rcond(); }
   void solveTransposed(const Eigen::VectorXd& b, Eigen::VectorXd& x) override { llt_.solveInto(b, x); }

@@ -17,6 +17,10 @@ class LinearSolver {
   virtual void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) = 0;
   /// Several right-hand sides at once: X holds them on entry and the solutions on exit.
   virtual void solveInPlace(Eigen::Ref<Eigen::MatrixXd> X) = 0;
+  /// The same, its columns shared between the worker team (WorkerPool; docs/fe-core.md §5g)
+  /// where the solver allows concurrent solves with one factor (CHOLMOD: a workspace per
+  /// thread); each column's solution is bit for bit solveInPlace's. Not from a team job.
+  virtual void solveInPlaceOnTeam(Eigen::Ref<Eigen::MatrixXd> X) { solveInPlace(X); }
   virtual bool requiresSymmetric() const { return false; }
   /// Reciprocal condition estimate of the last factorisation (the solver's own cheap one:
   /// smallest over largest pivot magnitude for the LU solvers); 1 when unknown.

@@ -39,7 +39,7 @@ long ColumnCache::ensure(const int* eqs, int n, const std::vector<int>& extra, L
     auto rhs = work.leftCols(k);
     rhs.setZero();
     for (int c = 0; c < k; ++c) rhs(missing_[first + c], c) = 1.0;
-    solver.solveInPlace(rhs);
+    solver.solveInPlaceOnTeam(rhs);
     solved += k;
     for (int c = 0; c < k; ++c) {
       // A free slot, else the least recently used one outside this call's equations (there is
