@@ -73,34 +73,38 @@ bool CapacitanceTree::factor(const Eigen::MatrixXd& G, int m) {
   G_ = &G;
   m_ = m;
   if (factors_.columns() == 0) return true;
-  // The leaves are independent (their own rows of G, block of C and LU): on the team first,
-  // then the internal nodes in order as before. Either way the same arithmetic per leaf.
-  leavesFactored_ = false;
   WorkerPool& pool = WorkerPool::shared();
-  leafNodes_.clear();
-  for (int i = 0; i < static_cast<int>(hnodes_.size()); ++i)
-    if (hnodes_[i].left < 0) leafNodes_.push_back(i);
-  const int nl = static_cast<int>(leafNodes_.size());
-  if (nl >= 2 && pool.threads() > 1) {
-    if (static_cast<int>(scratch_.size()) < pool.threads()) scratch_.resize(pool.threads());
-    if (static_cast<int>(leafOk_.size()) < nl) leafOk_.resize(nl);
-    if (static_cast<int>(leafError_.size()) < pool.threads()) leafError_.resize(pool.threads());
-    auto task = [&](int i, int t) {
-      try {
-        leafOk_[i] = factorLeaf(leafNodes_[i], t);
-      } catch (...) {  // (an allocation failing): raised on this thread below
-        leafOk_[i] = 0;
-        leafError_[t] = std::current_exception();
-      }
-    };
-    pool.forEach(nl, task);
-    for (std::exception_ptr& e : leafError_)
-      if (e) std::rethrow_exception(std::exchange(e, nullptr));
-    for (int i = 0; i < nl; ++i)
-      if (!leafOk_[i]) return false;
-    leavesFactored_ = true;
+  const HNode& root = hnodes_[0];
+  if (root.left < 0 || pool.threads() < 2) return factorNode(0, 0, false);
+  // A split root: its two halves are independent (their own leaves, separators, LUs and pool
+  // blocks), each factorised whole on one thread of the team with that thread's scratch; then
+  // the root joins them (its own halves' products on the team again). Each node's arithmetic
+  // is the same on whichever thread, so the factors are bit for bit the one-thread ones.
+  if (static_cast<int>(scratch_.size()) < pool.threads()) scratch_.resize(pool.threads());
+  if (static_cast<int>(threadError_.size()) < pool.threads()) threadError_.resize(pool.threads());
+  for (int t = 1; t < pool.threads(); ++t) {
+    LeafScratch& sc = scratch_[t];
+    if (sc.smat.rows() != smat_.rows()) sc.smat.resize(smat_.rows(), smat_.cols());
+    if (sc.xji.rows() != xji_.rows() || sc.xji.cols() != xji_.cols()) sc.xji.resize(xji_.rows(), xji_.cols());
+    if (sc.xij.rows() != xij_.rows() || sc.xij.cols() != xij_.cols()) sc.xij.resize(xij_.rows(), xij_.cols());
   }
-  return factorNode(0);
+  char ok[2] = {0, 0};
+  auto half = [&](int i, int t) {
+    try {
+      ok[i] = factorNode(i == 0 ? root.left : root.right, t, true);
+    } catch (...) {  // (an allocation failing): raised on this thread below
+      ok[i] = 0;
+      threadError_[t] = std::current_exception();
+    }
+  };
+  pool.forEach(2, half);
+  raiseThreadError();
+  return ok[0] && ok[1] && joinHalves(0, 0, true);
+}
+
+void CapacitanceTree::raiseThreadError() {
+  for (std::exception_ptr& e : threadError_)
+    if (e) std::rethrow_exception(std::exchange(e, nullptr));
 }
 
 int CapacitanceTree::buildTree(int b0, int b1, int depth) {
@@ -266,10 +270,14 @@ bool CapacitanceTree::factorLeaf(int node, int t, bool shareBlocks) {
   return lu.rcond() > 10 * std::numeric_limits<double>::epsilon();
 }
 
-bool CapacitanceTree::factorNode(int node) {
+bool CapacitanceTree::factorNode(int node, int t, bool inTeam) {
   const HNode& h = hnodes_[node];
-  if (h.left < 0) return leavesFactored_ || factorLeaf(node, 0, true);
-  if (!factorNode(h.left) || !factorNode(h.right)) return false;
+  if (h.left < 0) return factorLeaf(node, t, !inTeam);
+  return factorNode(h.left, t, inTeam) && factorNode(h.right, t, inTeam) && joinHalves(node, t, false);
+}
+
+bool CapacitanceTree::joinHalves(int node, int t, bool onTeam) {
+  const HNode& h = hnodes_[node];
   const int r = h.r;
   if (r == 0) return true;  // the halves are not coupled at all (G's block between them is 0)
   const int cm = hnodes_[h.right].c0;
@@ -280,15 +288,21 @@ bool CapacitanceTree::factorNode(int node) {
   Eigen::PartialPivLU<Eigen::MatrixXd>& xlu = xLU_[h.lu];
   xlu.compute(XII);
   if (!(xlu.rcond() > 10 * std::numeric_limits<double>::epsilon())) return false;
-  // P = Ṽᵀ X[J, I] and Q = X[I, I]⁻¹ X[I, J] Ũ of each half, block by block.
-  auto halfFactors = [&](int bFrom, int bTo, int c0, int k, std::size_t pOff, std::size_t qOff) {
-    auto P = poolMat(pOff, k, r);
-    auto Q = poolMat(qOff, r, k);
+  // P = Ṽᵀ X[J, I] and Q = X[I, I]⁻¹ X[I, J] Ũ of each half, block by block, then Y = C⁻¹ P
+  // by the half's own solve: the two halves touch their own pool blocks and subtrees only, so
+  // on the team they are two calls, each with its thread's scratch.
+  auto halfFactors = [&](int side, int thread) {
+    const int bFrom = side == 0 ? h.b0 : hnodes_[h.right].b0, bTo = side == 0 ? hnodes_[h.right].b0 : h.b1;
+    const int c0 = side == 0 ? h.c0 : cm, k = side == 0 ? ka : kb;
+    auto P = poolMat(side == 0 ? h.pa : h.pb, k, r);
+    auto Q = poolMat(side == 0 ? h.qa : h.qb, r, k);
+    Eigen::MatrixXd& xjiT = thread == 0 ? xji_ : scratch_[thread].xji;
+    Eigen::MatrixXd& xijT = thread == 0 ? xij_ : scratch_[thread].xij;
     for (int b = bFrom; b < bTo; ++b) {
       const FactorBlock& blk = factors_.block(b);
       const int* p = factors_.positions(blk);
-      auto XJI = xji_.topLeftCorner(blk.nS, r);
-      auto XIJ = xij_.topLeftCorner(r, blk.nS);
+      auto XJI = xjiT.topLeftCorner(blk.nS, r);
+      auto XIJ = xijT.topLeftCorner(r, blk.nS);
       for (int g = 0; g < blk.nS; ++g) {
         XJI.row(g) = sepJS_.block(p[g], h.sepOff, 1, r);
         XIJ.col(g) = sepSJ_.block(h.sepOff, p[g], r, 1);
@@ -300,16 +314,28 @@ bool CapacitanceTree::factorNode(int node) {
     Q = xlu.permutationP() * Q;
     xlu.matrixLU().triangularView<Eigen::UnitLower>().solveInPlace(Q);
     xlu.matrixLU().triangularView<Eigen::Upper>().solveInPlace(Q);
+    auto Y = poolMat(side == 0 ? h.ya : h.yb, k, r);
+    Y = P;
+    solveNode(side == 0 ? h.left : h.right, Y);
   };
-  halfFactors(h.b0, hnodes_[h.right].b0, h.c0, ka, h.pa, h.qa);
-  halfFactors(hnodes_[h.right].b0, h.b1, cm, kb, h.pb, h.qb);
+  if (onTeam) {
+    auto task = [&](int side, int thread) {
+      try {
+        halfFactors(side, thread);
+      } catch (...) {
+        threadError_[thread] = std::current_exception();
+      }
+    };
+    WorkerPool::shared().forEach(2, task);
+    raiseThreadError();
+  } else {
+    halfFactors(0, t);
+    halfFactors(1, t);
+  }
   auto Ya = poolMat(h.ya, ka, r);
   auto Yb = poolMat(h.yb, kb, r);
-  Ya = poolMat(h.pa, ka, r);
-  Yb = poolMat(h.pb, kb, r);
-  solveNode(h.left, Ya);
-  solveNode(h.right, Yb);
-  auto S = smat_.topLeftCorner(2 * r, 2 * r);
+  Eigen::MatrixXd& smatT = t == 0 ? smat_ : scratch_[t].smat;
+  auto S = smatT.topLeftCorner(2 * r, 2 * r);
   S.setIdentity();
   S.topRightCorner(r, r).noalias() = poolMat(h.qb, r, kb) * Yb;
   S.bottomLeftCorner(r, r).noalias() = poolMat(h.qa, r, ka) * Ya;

@@ -85,11 +85,18 @@ class CapacitanceTree {
   /// The node for blocks [b0, b1), split at a separator while its order exceeds kLeafOrder
   /// (depth < 0: one leaf whatever the order); returns its index in hnodes_.
   int buildTree(int b0, int b1, int depth);
-  /// Factorise a node (children first); false when a leaf, X[I, I] or S is singular.
-  bool factorNode(int node);
-  /// A leaf's C and its LU; thread t's scratch (0: the caller's, sized at reserve); with
-  /// shareBlocks (a call from outside the team) its blocks' products on the team.
+  /// Factorise a node (children first) with thread t's scratch (0: the caller's, sized at
+  /// reserve; others sized by factor); inTeam: called from a team job (a lone leaf's products
+  /// go on the team only from outside). False when a leaf, X[I, I] or S is singular.
+  bool factorNode(int node, int t, bool inTeam);
+  /// A leaf's C and its LU; thread t's scratch; with shareBlocks (a call from outside the
+  /// team) its blocks' products on the team.
   bool factorLeaf(int node, int t = 0, bool shareBlocks = false);
+  /// An internal node's join of its factorised halves: X[I, I]'s LU, P, Q and Y of each half,
+  /// S and its LU; onTeam (from outside the team): the two halves' P, Q, Y as two team calls.
+  bool joinHalves(int node, int t, bool onTeam);
+  /// Rethrow (and clear) an error a team call stored.
+  void raiseThreadError();
   /// X = C_node⁻¹ X in place (the node's rows of the capacitance system).
   void solveNode(int node, Eigen::Ref<Eigen::MatrixXd> X);
   Eigen::Map<Eigen::MatrixXd> poolMat(std::size_t off, int rows, int cols) { return {pool_.data() + off, rows, cols}; }
@@ -110,16 +117,14 @@ class CapacitanceTree {
   std::vector<double> pool_;
   std::size_t poolUsed_ = 0;
   Eigen::MatrixXd T_, cap_, gathered_, rowsT_;  ///< a leaf's T = G Ũ, C; G's columns / T's rows at a block
-  // The leaves on the worker team (docs/fe-core.md §5g): the other threads' T, gathered and
-  // rowsT (grown to the leaves they meet), each leaf's result, an error raised in one.
+  // The halves of a split root on the worker team (docs/fe-core.md §5g): the other threads'
+  // T, gathered and rowsT (grown to the leaves they meet), S and the X rows and columns of a
+  // block (sized as the caller's), an error raised on one.
   struct LeafScratch {
-    Eigen::MatrixXd T, gathered, rowsT;
+    Eigen::MatrixXd T, gathered, rowsT, smat, xji, xij;
   };
   std::vector<LeafScratch> scratch_;
-  std::vector<int> leafNodes_;
-  std::vector<char> leafOk_;
-  std::vector<std::exception_ptr> leafError_;  ///< per thread: an error its leaves raised
-  bool leavesFactored_ = false;  ///< factorNode finds the leaves done
+  std::vector<std::exception_ptr> threadError_;  ///< per thread: an error its calls raised
   Eigen::MatrixXd smat_, xji_, xij_;
   Eigen::MatrixXd sepJS_, sepSJ_, sepSS_;  ///< X[J, I], X[I, J], X[I, I] for all separators I
   Eigen::VectorXd t_, s_, gt_;
