@@ -2,9 +2,11 @@
 # converge, a retry with a line search, then 2, 4 and 8 sub-steps. A step that none of these
 # converges ends the run: no tolerance is relaxed to get past it (docs/wri-element.md).
 #
-# runTransient nSteps dt normsFile label wriTags ?retry? -> dict done iters retries substepped failed wall
+# runTransient nSteps dt normsFile label wriTags ?retry? ?algorithm? -> dict done iters retries substepped failed wall
 #   retry substep skips the line search (OpenSees' line searches differ from wrisees' after
 #   their first trial, docs/opensees-plugin.md §7: pure Newton gives the same iterates in both)
+#   algorithm  the run's own (default Newton), set again after a line-search retry (until
+#   2026-12-25 the retry left every run on Newton, whatever the script had chosen)
 #   normsFile gets one line per step: time and the unbalance norm of every iteration (the last
 #   try's for a retried step); recorders write sub-step times too. At a failure the WRI
 #   elements' patches, forces and contact points are printed.
@@ -21,8 +23,9 @@ proc runTransientReach {target h} {
   return 0
 }
 
-proc runTransient {nSteps dt normsFile label wriTags {retry linesearch}} {
+proc runTransient {nSteps dt normsFile label wriTags {retry linesearch} {algorithm Newton}} {
   if {$retry ni {linesearch substep}} { error "runTransient: retry must be linesearch or substep, got '$retry'" }
+  if {$algorithm ni {Newton ModifiedNewton}} { error "runTransient: algorithm must be Newton or ModifiedNewton, got '$algorithm'" }
   set fn [open $normsFile w]
   set iters 0; set failed 0; set retries 0; set substepped 0
   set t0 [clock milliseconds]
@@ -42,7 +45,7 @@ proc runTransient {nSteps dt normsFile label wriTags {retry linesearch}} {
       incr retries
       algorithm NewtonLineSearch
       set rc [analyze 1 $dt]
-      algorithm Newton
+      algorithm $algorithm
     }
     if {$rc == 0} {
       set n [stepNorms]

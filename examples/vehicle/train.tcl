@@ -24,6 +24,10 @@
 #             the 0.1 N tolerance; docs/fe-core.md §4, docs/vehicle.md §8); kept is OpenSees'
 #             own (U of the last step), which examples/vehicle/ml95.tcl keeps for the paper's
 #             protocol
+#   -algorithm Newton  (default) or ModifiedNewton: the tangent formed once a step, ~3.2
+#             iterations a step instead of ~2.1 and about a third less time a step at 30 m/s,
+#             but the records ~10× farther from the converged solution at the same 0.1 N
+#             tolerance (Newton's last correction overshoots it; docs/vehicle.md §8)
 source [file join [file dirname [info script]] .. common vehicle.tcl]
 source [file join [file dirname [info script]] .. bridge seven_span_model.tcl]
 source [file join [file dirname [info script]] .. common transient_driver.tcl]
@@ -53,7 +57,7 @@ if {[regexp {^whole:(.*)$} $nSteps -> wholeSteps]} {
 set coupler [expr {$argc > 6 ? [lindex $argv 6] : ""}]
 set opts [expr {$argc > 7 ? [lindex $argv 7] : {}}]
 if {[llength $opts] % 2} { trainFail "options must be option/value pairs, got '$opts'" }
-array set o {-predictor extrapolated}
+array set o {-predictor extrapolated -algorithm Newton}
 set given {}
 foreach {k val} $opts {
   if {![info exists o($k)]} { trainFail "unknown option '$k' (expected one of [join [lsort [array names o]] {, }])" }
@@ -62,6 +66,7 @@ foreach {k val} $opts {
   set o($k) $val
 }
 if {$o(-predictor) ni {kept extrapolated}} { trainFail "-predictor must be kept or extrapolated, got '$o(-predictor)'" }
+if {$o(-algorithm) ni {Newton ModifiedNewton}} { trainFail "-algorithm must be Newton or ModifiedNewton, got '$o(-algorithm)'" }
 set v [readVehicle $vehicle]   ;# a bad file fails here, before anything is built
 if {$coupler ne ""} { set coupler [checkCoupler $coupler] }
 if {$outDir eq ""} { set outDir "results/train_${cars}_[expr {int($speed)}]_$tangent" }
@@ -92,7 +97,7 @@ set wri [list -v $speed -E 2.06e11 -nu 0.296 -mu $mu -creep polach -tangent $tan
 set train [buildTrain [lrepeat $cars $vehicle] $x0 $zRail [list $leftRail $rightRail] $wri {} $coupler]
 set allWri {}; set allCentres {}
 foreach car $train { lappend allWri {*}[dict get $car wri]; lappend allCentres {*}[dict get $car centres] }
-puts "train: $cars cars[expr {$coupler eq "" ? "" : " coupled"}], [llength $allCentres] wheelsets, [llength $allWri] WRI elements, [llength [getNodeTags]] nodes, V = $speed m/s, $nSteps steps, Newmark predictor $o(-predictor)"
+puts "train: $cars cars[expr {$coupler eq "" ? "" : " coupled"}], [llength $allCentres] wheelsets, [llength $allWri] WRI elements, [llength [getNodeTags]] nodes, V = $speed m/s, $nSteps steps, Newmark predictor $o(-predictor), algorithm $o(-algorithm)"
 
 # --- static stage: gravity, 1 mm lateral misalignment of every wheelset, yaw held ---
 # (a vehicle of plane vertical holds its wheelsets laterally: no misalignment, docs/vehicle.md §7)
@@ -134,16 +139,16 @@ foreach car $train {
   recorder Node -file $d/deck_accel.out -precision 10 -time -node {*}$midNodes -dof 3 accel
 }
 constraints Transformation; numberer RCM; system SparseGeneral
-test NormUnbalance 0.1 20; algorithm Newton; integrator Newmark 0.5 0.25 -predictor $o(-predictor)
+test NormUnbalance 0.1 20; algorithm $o(-algorithm); integrator Newmark 0.5 0.25 -predictor $o(-predictor)
 analysis Transient
-set result [runTransient $nSteps $dt $outDir/unbalance_norms.out "train ($tangent, $cars cars, $speed m/s)" $allWri]
+set result [runTransient $nSteps $dt $outDir/unbalance_norms.out "train ($tangent, $cars cars, $speed m/s)" $allWri linesearch $o(-algorithm)]
 dict with result {}
 remove recorders
 set st [analysisStats]
 puts "train ($tangent): $done steps, $iters iterations, [format %.2f [expr {double($iters)/max(1,$done)}]] per step, $retries steps retried with a line search, $substepped sub-stepped, wall time [format %.1f $wall] s ([format %.1f [expr {1e3 * $wall / max(1,$done)}]] ms a step)[expr {$failed ? " -- step $failed did not converge" : ""}]"
 puts "train: time in element state [format %.2f [dict get $st elementSeconds]] s, residual [format %.2f [dict get $st residualSeconds]] s, tangent + factorisation [format %.2f [dict get $st tangentSeconds]] s, solves [format %.2f [dict get $st solveSeconds]] s, commit + recorders [format %.2f [dict get $st commitSeconds]] s; capacitance order [dict get $st capacitanceSize], hierarchical formations [dict get $st hierarchicalFormations]"
 # the run's summary, last (the safety report reads a car folder's as "the run reached its end")
-set summary [dict create cars $cars tangent $tangent predictor $o(-predictor) speed $speed steps $done requested $nSteps iterations $iters \
+set summary [dict create cars $cars tangent $tangent predictor $o(-predictor) algorithm $o(-algorithm) speed $speed steps $done requested $nSteps iterations $iters \
     retries $retries substepped $substepped failedStep $failed wall $wall \
     elementSeconds [dict get $st elementSeconds] residualSeconds [dict get $st residualSeconds] \
     tangentSeconds [dict get $st tangentSeconds] solveSeconds [dict get $st solveSeconds] \

@@ -166,9 +166,30 @@ foreach f {wheel_force.out car_disp.out car_accel.out deck_accel.out} {
   }
   assertTrue "predictors: car 1 $f agrees ([llength $a] rows, $diff of $range)" {[llength $a] == 60 && [llength $a] == [llength $b] && $diff <= 1e-4 * $range}
 }
+# -algorithm ModifiedNewton (docs/vehicle.md §8): the tangent formed once a step, more
+# iterations, the same tolerance; its records within 1e-3 of their range of Newton's (measured
+# here 2e-6 to 5e-5; Newton's own last correction lands ~10× closer to the converged steps)
+set dm $::outDir/train2_modified
+file delete -force $dm
+set rc [catch {exec $exe [file join .. .. examples vehicle train.tcl] 2 30 CTS 60 $dm "" "" {-algorithm ModifiedNewton} 2>@1} msg]
+assertTrue "train.tcl -algorithm ModifiedNewton: runs ($msg)" {$rc == 0 && [regexp {train \(CTS\): 60 steps, ([0-9]+) iterations, [0-9.]+ per step, 0 steps retried} $msg -> itModified]}
+assertTrue "train.tcl -algorithm ModifiedNewton: named" {[string match "*algorithm ModifiedNewton*" $msg]}
+assertTrue "ModifiedNewton: one formation a step ($msg)" {[regexp {hierarchical formations ([0-9]+)} $msg -> formations] && $formations == 60}
+assertTrue "ModifiedNewton takes more iterations ($itModified against $itExtrapolated)" {$itModified > $itExtrapolated}
+foreach f {wheel_force.out car_disp.out car_accel.out deck_accel.out} {
+  set a [recordRows $d/car1/$f]; set b [recordRows $dm/car1/$f]
+  set diff 0.0; set lo Inf; set hi -Inf
+  foreach ra $a rb $b {
+    foreach x [lrange $ra 1 end] y [lrange $rb 1 end] {
+      set diff [expr {max($diff, abs($x - $y))}]; set lo [expr {min($lo, $x)}]; set hi [expr {max($hi, $x)}]
+    }
+  }
+  assertTrue "algorithms: car 1 $f agrees ([llength $a] rows, $diff of [expr {$hi - $lo}])" {[llength $a] == 60 && [llength $a] == [llength $b] && $diff <= 1e-3 * ($hi - $lo)}
+}
 foreach {opts expected} {
   {-predictor foo} "*-predictor must be kept or extrapolated, got 'foo'*"
-  {-pred kept} "*unknown option '-pred' (expected one of -predictor)*"
+  {-algorithm KrylovNewton} "*-algorithm must be Newton or ModifiedNewton, got 'KrylovNewton'*"
+  {-pred kept} "*unknown option '-pred' (expected one of -algorithm, -predictor)*"
   {-predictor} "*options must be option/value pairs*"
   {-predictor kept -predictor kept} "*-predictor is given twice*"
 } {
