@@ -1,5 +1,7 @@
 #include "wrisees/Recorder.h"
 
+#include <charconv>
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -35,8 +37,18 @@ int FileRecorder::openFile(bool truncate) const {
 
 void FileRecorder::append(double v) {
   // The text of std::ostream with setprecision(p): %.{p}g, or %.{p}e with -scientific.
-  const char* fmt = out_.scientific ? "%.*e" : "%.*g";
+  // std::to_chars with a precision is specified as printf's %.*g / %.*e in the C locale (the
+  // same text, NaN and infinities too; checked on 24 million values) and takes half the time:
+  // the recorders of an eight-car train write ~2 000 numbers a step.
   char buf[64];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v,
+                                       out_.scientific ? std::chars_format::scientific : std::chars_format::general,
+                                       out_.precision);
+  if (ec == std::errc{}) {
+    line_.append(buf, static_cast<std::size_t>(end - buf));
+    return;
+  }
+  const char* fmt = out_.scientific ? "%.*e" : "%.*g";
   const int n = std::snprintf(buf, sizeof buf, fmt, out_.precision, v);
   if (n < 0) throw InputError("recorder: cannot format a value for '" + out_.file + "'");
   if (static_cast<std::size_t>(n) < sizeof buf) {

@@ -48,4 +48,31 @@ assertClose "live pattern 3" [nodeDisp 2 2] [expr {1.0/1000.0}] 1e-9
 assertClose "frozen pattern 1" [nodeDisp 2 3] 0.0 0 1e-15
 assertTrue "eleResponse force size" {[llength [eleResponse 1 force]] == 12}
 assertTrue "unknown response is empty" {[eleResponse 1 nonsense] eq ""}
+# The numbers' text at every -precision, with and without -scientific, is C's %.*g / %.*e (Tcl's
+# format here): the recorders format with std::to_chars, which is specified as that text.
+wipe
+model BasicBuilder -ndm 1 -ndf 1
+node 1 0.0
+node 2 0.0
+fix 1 1
+uniaxialMaterial Elastic 1 3000.0
+element zeroLength 1 1 2 -mat 1 -dir 1
+timeSeries Linear 1
+pattern Plain 1 1 { load 2 -1.0 }
+foreach p {0 1 6 12 17 30 70} {
+  recorder Node -file $::outDir/rec_prec_$p.out -precision $p -time -node 2 -dof 1 disp
+  recorder Node -file $::outDir/rec_sci_$p.out -precision $p -scientific -time -node 2 -dof 1 disp
+}
+constraints Plain; numberer Plain; system UmfPack; test NormUnbalance 1e-12 5
+algorithm Newton; integrator LoadControl 0.7; analysis Static
+analyze 1
+remove recorders
+set u [nodeDisp 2 1]
+foreach p {0 1 6 12 17 30 70} {
+  foreach {kind fmt} {prec g sci e} {
+    set row [string trim [read [set ch [open $::outDir/rec_${kind}_$p.out]]]]; close $ch
+    set expected [format "%.*$fmt %.*$fmt" $p 0.7 $p $u]
+    assertTrue "-precision $p ($kind): '$row' is '$expected'" {$row eq $expected}
+  }
+}
 done
