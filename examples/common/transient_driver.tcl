@@ -14,10 +14,16 @@
 # iteration count, wrisees' stops at the last iteration; testIter counts them in both.
 proc stepNorms {} { lrange [testNorms] 0 [expr {[testIter] - 1}] }
 
+# Sub-steps of h up to target. The last one is h itself when what remains differs from h by
+# round-off only (0.732 − 0.7315 is 0.0005 − 5.5e-17): another Δt changes Newmark's coefficients,
+# and a low-rank run then factorises the linear part and solves its cached columns again for it
+# (docs/fe-core.md §5b) — for nothing, as the step after returns to the full Δt.
 proc runTransientReach {target h} {
   upvar 1 iters iters
   while {[getTime] < $target - 1e-9} {
-    if {[analyze 1 [expr {min($h, $target - [getTime])}]] != 0} { return -1 }
+    set step [expr {$target - [getTime]}]
+    if {$step > $h || abs($step - $h) <= 1e-9 * $h} { set step $h }
+    if {[analyze 1 $step] != 0} { return -1 }
     incr iters [testIter]
   }
   return 0

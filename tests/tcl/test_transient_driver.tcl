@@ -54,4 +54,24 @@ set r [runTransient 4 0.01 [file join $outDir driver_default.out] "driver (defau
 assertTrue "default: back to Newton after the retry ($::algorithms)" {$::algorithms eq {Newton NewtonLineSearch Newton}}
 expectError "driver: an unknown algorithm" {runTransient 1 0.01 [file join $outDir driver_bad.out] "driver" {} linesearch Linear} \
   "*runTransient: algorithm must be Newton or ModifiedNewton, got 'Linear'*"
+# A step that neither the algorithm nor the line search converges is sub-stepped (two halves);
+# the second half is the same Δt as the first (not the remaining 0.005 − 1e-18 s), so the
+# linear model is factorised for three Δt's in all (0.01, 0.005, 0.01 again), not four.
+oscillator
+algorithm Newton
+analysis Transient
+set ::algorithms {}
+set ::analyzeCalls 0
+set ::failCalls {3 4}
+proc analyze {args} {
+  incr ::analyzeCalls
+  if {$::analyzeCalls in $::failCalls} { return -3 }
+  return [realAnalyze {*}$args]
+}
+set f0 [dict get [analysisStats] factorizations]
+set r [runTransient 5 0.01 [file join $outDir driver_substep.out] "driver (sub-steps)" {}]
+assertTrue "sub-stepped: five steps, one sub-stepped ($r)" {[dict get $r done] == 5 && [dict get $r substepped] == 1 && [dict get $r failed] == 0}
+assertClose "sub-stepped: the time at the end" [getTime] 0.05 1e-12
+set nf [expr {[dict get [analysisStats] factorizations] - $f0}]
+assertTrue "sub-stepped: three Δt's factorised ($nf factorisations)" {$nf == 3}
 puts "ok: $::nChecks checks"
