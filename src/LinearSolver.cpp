@@ -6,8 +6,8 @@
 #include <atomic>
 #include <limits>
 #include <memory>
-#include <vector>
 #include <stdexcept>
+#include <vector>
 
 #include "wrisees/Error.h"
 #include "wrisees/WorkerPool.h"
