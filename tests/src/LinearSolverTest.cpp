@@ -59,12 +59,18 @@ bool sameBits(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
          std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
 }
 
+// A solver of the kind (null: the constant-SPD CHOLMOD one) holding A's factor.
+std::unique_ptr<LinearSolver> factorised(const SpMat& A, const char* systemName = nullptr) {
+  std::unique_ptr<LinearSolver> solver = systemName ? makeLinearSolver(systemName) : makeConstantSPDSolver();
+  solver->analyzePattern(A);
+  EXPECT_TRUE(solver->factorize(A));
+  return solver;
+}
+
 TEST(LinearSolver, ColumnsOnTheTeamAreTheOneThreadSolveBitForBit) {
   const int n = 3000;
   const SpMat A = spdMatrix(n, 7);
-  std::unique_ptr<LinearSolver> solver = makeConstantSPDSolver();
-  solver->analyzePattern(A);
-  ASSERT_TRUE(solver->factorize(A));
+  std::unique_ptr<LinearSolver> solver = factorised(A);
   const long runsBefore = WorkerPool::shared().sharedRuns();
   for (int k : {1, 2, 3, 4, 5, 6, 7, 8, 9, 12, 13, 48}) {
     const Eigen::MatrixXd B = randomColumns(n, k, 100 + k);
@@ -89,9 +95,7 @@ TEST(LinearSolver, ColumnsOnTheTeamAreTheOneThreadSolveBitForBit) {
 TEST(LinearSolver, CholmodGroupsColumnsByFour) {
   const int n = 3000;
   const SpMat A = spdMatrix(n, 7);
-  std::unique_ptr<LinearSolver> solver = makeConstantSPDSolver();
-  solver->analyzePattern(A);
-  ASSERT_TRUE(solver->factorize(A));
+  std::unique_ptr<LinearSolver> solver = factorised(A);
   const Eigen::MatrixXd B = randomColumns(n, 10, 5);
   Eigen::MatrixXd whole = B;
   solver->solveInPlace(whole);
@@ -108,9 +112,7 @@ TEST(LinearSolver, CholmodGroupsColumnsByFour) {
 TEST(LinearSolver, ColumnsOnTheTeamOfASolverWithoutItAreItsOwnSolve) {
   const int n = 400;
   const SpMat A = spdMatrix(n, 3);
-  std::unique_ptr<LinearSolver> solver = makeLinearSolver("UmfPack");
-  solver->analyzePattern(A);
-  ASSERT_TRUE(solver->factorize(A));
+  std::unique_ptr<LinearSolver> solver = factorised(A, "UmfPack");
   const Eigen::MatrixXd B = randomColumns(n, 5, 11);
   Eigen::MatrixXd one = B, team = B;
   solver->solveInPlace(one);
