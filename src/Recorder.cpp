@@ -48,14 +48,11 @@ void FileRecorder::append(double v) {
     line_.append(buf, static_cast<std::size_t>(end - buf));
     return;
   }
+  // More than 64 characters (a -precision of ~50 or more): printf's text, formatted straight
+  // into the line, never cut short.
   const char* fmt = out_.scientific ? "%.*e" : "%.*g";
-  const int n = std::snprintf(buf, sizeof buf, fmt, out_.precision, v);
+  const int n = std::snprintf(nullptr, 0, fmt, out_.precision, v);
   if (n < 0) throw InputError("recorder: cannot format a value for '" + out_.file + "'");
-  if (static_cast<std::size_t>(n) < sizeof buf) {
-    line_.append(buf, static_cast<std::size_t>(n));
-    return;
-  }
-  // A large -precision: format straight into the line, never cut a number short.
   const std::size_t at = line_.size();
   line_.resize(at + static_cast<std::size_t>(n) + 1);
   std::snprintf(&line_[at], static_cast<std::size_t>(n) + 1, fmt, out_.precision, v);

@@ -82,11 +82,11 @@ bool CapacitanceTree::factor(const Eigen::MatrixXd& G, int m) {
   // is the same on whichever thread, so the factors are bit for bit the one-thread ones.
   if (static_cast<int>(scratch_.size()) < pool.threads()) scratch_.resize(pool.threads());
   if (static_cast<int>(threadError_.size()) < pool.threads()) threadError_.resize(pool.threads());
+  // (Eigen's resize to the size a matrix has allocates nothing.)
   for (int t = 1; t < pool.threads(); ++t) {
-    LeafScratch& sc = scratch_[t];
-    if (sc.smat.rows() != smat_.rows()) sc.smat.resize(smat_.rows(), smat_.cols());
-    if (sc.xji.rows() != xji_.rows() || sc.xji.cols() != xji_.cols()) sc.xji.resize(xji_.rows(), xji_.cols());
-    if (sc.xij.rows() != xij_.rows() || sc.xij.cols() != xij_.cols()) sc.xij.resize(xij_.rows(), xij_.cols());
+    scratch_[t].smat.resize(smat_.rows(), smat_.cols());
+    scratch_[t].xji.resize(xji_.rows(), xji_.cols());
+    scratch_[t].xij.resize(xij_.rows(), xij_.cols());
   }
   char ok[2] = {0, 0};
   auto half = [&](int i, int t) {

@@ -156,15 +156,22 @@ proc recordRows {file} {
   set h [open $file]; set rows [split [string trim [read $h]] \n]; close $h
   return $rows
 }
-foreach f {wheel_force.out car_disp.out car_accel.out deck_accel.out} {
-  set a [recordRows $d/car1/$f]; set b [recordRows $dk/car1/$f]
-  set diff 0.0; set range 0.0
+# Two runs' records of one file, value columns only: rows of each, the largest difference, the
+# largest magnitude of the second run's values and the span (max − min) of the first's.
+proc compareRecords {fileA fileB} {
+  set a [recordRows $fileA]; set b [recordRows $fileB]
+  set diff 0.0; set maxAbs 0.0; set lo Inf; set hi -Inf
   foreach ra $a rb $b {
     foreach x [lrange $ra 1 end] y [lrange $rb 1 end] {
-      set diff [expr {max($diff, abs($x - $y))}]; set range [expr {max($range, abs($y))}]
+      set diff [expr {max($diff, abs($x - $y))}]; set maxAbs [expr {max($maxAbs, abs($y))}]
+      set lo [expr {min($lo, $x)}]; set hi [expr {max($hi, $x)}]
     }
   }
-  assertTrue "predictors: car 1 $f agrees ([llength $a] rows, $diff of $range)" {[llength $a] == 60 && [llength $a] == [llength $b] && $diff <= 1e-4 * $range}
+  return [dict create rowsA [llength $a] rowsB [llength $b] diff $diff maxAbs $maxAbs span [expr {$hi - $lo}]]
+}
+foreach f {wheel_force.out car_disp.out car_accel.out deck_accel.out} {
+  set cmp [compareRecords $d/car1/$f $dk/car1/$f]; dict with cmp {}
+  assertTrue "predictors: car 1 $f agrees ($rowsA rows, $diff of $maxAbs)" {$rowsA == 60 && $rowsA == $rowsB && $diff <= 1e-4 * $maxAbs}
 }
 # -algorithm ModifiedNewton (docs/vehicle.md §8): the tangent formed once a step, more
 # iterations, the same tolerance; its records within 1e-3 of their range of Newton's (measured
@@ -177,14 +184,8 @@ assertTrue "train.tcl -algorithm ModifiedNewton: named" {[string match "*algorit
 assertTrue "ModifiedNewton: one formation a step ($msg)" {[regexp {hierarchical formations ([0-9]+)} $msg -> formations] && $formations == 60}
 assertTrue "ModifiedNewton takes more iterations ($itModified against $itExtrapolated)" {$itModified > $itExtrapolated}
 foreach f {wheel_force.out car_disp.out car_accel.out deck_accel.out} {
-  set a [recordRows $d/car1/$f]; set b [recordRows $dm/car1/$f]
-  set diff 0.0; set lo Inf; set hi -Inf
-  foreach ra $a rb $b {
-    foreach x [lrange $ra 1 end] y [lrange $rb 1 end] {
-      set diff [expr {max($diff, abs($x - $y))}]; set lo [expr {min($lo, $x)}]; set hi [expr {max($hi, $x)}]
-    }
-  }
-  assertTrue "algorithms: car 1 $f agrees ([llength $a] rows, $diff of [expr {$hi - $lo}])" {[llength $a] == 60 && [llength $a] == [llength $b] && $diff <= 1e-3 * ($hi - $lo)}
+  set cmp [compareRecords $d/car1/$f $dm/car1/$f]; dict with cmp {}
+  assertTrue "algorithms: car 1 $f agrees ($rowsA rows, $diff of $span)" {$rowsA == 60 && $rowsA == $rowsB && $diff <= 1e-3 * $span}
 }
 foreach {opts expected} {
   {-predictor foo} "*-predictor must be kept or extrapolated, got 'foo'*"

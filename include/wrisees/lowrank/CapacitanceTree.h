@@ -91,7 +91,7 @@ class CapacitanceTree {
   bool factorNode(int node, int t, bool inTeam);
   /// A leaf's C and its LU; thread t's scratch; with shareBlocks (a call from outside the
   /// team) its blocks' products on the team.
-  bool factorLeaf(int node, int t = 0, bool shareBlocks = false);
+  bool factorLeaf(int node, int t, bool shareBlocks);
   /// An internal node's join of its factorised halves: X[I, I]'s LU, P, Q and Y of each half,
   /// S and its LU; onTeam (from outside the team): the two halves' P, Q, Y as two team calls.
   bool joinHalves(int node, int t, bool onTeam);
