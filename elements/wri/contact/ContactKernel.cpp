@@ -743,7 +743,8 @@ void ContactKernel::core(const SegmentGeometry& g, const Eigen::Matrix<TG, 18, 1
   for (int k = 0; k < np; ++k) {
     // No filter on e here: the normal approach delta = e cos(angle) is nearer zero than e when
     // e < 0, so a steep patch (a flange, cos 0.34) is within the first-touch continuation for
-    // e down to -kTouchMargin / cos; the search's floor keeps every such peak, and delta decides.
+    // e down to -kTouchMargin / cos; the search's floor keeps every such peak, and the law's
+    // approach (delta, less the shared-touch shift below) decides.
     // Patch position and lateral curvature from its region (docs/contact-theory.md §3.3).
     T sBar = sw[k], Bbar(0.0);
     bool regional = false;
@@ -764,8 +765,12 @@ void ContactKernel::core(const SegmentGeometry& g, const Eigen::Matrix<TG, 18, 1
     const Jet<T> h = wb.h;
     const T cg = 1.0 / sqrt(1.0 + h.f1 * h.f1);  // cos of the contact angle in the rail frame
     const T delta = e[k] * cg;                   // approach along the normal (CM: not the vertical overlap)
-    if (!(valueOf(delta) > -kTouchMargin)) continue;
-    const PatchGeometry<T> pg = patchGeometry(s_, Estar_, p, m, cR, sR, wb.x, uw, h, cg, F, regional, Bbar, delta);
+    // A small share of a peak in a shared region starts its continuation lower, so that a patch
+    // born inside the region starts from zero force (docs/contact-theory.md §3.2).
+    const T shift = sharedTouchShift(e[k], gPeak[k]);
+    const T lawDelta = valueOf(shift) > 0.0 ? T(delta - shift) : delta;
+    if (!(valueOf(lawDelta) > -kTouchMargin)) continue;
+    const PatchGeometry<T> pg = patchGeometry(s_, Estar_, p, m, cR, sR, wb.x, uw, h, cg, F, regional, Bbar, lawDelta);
     const V3<T> &P = pg.P, &nv = pg.nv;
     const T& rr = pg.rr;
     const NormalForce<T>& nf = pg.nf;

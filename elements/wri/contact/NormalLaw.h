@@ -32,6 +32,22 @@ T touchContinuedPower(const T& delta, double d0 = kTouchApproach) {
   return (9.0 / 16.0) / std::sqrt(d0) * t * t;
 }
 
+/// How far a patch's first-touch continuation is moved down when its peak shares an overlap
+/// region (docs/contact-theory.md §3.2, "Patches born inside an overlap region"): phi kTouchMargin
+/// with phi = (1 - e/g)(1 - e/d0)^2 for a share 0 <= e < d0 of a peak g > 0 of the overlap, else 0.
+/// A peak born inside a region (or merging into its valley) has e -> 0 while g > 0: phi -> 1 and
+/// its force starts from zero instead of the continuation's C psi(0); a peak that shares nothing
+/// (e = g) and every share of d0 or more are left exactly as they were. Both factors are
+/// continuous in the shares (§3.1), so phi is too wherever g > 0.
+template <class T>
+T sharedTouchShift(const T& e, const T& g, double d0 = kTouchApproach) {
+  const double ev = valueOf(e), gv = valueOf(g);
+  if (!(gv > 0.0) || !(ev < d0) || !(ev < gv)) return T(0.0);
+  const T eShare = ev > 0.0 ? e : T(0.0);
+  const T fade = 1.0 - eShare / d0;
+  return (1.0 - eShare / g) * fade * fade * (d0 / 3.0);
+}
+
 template <class T>
 struct NormalForce {
   T N, a, b;  ///< force and semi-axes along x (rolling) and lateral

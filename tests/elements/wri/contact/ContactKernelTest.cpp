@@ -370,41 +370,83 @@ TEST(ContactKernel, CTSAgreesNearPatchMergeAndFirstTouch) {
   EXPECT_GE(touch, 40);
 }
 
+namespace {
+
+/// One kernel state of a replay file (data/states/*.txt): tag, then `eleResponse $tag state`.
+struct ReplayState {
+  int tag = 0;
+  ContactSetup setup;
+  SegmentGeometry g;
+  Vec18 u, v;
+};
+
+/// The states of a replay file; a left wheel's tag ends in 1 (both fixtures' elements).
+std::vector<ReplayState> readReplay(const std::string& name) {
+  std::ifstream in(std::string(WRISEES_DATA_DIR) + "/states/" + name);
+  EXPECT_TRUE(in.good()) << name;
+  std::vector<ReplayState> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ss(line);
+    ReplayState r;
+    ss >> r.tag;
+    std::vector<double> x;
+    for (double d; ss >> d;) x.push_back(d);
+    EXPECT_EQ(x.size(), 1u + 9u + 36u + 2u) << name;
+    if (x.size() != 48u) break;
+    r.setup = s1002Setup(r.tag % 10 == 1 ? +1 : -1);
+    r.setup.E = 2.06e11;
+    r.setup.nu = 0.296;
+    r.setup.railOffset = x[47];
+    r.g.xStation = x[0];
+    r.g.wheel = {x[1], x[2], x[3]};
+    r.g.railI = {x[4], x[5], x[6]};
+    r.g.railJ = {x[7], x[8], x[9]};
+    r.g.rolling = x[46] != 0.0;
+    for (int i = 0; i < 18; ++i) {
+      r.u[i] = x[10 + i];
+      r.v[i] = x[28 + i];
+    }
+    out.push_back(r);
+  }
+  return out;
+}
+
+/// Steps of R along the straight path a + (b - a) t, t in [0, 1], n steps: how many exceed 3x
+/// the exact tangent's prediction at either end of the step (+ 1e-6 N of round-off).
+int unexplainedSteps(const ContactKernel& k, const SegmentGeometry& g, const Vec18& a, const Vec18& b,
+                     const Vec18& v, int n, double* worst = nullptr) {
+  int bad = 0;
+  const Vec18 du = (b - a) / n;
+  ContactTangent t0, t1;
+  ContactResult r0 = k.evaluate(g, a, v, TangentMode::CTS, t0);
+  for (int i = 1; i <= n; ++i) {
+    const ContactResult r1 = k.evaluate(g, a + i * du, v, TangentMode::CTS, t1);
+    const double d = (r1.R - r0.R).norm(), pred = std::max((t0.K * du).norm(), (t1.K * du).norm());
+    if (worst) *worst = std::max(*worst, d / (pred + 1e-6));
+    if (d > 3 * pred + 1e-6) ++bad;
+    r0 = r1;
+    t0 = t1;
+  }
+  return bad;
+}
+
+}  // namespace
+
 TEST(ContactKernel, ReplayOfTheWheelsetsHardestFlangeStep) {
   // data/states/wheelset_flange_t1849.txt: the states of both wheels before and after the
   // step of the wheelset regression that needs the most Newton iterations. At each: the CTS
   // agrees with central differences, and 50 random straight paths through it (1 um / 1 urad
   // steps) have no step above 10x its neighbours that the exact tangent does not explain.
-  std::ifstream in(std::string(WRISEES_DATA_DIR) + "/states/wheelset_flange_t1849.txt");
-  ASSERT_TRUE(in.good());
-  std::string line;
   int states = 0;
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> U(-1, 1);
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream ss(line);
-    int tag;
-    ss >> tag;
-    std::vector<double> x;
-    for (double d; ss >> d;) x.push_back(d);
-    ASSERT_EQ(x.size(), 1u + 9u + 36u + 2u);
-    ContactSetup s = s1002Setup(tag == 90011 ? +1 : -1);
-    s.E = 2.06e11;
-    s.nu = 0.296;
-    s.railOffset = x[47];
-    const ContactKernel k(s);
-    SegmentGeometry g;
-    g.xStation = x[0];
-    g.wheel = {x[1], x[2], x[3]};
-    g.railI = {x[4], x[5], x[6]};
-    g.railJ = {x[7], x[8], x[9]};
-    g.rolling = x[46] != 0.0;
-    Vec18 u, v;
-    for (int i = 0; i < 18; ++i) {
-      u[i] = x[10 + i];
-      v[i] = x[28 + i];
-    }
+  for (const ReplayState& rs : readReplay("wheelset_flange_t1849.txt")) {
+    const ContactKernel k(rs.setup);
+    const SegmentGeometry& g = rs.g;
+    const Vec18 &u = rs.u, &v = rs.v;
+    const int tag = rs.tag;
     const ContactResult r = k.evaluate(g, u, v);
     ASSERT_GT(r.nPatches, 0);
     ++states;
@@ -439,6 +481,47 @@ TEST(ContactKernel, ReplayOfTheWheelsetsHardestFlangeStep) {
     EXPECT_EQ(jumps, 0) << "element " << tag;
   }
   EXPECT_EQ(states, 4);
+}
+
+
+TEST(ContactKernel, PatchBornInsideAnOverlapRegionStartsFromZeroForce) {
+  // data/states/train8_second_patch_t0732.txt: one wheel of the eight-car train in two Newton
+  // iterates 1e-9 m apart; in the first a peak of the overlap has just been born inside the
+  // main patch's region (its share e ~ 1e-13 m), in the second it has merged into its valley.
+  // docs/contact-theory.md §3.2: such a patch starts from zero force, so R is continuous along
+  // the path between them (before the shared-touch shift it jumped by the first-touch
+  // continuation's 24.8 N there and Newton two-cycled). The CTS holds at both ends.
+  const std::vector<ReplayState> st = readReplay("train8_second_patch_t0732.txt");
+  ASSERT_EQ(st.size(), 2u);
+  const ContactKernel k(st[0].setup);
+  const ContactResult born = k.evaluate(st[0].g, st[0].u, st[0].v), merged = k.evaluate(st[1].g, st[1].u, st[1].v);
+  ASSERT_EQ(born.nPatches, 2);
+  EXPECT_EQ(merged.nPatches, 1);
+  const PatchInfo& small = born.patch[1];
+  EXPECT_LT(small.sharedPenetration, 1e-12);
+  EXPECT_GT(small.penetration, 1e-5);  // its peak is deep in the overlap: not a first touch
+  EXPECT_LT(small.N, 1e-6);
+  // Back along the path the share grows, and the patch's force with it from zero; the CTS
+  // (the shift's AD included) agrees with central differences there. (At the two states
+  // themselves, 1e-9 m from the fold where the peak is born, every central difference straddles
+  // the fold and meets the CTS only to ~1e-6.)
+  double lastN = 0.0;
+  int inShift = 0;
+  for (double t : {-10.0, -100.0, -1000.0, -3000.0, -10000.0}) {
+    const Vec18 u = st[0].u + t * (st[1].u - st[0].u);
+    const ContactResult r = k.evaluate(st[0].g, u, st[0].v);
+    ASSERT_EQ(r.nPatches, 2) << "t " << t;
+    EXPECT_GT(r.patch[1].N, lastN) << "t " << t;
+    lastN = r.patch[1].N;
+    inShift += r.patch[1].sharedPenetration < kTouchApproach;
+    EXPECT_LT(ctsError(k, st[0].g, u, st[0].v, 1e-3 * r.patch[0].normalApproach), 1e-6) << "t " << t;
+  }
+  EXPECT_GE(inShift, 3);  // the shift's range (shares below kTouchApproach) is checked
+  double worst = 0;
+  EXPECT_EQ(unexplainedSteps(k, st[0].g, st[0].u, st[1].u, st[0].v, 400, &worst), 0) << "worst " << worst;
+  // The region's total normal force is continuous through the merge: the two patches' sum
+  // before equals the one patch after, to the change the path makes (~1.4 N over it).
+  EXPECT_NEAR(born.patch[0].N + born.patch[1].N, merged.patch[0].N, 20.0);
 }
 
 namespace {
