@@ -43,7 +43,7 @@ template <class T>
 T sharedTouchShift(const T& e, const T& g, double d0 = kTouchApproach) {
   const double ev = valueOf(e), gv = valueOf(g);
   if (!(gv > 0.0) || !(ev < d0) || !(ev < gv)) return T(0.0);
-  const T eShare = ev > 0.0 ? e : T(0.0);
+  const T eShare = ev >= 0.0 ? e : T(0.0);
   const T fade = 1.0 - eShare / d0;
   return (1.0 - eShare / g) * fade * fade * (d0 / 3.0);
 }
