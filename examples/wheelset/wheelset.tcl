@@ -12,7 +12,7 @@
 #          with auto: the prefix the trained networks are written to;
 #          otherwise a prefix for BPTS sample files recorded at every iteration
 # options  more WRI options for both wheels, e.g. "-fallback 25" (BP) or
-#          "-trainAfter 1000 -train {-inputs 37}" (auto)
+#          "-trainAfter 1000 -train {-inputs 37}" (auto); "-mu 0.25" replaces the example's 0.3
 # systemOptions  options of the transient's `system SparseGeneral`, e.g. -fullFactor to
 #          refactorise the whole matrix every iteration instead of the low-rank update
 #          (docs/fe-core.md §5b; same iterates, for comparison); "-numberer Plain" in the
@@ -88,6 +88,9 @@ node 102 $x0 [expr {-$yw}] $zw -mass 407.7 407.7 407.7 0.0 0.0 0.0
 geomTransf Linear 90 0 0 1
 element elasticBeamColumn 90001 100 101 0.0314 2.06e11 7.9e10 1.57e-4 7.85e-5 7.85e-5 90
 element elasticBeamColumn 90002 100 102 0.0314 2.06e11 7.9e10 1.57e-4 7.85e-5 7.85e-5 90
+# The friction coefficient is the example's (0.3) unless options give their own -mu (the
+# element refuses an option given twice).
+set mu [takeOption more -mu 0.3]
 proc extraOptions {side} {
   global tangent extra more
   set o $more
@@ -95,9 +98,9 @@ proc extraOptions {side} {
   if {$tangent eq "BP" || $tangent eq "auto"} { return [list -bp $extra.$side {*}$o] }
   return [list -record $extra.$side {*}$o]
 }
-element WRI 90011 101 -rail {*}$leftRail -v $V -side left -r0 $r0 -E 2.06e11 -nu 0.296 -mu 0.3 \
+element WRI 90011 101 -rail {*}$leftRail -v $V -side left -r0 $r0 -E 2.06e11 -nu 0.296 -mu $mu \
     -creep polach -tangent $tangent {*}[extraOptions left]
-element WRI 90012 102 -rail {*}$rightRail -v $V -side right -r0 $r0 -E 2.06e11 -nu 0.296 -mu 0.3 \
+element WRI 90012 102 -rail {*}$rightRail -v $V -side right -r0 $r0 -E 2.06e11 -nu 0.296 -mu $mu \
     -creep polach -tangent $tangent {*}[extraOptions right]
 fix 100 1 0 0 0 0 0
 
