@@ -28,6 +28,8 @@
 #             iterations a step instead of ~2.1 and about a third less time a step at 30 m/s,
 #             but the records ~10× farther from the converged solution at the same 0.1 N
 #             tolerance (Newton's last correction overshoots it; docs/vehicle.md §8)
+#   -tolerance 0.1  the unbalance norm [N] that ends a step's iterations (test NormUnbalance;
+#             0.1 as ml95.tcl and the paper)
 source [file join [file dirname [info script]] .. common vehicle.tcl]
 source [file join [file dirname [info script]] .. bridge seven_span_model.tcl]
 source [file join [file dirname [info script]] .. common transient_driver.tcl]
@@ -57,7 +59,7 @@ if {[regexp {^whole:(.*)$} $nSteps -> wholeSteps]} {
 set coupler [expr {$argc > 6 ? [lindex $argv 6] : ""}]
 set opts [expr {$argc > 7 ? [lindex $argv 7] : {}}]
 if {[llength $opts] % 2} { trainFail "options must be option/value pairs, got '$opts'" }
-array set o {-predictor extrapolated -algorithm Newton}
+array set o {-predictor extrapolated -algorithm Newton -tolerance 0.1}
 set given {}
 foreach {k val} $opts {
   if {![info exists o($k)]} { trainFail "unknown option '$k' (expected one of [join [lsort [array names o]] {, }])" }
@@ -67,6 +69,7 @@ foreach {k val} $opts {
 }
 if {$o(-predictor) ni {kept extrapolated}} { trainFail "-predictor must be kept or extrapolated, got '$o(-predictor)'" }
 if {$o(-algorithm) ni {Newton ModifiedNewton}} { trainFail "-algorithm must be Newton or ModifiedNewton, got '$o(-algorithm)'" }
+if {![isFiniteNumber $o(-tolerance)] || $o(-tolerance) <= 0} { trainFail "-tolerance must be a positive number of N, got '$o(-tolerance)'" }
 set v [readVehicle $vehicle]   ;# a bad file fails here, before anything is built
 if {$coupler ne ""} { set coupler [checkCoupler $coupler] }
 if {$outDir eq ""} { set outDir "results/train_${cars}_[expr {int($speed)}]_$tangent" }
@@ -97,7 +100,7 @@ set wri [list -v $speed -E 2.06e11 -nu 0.296 -mu $mu -creep polach -tangent $tan
 set train [buildTrain [lrepeat $cars $vehicle] $x0 $zRail [list $leftRail $rightRail] $wri {} $coupler]
 set allWri {}; set allCentres {}
 foreach car $train { lappend allWri {*}[dict get $car wri]; lappend allCentres {*}[dict get $car centres] }
-puts "train: $cars cars[expr {$coupler eq "" ? "" : " coupled"}], [llength $allCentres] wheelsets, [llength $allWri] WRI elements, [llength [getNodeTags]] nodes, V = $speed m/s, $nSteps steps, Newmark predictor $o(-predictor), algorithm $o(-algorithm)"
+puts "train: $cars cars[expr {$coupler eq "" ? "" : " coupled"}], [llength $allCentres] wheelsets, [llength $allWri] WRI elements, [llength [getNodeTags]] nodes, V = $speed m/s, $nSteps steps, Newmark predictor $o(-predictor), algorithm $o(-algorithm), tolerance $o(-tolerance) N"
 
 # --- static stage: gravity, 1 mm lateral misalignment of every wheelset, yaw held ---
 # (a vehicle of plane vertical holds its wheelsets laterally: no misalignment, docs/vehicle.md §7)
@@ -139,7 +142,7 @@ foreach car $train {
   recorder Node -file $d/deck_accel.out -precision 10 -time -node {*}$midNodes -dof 3 accel
 }
 constraints Transformation; numberer RCM; system SparseGeneral
-test NormUnbalance 0.1 20; algorithm $o(-algorithm); integrator Newmark 0.5 0.25 -predictor $o(-predictor)
+test NormUnbalance $o(-tolerance) 20; algorithm $o(-algorithm); integrator Newmark 0.5 0.25 -predictor $o(-predictor)
 analysis Transient
 set result [runTransient $nSteps $dt $outDir/unbalance_norms.out "train ($tangent, $cars cars, $speed m/s)" $allWri linesearch $o(-algorithm)]
 dict with result {}
@@ -148,7 +151,7 @@ set st [analysisStats]
 puts "train ($tangent): $done steps, $iters iterations, [format %.2f [expr {double($iters)/max(1,$done)}]] per step, $retries steps retried with a line search, $substepped sub-stepped, wall time [format %.1f $wall] s ([format %.1f [expr {1e3 * $wall / max(1,$done)}]] ms a step)[expr {$failed ? " -- step $failed did not converge" : ""}]"
 puts "train: time in element state [format %.2f [dict get $st elementSeconds]] s, residual [format %.2f [dict get $st residualSeconds]] s, tangent + factorisation [format %.2f [dict get $st tangentSeconds]] s, solves [format %.2f [dict get $st solveSeconds]] s, commit + recorders [format %.2f [dict get $st commitSeconds]] s; capacitance order [dict get $st capacitanceSize], hierarchical formations [dict get $st hierarchicalFormations]"
 # the run's summary, last (the safety report reads a car folder's as "the run reached its end")
-set summary [dict create cars $cars tangent $tangent predictor $o(-predictor) algorithm $o(-algorithm) speed $speed steps $done requested $nSteps iterations $iters \
+set summary [dict create cars $cars tangent $tangent predictor $o(-predictor) algorithm $o(-algorithm) tolerance $o(-tolerance) speed $speed steps $done requested $nSteps iterations $iters \
     retries $retries substepped $substepped failedStep $failed wall $wall \
     elementSeconds [dict get $st elementSeconds] residualSeconds [dict get $st residualSeconds] \
     tangentSeconds [dict get $st tangentSeconds] solveSeconds [dict get $st solveSeconds] \

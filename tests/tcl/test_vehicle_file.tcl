@@ -187,10 +187,30 @@ foreach f {wheel_force.out car_disp.out car_accel.out deck_accel.out} {
   set cmp [compareRecords $d/car1/$f $dm/car1/$f]; dict with cmp {}
   assertTrue "algorithms: car 1 $f agrees ($rowsA rows, $diff of $span)" {$rowsA == 60 && $rowsA == $rowsB && $diff <= 1e-3 * $span}
 }
+# -tolerance (the NormUnbalance norm that ends a step): against a run converged to 1e-4 N,
+# ModifiedNewton at 0.01 N lands closer than at the default 0.1 N, and closer than Newton at 0.1 N
+# (docs/vehicle.md §8: the eight cars over 1100 steps, 2-4x closer in every record)
+set dr $::outDir/train2_reference
+set dt2 $::outDir/train2_modified_tight
+foreach {dir opts} [list $dr {-tolerance 1e-4} $dt2 {-algorithm ModifiedNewton -tolerance 0.01}] {
+  file delete -force $dir
+  set rc [catch {exec $exe [file join .. .. examples vehicle train.tcl] 2 30 CTS 60 $dir "" "" $opts 2>@1} msg]
+  assertTrue "train.tcl $opts: runs ($msg)" {$rc == 0 && [regexp {train \(CTS\): 60 steps, [0-9]+ iterations, [0-9.]+ per step, 0 steps retried} $msg]}
+  assertTrue "train.tcl $opts: the tolerance is named" {[string match "*tolerance [lindex $opts end] N*" $msg]}
+}
+foreach f {wheel_force.out deck_accel.out car_accel.out} {
+  set off {}
+  foreach dir [list $d $dm $dt2] { set cmp [compareRecords $dr/car1/$f $dir/car1/$f]; lappend off [dict get $cmp diff] }
+  lassign $off offNewton offModified offTight
+  assertTrue "tolerance: car 1 $f, ModifiedNewton at 0.01 N closer to the converged run than at 0.1 N ($offTight against $offModified)" {$offTight < $offModified}
+  assertTrue "tolerance: car 1 $f, ModifiedNewton at 0.01 N at least as close as Newton at 0.1 N ($offTight against $offNewton)" {$offTight <= $offNewton}
+}
 foreach {opts expected} {
   {-predictor foo} "*-predictor must be kept or extrapolated, got 'foo'*"
+  {-tolerance 0} "*-tolerance must be a positive number of N, got '0'*"
+  {-tolerance abc} "*-tolerance must be a positive number of N, got 'abc'*"
   {-algorithm KrylovNewton} "*-algorithm must be Newton or ModifiedNewton, got 'KrylovNewton'*"
-  {-pred kept} "*unknown option '-pred' (expected one of -algorithm, -predictor)*"
+  {-pred kept} "*unknown option '-pred' (expected one of -algorithm, -predictor, -tolerance)*"
   {-predictor} "*options must be option/value pairs*"
   {-predictor kept -predictor kept} "*-predictor is given twice*"
 } {
