@@ -47,6 +47,12 @@ KalkerTable::KalkerTable(double nu) : nu_(nu) {
     c_[r][2] = interpNu(kC23[r], nu);
     c_[r][3] = interpNu(kC33[r], nu);
   }
+  for (int side = 0; side < 2; ++side) {
+    double C11, C22, C23;
+    asymptotes(0.1, side == 0, nu, C11, C22, C23);
+    const std::array<double, 4>& row = c_[side == 0 ? 0 : kRows - 1];
+    join_[side] = {row[0] / C11, row[1] / C22, row[2] / C23};
+  }
 }
 
 }  // namespace wri

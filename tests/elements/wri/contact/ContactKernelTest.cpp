@@ -434,6 +434,29 @@ int unexplainedSteps(const ContactKernel& k, const SegmentGeometry& g, const Vec
 
 }  // namespace
 
+TEST(ContactKernel, SlenderPatchCrossingTheKalkerTablesEndIsContinuous) {
+  // data/states/train8_kalker_join_t7414.txt: a wheel of the eight-car train whose second patch
+  // has a/b = 0.1 (to 1e-7), where the Kalker coefficients hand over from the table to the
+  // asymptotes (docs/contact-theory.md §4). Before they were joined its creep force moved by
+  // 0.25 N between states 2.5e-11 m apart and Newton two-cycled at 0.33 N; now R along the
+  // vertical through the state, and along random directions, is explained by the tangent.
+  const std::vector<ReplayState> st = readReplay("train8_kalker_join_t7414.txt");
+  ASSERT_EQ(st.size(), 1u);
+  const ContactKernel k(st[0].setup);
+  const ContactResult r = k.evaluate(st[0].g, st[0].u, st[0].v);
+  ASSERT_EQ(r.nPatches, 2);
+  EXPECT_NEAR(r.patch[1].a / r.patch[1].b, 0.1, 1e-6);
+  Vec18 d = Vec18::Zero();
+  d[2] = 2e-9;
+  EXPECT_EQ(unexplainedSteps(k, st[0].g, st[0].u - d, st[0].u + d, st[0].v, 160), 0);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> U(-1, 1);
+  for (int path = 0; path < 20; ++path) {
+    for (int i = 0; i < 18; ++i) d[i] = 2e-9 * U(rng);
+    EXPECT_EQ(unexplainedSteps(k, st[0].g, st[0].u - d, st[0].u + d, st[0].v, 40), 0) << "path " << path;
+  }
+}
+
 TEST(ContactKernel, ReplayOfTheWheelsetsHardestFlangeStep) {
   // data/states/wheelset_flange_t1849.txt: the states of both wheels before and after the
   // step of the wheelset regression that needs the most Newton iterations. At each: the CTS

@@ -39,6 +39,28 @@ TEST(Kalker, TablePointsAndPoissonInterpolation) {
   }
 }
 
+TEST(Kalker, AsymptotesJoinTheTableWithoutAJump) {
+  // docs/contact-theory.md §4: below min(a/b, b/a) = 0.1 Kalker's slender-ellipse asymptotes,
+  // scaled to meet the table there (a force that jumps by a few per cent where a patch's a/b
+  // crosses 0.1 stalled Newton in the eight-car train) and Kalker's own as the ratio -> 0.
+  for (double nu : {0.0, 0.25, 0.28, 0.296, 0.5}) {
+    KalkerTable t(nu);
+    for (bool slenderAlong : {false, true}) {  // a/b < 0.1, and b/a < 0.1
+      auto at = [&](double g) { return slenderAlong ? t.at(1.0, g) : t.at(g, 1.0); };
+      const auto in = at(0.1), out = at(0.1 * (1 - 1e-12));
+      EXPECT_NEAR(out.C11, in.C11, 1e-9 * in.C11) << "nu " << nu << " side " << slenderAlong;
+      EXPECT_NEAR(out.C22, in.C22, 1e-9 * in.C22) << "nu " << nu << " side " << slenderAlong;
+      EXPECT_NEAR(out.C23, in.C23, 1e-9 * in.C23) << "nu " << nu << " side " << slenderAlong;
+      EXPECT_NEAR(out.C33, in.C33, 1e-9 * in.C33);
+    }
+    // a/b -> 0: C11 -> pi^2 / (4 (1 - nu)), C22 -> pi^2 / 4 (Kalker's limits for a thin strip
+    // rolling across its length), within the fading join's g / 0.1 share of the table's offset
+    const auto thin = t.at(1e-5, 1.0);
+    EXPECT_NEAR(thin.C11, M_PI * M_PI / (4 * (1 - nu)), 1e-3 * thin.C11);
+    EXPECT_NEAR(thin.C22, M_PI * M_PI / 4, 1e-3 * thin.C22);
+  }
+}
+
 TEST(Polach, KalkerSlopeSaturationMonotone) {
   KalkerTable t(0.28);
   const double a = 6e-3, b = 4e-3, G = 8.2e10, mu = 0.3, Q = 1e5;
