@@ -29,7 +29,9 @@
 #             but the records ~10× farther from the converged solution at the same 0.1 N
 #             tolerance (Newton's last correction overshoots it; docs/vehicle.md §8)
 #   -tolerance 0.1  the unbalance norm [N] that ends a step's iterations (test NormUnbalance;
-#             0.1 as ml95.tcl and the paper)
+#             0.1 as ml95.tcl and the paper); "-algorithm ModifiedNewton -tolerance 0.01" lands
+#             closer to the converged steps than the default and takes ~0.7x its time over a
+#             whole crossing at 30 m/s (docs/vehicle.md §8)
 source [file join [file dirname [info script]] .. common vehicle.tcl]
 source [file join [file dirname [info script]] .. bridge seven_span_model.tcl]
 source [file join [file dirname [info script]] .. common transient_driver.tcl]
