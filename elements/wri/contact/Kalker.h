@@ -25,8 +25,8 @@ class KalkerTable {
   static constexpr int kRows = 19;
 
  private:
-  /// Kalker's slender-ellipse asymptotes at g = min(a/b, b/a) < 0.1, a <= b (C11, C22, C23;
-  /// C33 is held at the end row).
+  /// Kalker's slender-ellipse asymptotes C11, C22, C23 at g = min(a/b, b/a) < 0.1; aAlongSmaller:
+  /// a <= b, so g = a/b (C33 is held at the end row).
   template <class T>
   static void asymptotes(const T& g, bool aAlongSmaller, double nu, T& C11, T& C22, T& C23);
 
