@@ -58,9 +58,6 @@ void KalkerTable::asymptotes(const T& g, bool aAlongSmaller, double nu, T& C11, 
 
 template <class T>
 KalkerCoefficients<T> KalkerTable::at(const T& a, const T& b) const {
-  using std::log;
-  using std::pow;
-  using std::sqrt;
   KalkerCoefficients<T> k;
   const double a0 = valueOf(a), b0 = valueOf(b);
   const double g0 = a0 <= b0 ? a0 / b0 : b0 / a0;
