@@ -235,7 +235,9 @@ class LowRankSystem : public SystemStrategy {
   bool hierarchical_ = false;      ///< more elements than one leaf holds: order and split
   std::vector<int> order_;         ///< nonlinear_ indices along the bridge (J and blocks follow it)
   std::vector<double> orderKey_;
-  /// order_ along the largest component's levels (one end of the bridge to the other).
+  /// Per equation: its node's position along the largest component's principal axis (§5f).
+  std::vector<double> eqPosition_;
+  /// order_ along the largest component's principal axis (one end of the bridge to the other).
   void orderElements();
   CapacitanceTree tree_{factors_, graph_};
   std::vector<int> gatheredSeps_;  ///< the separators whose X rows and columns the tree holds

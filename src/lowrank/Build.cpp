@@ -2,6 +2,7 @@
 // linear factor A_lin and the cached columns Z = A_lin^-1 E (docs/fe-core.md §5b).
 #include "wrisees/LowRankSystem.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -100,6 +101,31 @@ void LowRankSystem::orderAlongGraph(Domain& d, const DofMap& map, bool manyEleme
     for (int eq = 0; eq < neq_; ++eq)
       owner[eq] = static_cast<int>(std::lower_bound(sorted.begin(), sorted.end(), tags[eq]) - sorted.begin());
     graph_.build(linear_.matrix(), owner);
+    // Positions along the bridge for the elements' order (§5f, "Order along the bridge"): the
+    // projection of each equation's node on the principal axis of the largest component's
+    // nodes. Not the graph's levels: those fold back along every branch that leaves the bridge
+    // on the far side of the level structure's root (the two rails of an approach are joined
+    // only through the deck), which put a left wheel and the right wheel of its axle at the
+    // two ends of the order there and doubled the separators.
+    const int main = graph_.largestComponent();
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+    int count = 0;
+    std::vector<Eigen::Vector3d> crd(neq_);
+    for (int eq = 0; eq < neq_; ++eq) {
+      crd[eq] = d.node(tags[eq])->crd();
+      if (graph_.component(eq) != main) continue;
+      mean += crd[eq];
+      ++count;
+    }
+    if (count > 0) mean /= count;
+    for (int eq = 0; eq < neq_; ++eq)
+      if (graph_.component(eq) == main) scatter += (crd[eq] - mean) * (crd[eq] - mean).transpose();
+    // The eigenvector of the largest eigenvalue (Eigen sorts them increasingly).
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(scatter);
+    const Eigen::Vector3d axis = eig.eigenvectors().col(2);
+    eqPosition_.resize(neq_);
+    for (int eq = 0; eq < neq_; ++eq) eqPosition_[eq] = axis.dot(crd[eq] - mean);
   }
   order_.resize(nNonlinear);
   for (int i = 0; i < nNonlinear; ++i) order_[i] = i;

@@ -98,8 +98,8 @@ void LowRankSystem::prepareBlocks(double c1, double c2, double c3, TangentKind k
 }
 
 void LowRankSystem::orderElements() {
-  // Along the level structure of the largest component (the bridge and its track): the mean
-  // level of an element's active equations there; elements with none go last, in their order.
+  // Along the largest component (the bridge and its track): the mean position of an element's
+  // active equations there on its principal axis; elements with none go last, in their order.
   const int nNonlinear = static_cast<int>(nonlinear_.size());
   const int main = graph_.largestComponent();
   for (int i = 0; i < nNonlinear; ++i) {
@@ -107,7 +107,7 @@ void LowRankSystem::orderElements() {
     int count = 0;
     for (const Term& t : nonlinear_[i].active())
       if (graph_.component(t.eq) == main) {
-        sum += graph_.level(t.eq);
+        sum += eqPosition_[t.eq];
         ++count;
       }
     orderKey_[i] = count > 0 ? sum / count : std::numeric_limits<double>::infinity();
