@@ -214,10 +214,11 @@ void cmdIntegrator(Session& s, Args& a) {
           a.fail("-form " + f + " is not supported; only the displacement form D");
       } else if (a.accept("-predictor")) {
         // wrisees only (docs/fe-core.md §4): where Newton starts each step
-        const std::string p = a.str("-predictor (kept or extrapolated)");
+        const std::string p = a.str("-predictor (kept, extrapolated or averaged)");
         if (p == "kept") pred = Newmark::Predictor::Kept;
         else if (p == "extrapolated") pred = Newmark::Predictor::Extrapolated;
-        else a.fail("-predictor: expected kept (U of the last step, as OpenSees) or extrapolated, got '" + p + "'");
+        else if (p == "averaged") pred = Newmark::Predictor::Averaged;
+        else a.fail("-predictor: expected kept (U of the last step, as OpenSees), extrapolated or averaged, got '" + p + "'");
       } else {
         break;
       }

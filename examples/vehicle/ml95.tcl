@@ -30,8 +30,9 @@
 #   -irregularity prefix  rail irregularity files prefix.left and prefix.right (rows x z y in m,
 #                         e.g. from trackIrregularity; docs/irregularity.md), covering every
 #                         station of the run
-#   -predictor kept       Newmark's predictor: kept (U of the last step, as OpenSees) or
-#                         extrapolated (docs/fe-core.md §4; same converged steps, fewer iterations)
+#   -predictor kept       Newmark's predictor: kept (U of the last step, as OpenSees),
+#                         extrapolated or averaged (docs/fe-core.md §4; same converged steps,
+#                         fewer iterations)
 #   -ySecondary 1.0       lateral semi-spacing of the secondary spring-dampers [m]
 #   -opsSystem WRIUmfPack  in OpenSees (WRI.so, docs/opensees-plugin.md): the transient's system
 #   -railElement 0.6      rail element length [m], 0.2 to 2.0: also the fastener spacing (one per
@@ -155,7 +156,7 @@ if {$tangent eq "BP"} {
 if {$o(-record) ne "" && $tangent in {BP auto}} {
   ml95Fail "-record needs a reference tangent (CTS or perturb), not $tangent"
 }
-if {$o(-predictor) ni {kept extrapolated}} { ml95Fail "-predictor must be kept or extrapolated, got '$o(-predictor)'" }
+if {$o(-predictor) ni {kept extrapolated averaged}} { ml95Fail "-predictor must be kept, extrapolated or averaged, got '$o(-predictor)'" }
 set inOpenSees [expr {[info commands analysisStats] eq ""}]
 if {$inOpenSees && $o(-predictor) ne "kept"} { ml95Fail "-predictor $o(-predictor) is wrisees' (OpenSees' Newmark keeps U)" }
 if {$o(-irregularity) ne ""} {

@@ -23,7 +23,7 @@
 #             U_n + dt V_n, ~2.1 iterations a step instead of ~5.9, the same converged steps to
 #             the 0.1 N tolerance; docs/fe-core.md §4, docs/vehicle.md §8); kept is OpenSees'
 #             own (U of the last step), which examples/vehicle/ml95.tcl keeps for the paper's
-#             protocol
+#             protocol; averaged adds dt^2 (A_n + A_{n-1}) / 4 (~0.8x the iterations again)
 #   -algorithm Newton  (default) or ModifiedNewton: the tangent formed once a step, ~3.2
 #             iterations a step instead of ~2.1 and about a third less time a step at 30 m/s,
 #             but the records ~10× farther from the converged solution at the same 0.1 N
@@ -69,7 +69,7 @@ foreach {k val} $opts {
   lappend given $k
   set o($k) $val
 }
-if {$o(-predictor) ni {kept extrapolated}} { trainFail "-predictor must be kept or extrapolated, got '$o(-predictor)'" }
+if {$o(-predictor) ni {kept extrapolated averaged}} { trainFail "-predictor must be kept, extrapolated or averaged, got '$o(-predictor)'" }
 if {$o(-algorithm) ni {Newton ModifiedNewton}} { trainFail "-algorithm must be Newton or ModifiedNewton, got '$o(-algorithm)'" }
 if {![isFiniteNumber $o(-tolerance)] || $o(-tolerance) <= 0} { trainFail "-tolerance must be a positive number of N, got '$o(-tolerance)'" }
 set v [readVehicle $vehicle]   ;# a bad file fails here, before anything is built

@@ -48,7 +48,12 @@ class Newmark : public Integrator {
   /// Where Newton starts a step: U of the last step (OpenSees), or U extrapolated with the last
   /// step's velocity, U + dt V (docs/fe-core.md §4). Same converged steps; the second starts
   /// closer to them when the motion is smooth.
-  enum class Predictor { Kept, Extrapolated };
+  /// Averaged: U + dt V + dt^2 (A_n + A_{n-1}) / 4 — the second-order (Adams-Bashforth)
+  /// extrapolation of U through the last two committed steps (docs/fe-core.md §4): the mean
+  /// of two accelerations cancels the step-to-step alternation of the stiff contact modes that
+  /// makes U + dt V + dt^2 A / 2 land far off. Without two committed steps of this dt before it,
+  /// the extrapolated predictor.
+  enum class Predictor { Kept, Extrapolated, Averaged };
   Newmark(double gamma, double beta, Predictor p = Predictor::Kept);
   bool isTransient() const override { return true; }
   void newStep(AnalysisModel& m, double dt) override;
@@ -59,6 +64,10 @@ class Newmark : public Integrator {
  private:
   double gamma_, beta_;
   Predictor predictor_;
+  // Averaged: the committed accelerations of the last two committed states and their times.
+  Eigen::VectorXd aLast_, aBefore_;
+  double tLast_ = 0.0, tBefore_ = 0.0;
+  int committedSeen_ = 0;
 };
 
 }  // namespace wrisees

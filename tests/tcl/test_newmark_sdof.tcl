@@ -43,9 +43,10 @@ proc model1 {mode {predictor kept}} {
   analysis Transient
 }
 
-# The predictor (wrisees: -predictor kept, OpenSees', or extrapolated, U + dt V) only changes
-# where Newton starts: on this linear model both give the recurrence's steps.
-foreach predictor {kept extrapolated} {
+# The predictor (wrisees: -predictor kept, OpenSees', extrapolated, U + dt V, or averaged,
+# U + dt V + dt^2 (A_n + A_{n-1}) / 4) only changes where Newton starts: on this linear model
+# each gives the recurrence's steps.
+foreach predictor {kept extrapolated averaged} {
   foreach mode {dashpot alphaM betaK} {
     model1 $mode $predictor
     set ref [recurrence $m $c $k]
@@ -56,7 +57,7 @@ foreach predictor {kept extrapolated} {
   }
 }
 expectError "bad predictor" {integrator Newmark 0.5 0.25 -predictor linear} \
-    "*-predictor: expected kept (U of the last step, as OpenSees) or extrapolated, got 'linear'*"
+    "*-predictor: expected kept (U of the last step, as OpenSees), extrapolated or averaged, got 'linear'*"
 # Exact undamped ramp response u = P/k (t - sin(w t)/w); Newmark's period error (w dt)^2/12.
 model1 undamped
 set w [expr {sqrt($k/$m)}]
