@@ -112,7 +112,7 @@ foreach {what args pattern} {
   "missing profile file" {30 CTS 10 x {-profiles {/no/wheel /no/rail}}} "*-profiles: cannot read '/no/wheel'*"
   "run past the bridge" {50 CTS 5000} "*past the bridge end*at most*steps*"
   "-bp with the CTS" {30 CTS 10 x {-bp net}} "*-bp is for tangent BP or auto, not CTS*"
-  "bad predictor" {30 CTS 10 x {-predictor linear}} "*-predictor must be kept or extrapolated, got 'linear'*"
+  "bad predictor" {30 CTS 10 x {-predictor linear}} "*-predictor must be kept, extrapolated or averaged, got 'linear'*"
 } {
   incr ::nChecks
   if {[catch {runExample {*}$args} msg] == 0} { error "FAIL $what: no error (output '$msg')" }

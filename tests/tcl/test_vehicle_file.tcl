@@ -206,7 +206,7 @@ foreach f {wheel_force.out deck_accel.out car_accel.out} {
   assertTrue "tolerance: car 1 $f, ModifiedNewton at 0.01 N at least as close as Newton at 0.1 N ($offTight against $offNewton)" {$offTight <= $offNewton}
 }
 foreach {opts expected} {
-  {-predictor foo} "*-predictor must be kept or extrapolated, got 'foo'*"
+  {-predictor foo} "*-predictor must be kept, extrapolated or averaged, got 'foo'*"
   {-tolerance 0} "*-tolerance must be a positive number of N, got '0'*"
   {-tolerance abc} "*-tolerance must be a positive number of N, got 'abc'*"
   {-algorithm KrylovNewton} "*-algorithm must be Newton or ModifiedNewton, got 'KrylovNewton'*"
