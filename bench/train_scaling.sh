@@ -6,8 +6,9 @@
 # ratio to N times one car's.
 # One run of this script gives the comparable figures (the machines are noisy).
 #
-# The example's default predictor is the extrapolated one; options (train.tcl's eighth argument)
-# e.g. "-predictor kept" for OpenSees' own.
+# The example's defaults (ModifiedNewton -reformRatio 0.3, 0.01 N, the averaged predictor, since
+# 2026-12-25); options (train.tcl's eighth argument) e.g. "-algorithm Newton -tolerance 0.1
+# -predictor extrapolated" for the earlier ones, "-predictor kept" for OpenSees' predictor.
 #
 #   bench/train_scaling.sh ?wrisees=build/wrisees? ?steps=100? ?outDir=results/train_scaling? ?options?
 set -uo pipefail

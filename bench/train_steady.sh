@@ -6,7 +6,9 @@
 # first gather of ~1 200 columns of A_lin⁻¹ — and the first N1 steps, in which each wheel still
 # meets rail nodes whose columns were never solved (until it reaches where the wheel ahead of it
 # started; ~10 m between an ML95 car's bogies). Each algorithm (train.tcl's -algorithm) in turn,
-# `repeats` times alternately; every figure and the median are printed.
+# `repeats` times alternately; every figure and the median are printed. Newton runs as the
+# example's defaults were until 2026-12-25 (0.1 N, the extrapolated predictor), ModifiedNewton
+# with the example's defaults now (-reformRatio 0.3, 0.01 N, the averaged predictor).
 #
 #   bench/train_steady.sh ?wrisees=build/wrisees? ?cars=8? ?speed=30? ?N1=400? ?N2=800? ?repeats=3? ?outDir?
 set -uo pipefail
@@ -23,7 +25,9 @@ out=${7:-results/train_steady}
 mkdir -p "$out"
 wallOf() {  # algorithm steps -> the transient's wall time (s) from train.tcl's summary line
   local log="$out/train_$1_$2.log"
-  "$exe" "$root/examples/vehicle/train.tcl" "$cars" "$speed" CTS "whole:$2" "$out/run" "" "" "-algorithm $1" > "$log" 2>&1 ||
+  local opts="-algorithm $1"
+  [ "$1" = Newton ] && opts="-algorithm Newton -tolerance 0.1 -predictor extrapolated"
+  "$exe" "$root/examples/vehicle/train.tcl" "$cars" "$speed" CTS "whole:$2" "$out/run" "" "" "$opts" > "$log" 2>&1 ||
     { echo "train_steady: $1, $2 steps failed ($log)" >&2; exit 1; }
   local w
   w=$(sed -n 's/^train (CTS): .* wall time \([0-9.]*\) s .*/\1/p' "$log" | tail -1)

@@ -52,7 +52,15 @@ int NewtonAlgorithm::solveStep(AnalysisModel& m, Integrator& in, ConvergenceTest
   do {
     bool form = true;
     if (factorOnce_ && factored_) form = false;
-    if (modified_ && iter > 0) form = false;
+    if (modified_ && iter > 0) {
+      form = false;
+      // -reformRatio: the last iteration contracted too slowly for the kept tangent to pay.
+      const std::vector<double>& r = test->norms();
+      if (reformRatio_ > 0.0 && r.size() >= 2 && r[r.size() - 1] > reformRatio_ * r[r.size() - 2]) {
+        form = true;
+        ++reformations_;
+      }
+    }
     if (modified_ && tangent_ == Tangent::Initial && factored_) form = false;
     if (form) {
       TangentKind kind = TangentKind::Current;

@@ -127,15 +127,23 @@ std::unique_ptr<Algorithm> parseAlgorithm(Args& a) {
   if (type == "Newton" || type == "ModifiedNewton") {
     auto t = NewtonAlgorithm::Tangent::Current;
     bool once = false;
+    double reform = 0.0;
     while (a.more()) {
       std::string f = a.str("option");
       if (f == "-initial") t = NewtonAlgorithm::Tangent::Initial;
       else if (f == "-initialThenCurrent" && type == "Newton") t = NewtonAlgorithm::Tangent::InitialThenCurrent;
       else if (f == "-factorOnce" || f == "-factoronce") once = true;
       else if (f == "-secant") a.fail("-secant is not supported");
-      else a.fail("unknown option '" + f + "'");
+      else if (f == "-reformRatio" && type == "ModifiedNewton") {
+        // wrisees only (docs/fe-core.md §5, "ModifiedNewton -reformRatio")
+        reform = a.number("-reformRatio (a ratio of successive norms in (0, 1))");
+        if (!(reform > 0.0 && reform < 1.0))
+          a.fail("-reformRatio: expected a ratio of successive norms in (0, 1), got " + std::to_string(reform));
+      } else a.fail("unknown option '" + f + "'");
     }
-    return std::make_unique<NewtonAlgorithm>(t, type == "ModifiedNewton", once);
+    if (reform > 0.0 && (t != NewtonAlgorithm::Tangent::Current || once))
+      a.fail("-reformRatio re-forms the current tangent: it cannot be combined with -initial or -factorOnce");
+    return std::make_unique<NewtonAlgorithm>(t, type == "ModifiedNewton", once, reform);
   }
   if (type == "KrylovNewton") {
     bool iterInit = false, incrInit = false;

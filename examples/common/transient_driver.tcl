@@ -5,7 +5,8 @@
 # runTransient nSteps dt normsFile label wriTags ?retry? ?algorithm? -> dict done iters retries substepped failed wall
 #   retry substep skips the line search (OpenSees' line searches differ from wrisees' after
 #   their first trial, docs/opensees-plugin.md §7: pure Newton gives the same iterates in both)
-#   algorithm  the run's own (default Newton), set again after a line-search retry (until
+#   algorithm  the run's own (default Newton; a list: the command's words, e.g. {ModifiedNewton
+#   -reformRatio 0.1}), set again after a line-search retry (until
 #   2026-12-25 the retry left every run on Newton, whatever the script had chosen)
 #   normsFile gets one line per step: time and the unbalance norm of every iteration (the last
 #   try's for a retried step); recorders write sub-step times too. At a failure the WRI
@@ -31,7 +32,7 @@ proc runTransientReach {target h} {
 
 proc runTransient {nSteps dt normsFile label wriTags {retry linesearch} {algorithm Newton}} {
   if {$retry ni {linesearch substep}} { error "runTransient: retry must be linesearch or substep, got '$retry'" }
-  if {$algorithm ni {Newton ModifiedNewton}} { error "runTransient: algorithm must be Newton or ModifiedNewton, got '$algorithm'" }
+  if {[lindex $algorithm 0] ni {Newton ModifiedNewton}} { error "runTransient: algorithm must be Newton or ModifiedNewton (with its options), got '$algorithm'" }
   set fn [open $normsFile w]
   set iters 0; set failed 0; set retries 0; set substepped 0
   set t0 [clock milliseconds]
@@ -51,7 +52,7 @@ proc runTransient {nSteps dt normsFile label wriTags {retry linesearch} {algorit
       incr retries
       algorithm NewtonLineSearch
       set rc [analyze 1 $dt]
-      algorithm $algorithm
+      algorithm {*}$algorithm
     }
     if {$rc == 0} {
       set n [stepNorms]

@@ -19,19 +19,23 @@
 # coupler   default none; {k {kx ky kz} c {cx cy cz} h height}: spring-dampers between
 #           consecutive car bodies (buildTrain, docs/vehicle.md §6)
 # options   option/value pairs:
-#   -predictor extrapolated  Newmark's predictor (default extrapolated: Newton starts from
-#             U_n + dt V_n, ~2.1 iterations a step instead of ~5.9, the same converged steps to
-#             the 0.1 N tolerance; docs/fe-core.md §4, docs/vehicle.md §8); kept is OpenSees'
-#             own (U of the last step), which examples/vehicle/ml95.tcl keeps for the paper's
-#             protocol; averaged adds dt^2 (A_n + A_{n-1}) / 4 (~0.8x the iterations again)
-#   -algorithm Newton  (default) or ModifiedNewton: the tangent formed once a step, ~3.2
-#             iterations a step instead of ~2.1 and about a third less time a step at 30 m/s,
-#             but the records ~10× farther from the converged solution at the same 0.1 N
-#             tolerance (Newton's last correction overshoots it; docs/vehicle.md §8)
-#   -tolerance 0.1  the unbalance norm [N] that ends a step's iterations (test NormUnbalance;
-#             0.1 as ml95.tcl and the paper); "-algorithm ModifiedNewton -tolerance 0.01" lands
-#             closer to the converged steps than the default and takes ~0.7x its time over a
-#             whole crossing at 30 m/s (docs/vehicle.md §8)
+#   The defaults (since 2026-12-25, docs/vehicle.md §8): ModifiedNewton with -reformRatio 0.3,
+#   tolerance 0.01 N, the averaged predictor — closer to the converged steps than Newton at the
+#   paper's 0.1 N and ~0.6x its time over a whole crossing. For the earlier defaults give
+#   "-algorithm Newton -tolerance 0.1 -predictor extrapolated".
+#   -predictor averaged  Newmark's predictor (docs/fe-core.md §4): averaged (U_n + dt V_n +
+#             dt^2 (A_n + A_{n-1})/4), extrapolated (U_n + dt V_n) or kept (OpenSees' own, U of
+#             the last step, which examples/vehicle/ml95.tcl keeps for the paper's protocol);
+#             the same converged steps from different starts: ~2.9 / 3.8 / 10 iterations a step
+#             with the default algorithm
+#   -algorithm ModifiedNewton  (default: the tangent formed once a step, and again within it
+#             after an iteration that contracts by less than -reformRatio) or Newton (a tangent
+#             every iteration)
+#   -reformRatio 0.3  ModifiedNewton's (algorithm ModifiedNewton -reformRatio, docs/fe-core.md
+#             §5); 0: never within a step (at 50 m/s one step in ~50 then needs the line-search
+#             retry)
+#   -tolerance 0.01  the unbalance norm [N] that ends a step's iterations (test NormUnbalance;
+#             ml95.tcl and the paper use 0.1)
 source [file join [file dirname [info script]] .. common vehicle.tcl]
 source [file join [file dirname [info script]] .. bridge seven_span_model.tcl]
 source [file join [file dirname [info script]] .. common transient_driver.tcl]
@@ -61,7 +65,7 @@ if {[regexp {^whole:(.*)$} $nSteps -> wholeSteps]} {
 set coupler [expr {$argc > 6 ? [lindex $argv 6] : ""}]
 set opts [expr {$argc > 7 ? [lindex $argv 7] : {}}]
 if {[llength $opts] % 2} { trainFail "options must be option/value pairs, got '$opts'" }
-array set o {-predictor extrapolated -algorithm Newton -tolerance 0.1}
+array set o {-predictor averaged -algorithm ModifiedNewton -tolerance 0.01 -reformRatio 0.3}
 set given {}
 foreach {k val} $opts {
   if {![info exists o($k)]} { trainFail "unknown option '$k' (expected one of [join [lsort [array names o]] {, }])" }
@@ -72,6 +76,12 @@ foreach {k val} $opts {
 if {$o(-predictor) ni {kept extrapolated averaged}} { trainFail "-predictor must be kept, extrapolated or averaged, got '$o(-predictor)'" }
 if {$o(-algorithm) ni {Newton ModifiedNewton}} { trainFail "-algorithm must be Newton or ModifiedNewton, got '$o(-algorithm)'" }
 if {![isFiniteNumber $o(-tolerance)] || $o(-tolerance) <= 0} { trainFail "-tolerance must be a positive number of N, got '$o(-tolerance)'" }
+if {![isFiniteNumber $o(-reformRatio)] || $o(-reformRatio) < 0 || $o(-reformRatio) >= 1} { trainFail "-reformRatio must be a ratio in \[0, 1) (0: off), got '$o(-reformRatio)'" }
+if {$o(-algorithm) ne "ModifiedNewton"} {
+  if {"-reformRatio" in $given} { trainFail "-reformRatio is ModifiedNewton's (give -algorithm ModifiedNewton)" }
+  set o(-reformRatio) 0
+}
+set algorithmWords [expr {$o(-reformRatio) > 0 ? [list ModifiedNewton -reformRatio $o(-reformRatio)] : [list $o(-algorithm)]}]
 set v [readVehicle $vehicle]   ;# a bad file fails here, before anything is built
 if {$coupler ne ""} { set coupler [checkCoupler $coupler] }
 if {$outDir eq ""} { set outDir "results/train_${cars}_[expr {int($speed)}]_$tangent" }
@@ -102,7 +112,7 @@ set wri [list -v $speed -E 2.06e11 -nu 0.296 -mu $mu -creep polach -tangent $tan
 set train [buildTrain [lrepeat $cars $vehicle] $x0 $zRail [list $leftRail $rightRail] $wri {} $coupler]
 set allWri {}; set allCentres {}
 foreach car $train { lappend allWri {*}[dict get $car wri]; lappend allCentres {*}[dict get $car centres] }
-puts "train: $cars cars[expr {$coupler eq "" ? "" : " coupled"}], [llength $allCentres] wheelsets, [llength $allWri] WRI elements, [llength [getNodeTags]] nodes, V = $speed m/s, $nSteps steps, Newmark predictor $o(-predictor), algorithm $o(-algorithm), tolerance $o(-tolerance) N"
+puts "train: $cars cars[expr {$coupler eq "" ? "" : " coupled"}], [llength $allCentres] wheelsets, [llength $allWri] WRI elements, [llength [getNodeTags]] nodes, V = $speed m/s, $nSteps steps, Newmark predictor $o(-predictor), algorithm $algorithmWords, tolerance $o(-tolerance) N"
 
 # --- static stage: gravity, 1 mm lateral misalignment of every wheelset, yaw held ---
 # (a vehicle of plane vertical holds its wheelsets laterally: no misalignment, docs/vehicle.md §7)
@@ -144,9 +154,9 @@ foreach car $train {
   recorder Node -file $d/deck_accel.out -precision 10 -time -node {*}$midNodes -dof 3 accel
 }
 constraints Transformation; numberer RCM; system SparseGeneral
-test NormUnbalance $o(-tolerance) 20; algorithm $o(-algorithm); integrator Newmark 0.5 0.25 -predictor $o(-predictor)
+test NormUnbalance $o(-tolerance) 20; algorithm {*}$algorithmWords; integrator Newmark 0.5 0.25 -predictor $o(-predictor)
 analysis Transient
-set result [runTransient $nSteps $dt $outDir/unbalance_norms.out "train ($tangent, $cars cars, $speed m/s)" $allWri linesearch $o(-algorithm)]
+set result [runTransient $nSteps $dt $outDir/unbalance_norms.out "train ($tangent, $cars cars, $speed m/s)" $allWri linesearch $algorithmWords]
 dict with result {}
 remove recorders
 set st [analysisStats]

@@ -39,15 +39,22 @@ class LinearAlgorithm : public Algorithm {
 class NewtonAlgorithm : public Algorithm {
  public:
   enum class Tangent { Current, Initial, InitialThenCurrent };
-  NewtonAlgorithm(Tangent t, bool modified, bool factorOnce)
-      : tangent_(t), modified_(modified), factorOnce_(factorOnce) {}
+  /// reformRatio > 0 (ModifiedNewton, wrisees only): the tangent is formed again within a step
+  /// after an iteration whose test norm fell by less than that factor from the one before
+  /// (docs/fe-core.md §5): the modified iteration while it contracts fast, Newton where it does not.
+  NewtonAlgorithm(Tangent t, bool modified, bool factorOnce, double reformRatio = 0.0)
+      : tangent_(t), modified_(modified), factorOnce_(factorOnce), reformRatio_(reformRatio) {}
   int solveStep(AnalysisModel& m, Integrator& in, ConvergenceTest* test) override;
   void reset() override { factored_ = false; }
+  /// Tangents formed again within a step by reformRatio (summed over the run).
+  long reformations() const { return reformations_; }
 
  private:
   Tangent tangent_;
   bool modified_, factorOnce_;
+  double reformRatio_;
   bool factored_ = false;
+  long reformations_ = 0;
 };
 
 /// Newton with Krylov subspace acceleration (Carlson & Miller, as OpenSees'

@@ -29,17 +29,18 @@ proc analyze {args} {
   return [realAnalyze {*}$args]
 }
 proc algorithm {args} {
-  lappend ::algorithms [lindex $args 0]
+  lappend ::algorithms $args
   return [realAlgorithm {*}$args]
 }
 
-foreach alg {ModifiedNewton Newton} {
+# The run's algorithm may carry options (a list of the command's words): they come back too.
+foreach alg {ModifiedNewton Newton {ModifiedNewton -reformRatio 0.3}} {
   oscillator
   set ::analyzeCalls 0
   set ::algorithms {}
-  algorithm $alg
+  algorithm {*}$alg
   analysis Transient
-  set f [file join $outDir driver_$alg.out]
+  set f [file join $outDir driver_[join $alg _].out]
   set r [runTransient 5 0.01 $f "driver ($alg)" {} linesearch $alg]
   assertTrue "$alg: five steps, one retried ($r)" {[dict get $r done] == 5 && [dict get $r retries] == 1 && [dict get $r failed] == 0}
   assertTrue "$alg: the retry's line search, then the run's own algorithm ($::algorithms)" {$::algorithms eq [list $alg NewtonLineSearch $alg]}
@@ -53,7 +54,7 @@ analysis Transient
 set r [runTransient 4 0.01 [file join $outDir driver_default.out] "driver (default)" {}]
 assertTrue "default: back to Newton after the retry ($::algorithms)" {$::algorithms eq {Newton NewtonLineSearch Newton}}
 expectError "driver: an unknown algorithm" {runTransient 1 0.01 [file join $outDir driver_bad.out] "driver" {} linesearch Linear} \
-  "*runTransient: algorithm must be Newton or ModifiedNewton, got 'Linear'*"
+  "*runTransient: algorithm must be Newton or ModifiedNewton (with its options), got 'Linear'*"
 # A step that neither the algorithm nor the line search converges is sub-stepped (two halves);
 # the second half is the same Δt as the first (not the remaining 0.005 − 1e-18 s), so the
 # linear model is factorised for three Δt's in all (0.01, 0.005, 0.01 again), not four.

@@ -142,16 +142,33 @@ foreach k {1 2} {
   set rc [catch {exec $exe [file join .. .. examples vehicle safety_report.tcl] $d/car$k "car $k" 0.5 2>@1} msg]
   assertTrue "train.tcl: car $k's safety report ($msg)" {$rc == 0 && [file exists $d/car$k/safety.md] && ![string match *INCOMPLETE* $msg]}
 }
-# the example's default predictor is the extrapolated one (docs/vehicle.md §8); OpenSees' kept
-# predictor converges to the same steps (the 0.1 N tolerance: every record within 1e-4 of its
-# range; measured 1e-6 to 4e-6) in more iterations
-assertTrue "train.tcl: the predictor is named" {[string match "*Newmark predictor extrapolated*" $trainMsg]}
-regexp {train \(CTS\): 60 steps, ([0-9]+) iterations} $trainMsg -> itExtrapolated
+# The example's defaults (docs/vehicle.md §8, since 2026-12-25): ModifiedNewton -reformRatio 0.3,
+# 0.01 N, the averaged predictor. The earlier ones (Newton, 0.1 N, extrapolated) are the
+# reference for the comparisons below.
+assertTrue "train.tcl: the defaults are named" {[string match "*Newmark predictor averaged, algorithm ModifiedNewton -reformRatio 0.3, tolerance 0.01 N*" $trainMsg]}
+regexp {train \(CTS\): 60 steps, ([0-9]+) iterations} $trainMsg -> itDefault
+proc trainRun {dir opts} {
+  global exe
+  file delete -force $dir
+  set rc [catch {exec $exe [file join .. .. examples vehicle train.tcl] 2 30 CTS 60 $dir "" "" $opts 2>@1} msg]
+  assertTrue "train.tcl $opts: runs, no retry ($msg)" {$rc == 0 && [regexp {train \(CTS\): 60 steps, [0-9]+ iterations, [0-9.]+ per step, 0 steps retried} $msg]}
+  return $msg
+}
+set newton {-algorithm Newton -tolerance 0.1}
+set dn $::outDir/train2_newton
+set msg [trainRun $dn [concat $newton -predictor extrapolated]]
+regexp {train \(CTS\): 60 steps, ([0-9]+) iterations} $msg -> itExtrapolated
+assertTrue "train.tcl Newton: a formation every iteration" {[regexp {hierarchical formations ([0-9]+)} $msg -> f] && $f == $itExtrapolated + 0}
+# OpenSees' kept predictor converges to the same steps (the 0.1 N tolerance: every record
+# within 1e-4 of its range; measured 1e-6 to 4e-6) in more iterations
 set dk $::outDir/train2_kept
-file delete -force $dk
-set rc [catch {exec $exe [file join .. .. examples vehicle train.tcl] 2 30 CTS 60 $dk "" "" {-predictor kept} 2>@1} msg]
-assertTrue "train.tcl -predictor kept: runs ($msg)" {$rc == 0 && [regexp {train \(CTS\): 60 steps, ([0-9]+) iterations} $msg -> itKept]}
+set msg [trainRun $dk [concat $newton -predictor kept]]
+regexp {train \(CTS\): 60 steps, ([0-9]+) iterations} $msg -> itKept
 assertTrue "the extrapolated predictor takes fewer iterations ($itExtrapolated against $itKept)" {$itExtrapolated < 0.6 * $itKept}
+set da $::outDir/train2_averaged
+set msg [trainRun $da [concat $newton -predictor averaged]]
+regexp {train \(CTS\): 60 steps, ([0-9]+) iterations} $msg -> itAveraged
+assertTrue "the averaged predictor takes fewer iterations still ($itAveraged against $itExtrapolated)" {$itAveraged < $itExtrapolated}
 proc recordRows {file} {
   set h [open $file]; set rows [split [string trim [read $h]] \n]; close $h
   return $rows
@@ -170,47 +187,53 @@ proc compareRecords {fileA fileB} {
   return [dict create rowsA [llength $a] rowsB [llength $b] diff $diff maxAbs $maxAbs span [expr {$hi - $lo}]]
 }
 foreach f {wheel_force.out car_disp.out car_accel.out deck_accel.out} {
-  set cmp [compareRecords $d/car1/$f $dk/car1/$f]; dict with cmp {}
-  assertTrue "predictors: car 1 $f agrees ($rowsA rows, $diff of $maxAbs)" {$rowsA == 60 && $rowsA == $rowsB && $diff <= 1e-4 * $maxAbs}
+  foreach other [list $dk $da] {
+    set cmp [compareRecords $dn/car1/$f $other/car1/$f]; dict with cmp {}
+    assertTrue "predictors: car 1 $f agrees ([file tail $other], $rowsA rows, $diff of $maxAbs)" {$rowsA == 60 && $rowsA == $rowsB && $diff <= 1e-4 * $maxAbs}
+  }
 }
-# -algorithm ModifiedNewton (docs/vehicle.md §8): the tangent formed once a step, more
-# iterations, the same tolerance; its records within 1e-3 of their range of Newton's (measured
-# here 2e-6 to 5e-5; Newton's own last correction lands ~10× closer to the converged steps)
+# -algorithm ModifiedNewton -reformRatio 0 (docs/vehicle.md §8): the tangent formed once a step,
+# more iterations, the same tolerance; its records within 1e-3 of their range of Newton's
+# (measured here 2e-6 to 5e-5; Newton's own last correction lands ~10× closer to the converged
+# steps)
 set dm $::outDir/train2_modified
-file delete -force $dm
-set rc [catch {exec $exe [file join .. .. examples vehicle train.tcl] 2 30 CTS 60 $dm "" "" {-algorithm ModifiedNewton} 2>@1} msg]
-assertTrue "train.tcl -algorithm ModifiedNewton: runs ($msg)" {$rc == 0 && [regexp {train \(CTS\): 60 steps, ([0-9]+) iterations, [0-9.]+ per step, 0 steps retried} $msg -> itModified]}
-assertTrue "train.tcl -algorithm ModifiedNewton: named" {[string match "*algorithm ModifiedNewton*" $msg]}
+set msg [trainRun $dm {-algorithm ModifiedNewton -reformRatio 0 -tolerance 0.1 -predictor extrapolated}]
+regexp {train \(CTS\): 60 steps, ([0-9]+) iterations} $msg -> itModified
+assertTrue "train.tcl -algorithm ModifiedNewton: named" {[string match "*algorithm ModifiedNewton, tolerance 0.1 N*" $msg]}
 assertTrue "ModifiedNewton: one formation a step ($msg)" {[regexp {hierarchical formations ([0-9]+)} $msg -> formations] && $formations == 60}
 assertTrue "ModifiedNewton takes more iterations ($itModified against $itExtrapolated)" {$itModified > $itExtrapolated}
 foreach f {wheel_force.out car_disp.out car_accel.out deck_accel.out} {
-  set cmp [compareRecords $d/car1/$f $dm/car1/$f]; dict with cmp {}
+  set cmp [compareRecords $dn/car1/$f $dm/car1/$f]; dict with cmp {}
   assertTrue "algorithms: car 1 $f agrees ($rowsA rows, $diff of $span)" {$rowsA == 60 && $rowsA == $rowsB && $diff <= 1e-3 * $span}
 }
+# The default's re-formations: more than one formation a step only where an iteration contracts
+# by less than 0.3 (none or few in these 60 steps at 30 m/s)
+assertTrue "default: about one formation a step ($trainMsg)" {[regexp {hierarchical formations ([0-9]+)} $trainMsg -> f] && $f >= 60 && $f < 90}
 # -tolerance (the NormUnbalance norm that ends a step): against a run converged to 1e-4 N,
-# ModifiedNewton at 0.01 N lands closer than at the default 0.1 N, and closer than Newton at 0.1 N
-# (docs/vehicle.md §8: the eight cars over 1100 steps, 2-4x closer in every record)
+# ModifiedNewton at 0.01 N lands closer than at 0.1 N, and closer than Newton at 0.1 N, and so
+# does the default (docs/vehicle.md §8: the eight cars over 1100 steps, 2-4x closer in every record)
 set dr $::outDir/train2_reference
 set dt2 $::outDir/train2_modified_tight
-foreach {dir opts} [list $dr {-tolerance 1e-4} $dt2 {-algorithm ModifiedNewton -tolerance 0.01}] {
-  file delete -force $dir
-  set rc [catch {exec $exe [file join .. .. examples vehicle train.tcl] 2 30 CTS 60 $dir "" "" $opts 2>@1} msg]
-  assertTrue "train.tcl $opts: runs ($msg)" {$rc == 0 && [regexp {train \(CTS\): 60 steps, [0-9]+ iterations, [0-9.]+ per step, 0 steps retried} $msg]}
-  assertTrue "train.tcl $opts: the tolerance is named" {[string match "*tolerance [lindex $opts end] N*" $msg]}
+foreach {dir opts} [list $dr {-algorithm Newton -tolerance 1e-4} $dt2 {-algorithm ModifiedNewton -reformRatio 0 -tolerance 0.01 -predictor extrapolated}] {
+  set msg [trainRun $dir $opts]
+  assertTrue "train.tcl $opts: the tolerance is named" {[string match "*tolerance [lindex $opts end-2] N*" $msg] || [string match "*tolerance [lindex $opts end] N*" $msg]}
 }
 foreach f {wheel_force.out deck_accel.out car_accel.out} {
   set off {}
-  foreach dir [list $d $dm $dt2] { set cmp [compareRecords $dr/car1/$f $dir/car1/$f]; lappend off [dict get $cmp diff] }
-  lassign $off offNewton offModified offTight
+  foreach dir [list $dn $dm $dt2 $d] { set cmp [compareRecords $dr/car1/$f $dir/car1/$f]; lappend off [dict get $cmp diff] }
+  lassign $off offNewton offModified offTight offDefault
   assertTrue "tolerance: car 1 $f, ModifiedNewton at 0.01 N closer to the converged run than at 0.1 N ($offTight against $offModified)" {$offTight < $offModified}
   assertTrue "tolerance: car 1 $f, ModifiedNewton at 0.01 N at least as close as Newton at 0.1 N ($offTight against $offNewton)" {$offTight <= $offNewton}
+  assertTrue "tolerance: car 1 $f, the default at least as close as Newton at 0.1 N ($offDefault against $offNewton)" {$offDefault <= $offNewton}
 }
 foreach {opts expected} {
   {-predictor foo} "*-predictor must be kept, extrapolated or averaged, got 'foo'*"
+  {-reformRatio 1} "*-reformRatio must be a ratio in ?0, 1) (0: off), got '1'*"
+  {-algorithm Newton -reformRatio 0.3} "*-reformRatio is ModifiedNewton's*"
   {-tolerance 0} "*-tolerance must be a positive number of N, got '0'*"
   {-tolerance abc} "*-tolerance must be a positive number of N, got 'abc'*"
   {-algorithm KrylovNewton} "*-algorithm must be Newton or ModifiedNewton, got 'KrylovNewton'*"
-  {-pred kept} "*unknown option '-pred' (expected one of -algorithm, -predictor, -tolerance)*"
+  {-pred kept} "*unknown option '-pred' (expected one of -algorithm, -predictor, -reformRatio, -tolerance)*"
   {-predictor} "*options must be option/value pairs*"
   {-predictor kept -predictor kept} "*-predictor is given twice*"
 } {
