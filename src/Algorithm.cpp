@@ -56,10 +56,7 @@ int NewtonAlgorithm::solveStep(AnalysisModel& m, Integrator& in, ConvergenceTest
       form = false;
       // -reformRatio: the last iteration contracted too slowly for the kept tangent to pay.
       const std::vector<double>& r = test->norms();
-      if (reformRatio_ > 0.0 && r.size() >= 2 && r[r.size() - 1] > reformRatio_ * r[r.size() - 2]) {
-        form = true;
-        ++reformations_;
-      }
+      if (reformRatio_ > 0.0 && r.size() >= 2 && r[r.size() - 1] > reformRatio_ * r[r.size() - 2]) form = true;
     }
     if (modified_ && tangent_ == Tangent::Initial && factored_) form = false;
     if (form) {

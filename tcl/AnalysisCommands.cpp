@@ -138,7 +138,7 @@ std::unique_ptr<Algorithm> parseAlgorithm(Args& a) {
         // wrisees only (docs/fe-core.md §5, "ModifiedNewton -reformRatio")
         reform = a.number("-reformRatio (a ratio of successive norms in (0, 1))");
         if (!(reform > 0.0 && reform < 1.0))
-          a.fail("-reformRatio: expected a ratio of successive norms in (0, 1), got " + std::to_string(reform));
+          a.fail("-reformRatio: expected a ratio of successive norms in (0, 1), got " + a.word(static_cast<int>(a.pos()) - 1));
       } else a.fail("unknown option '" + f + "'");
     }
     if (reform > 0.0 && (t != NewtonAlgorithm::Tangent::Current || once))

@@ -46,15 +46,12 @@ class NewtonAlgorithm : public Algorithm {
       : tangent_(t), modified_(modified), factorOnce_(factorOnce), reformRatio_(reformRatio) {}
   int solveStep(AnalysisModel& m, Integrator& in, ConvergenceTest* test) override;
   void reset() override { factored_ = false; }
-  /// Tangents formed again within a step by reformRatio (summed over the run).
-  long reformations() const { return reformations_; }
 
  private:
   Tangent tangent_;
   bool modified_, factorOnce_;
   double reformRatio_;
   bool factored_ = false;
-  long reformations_ = 0;
 };
 
 /// Newton with Krylov subspace acceleration (Carlson & Miller, as OpenSees'

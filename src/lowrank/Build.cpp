@@ -101,7 +101,7 @@ void LowRankSystem::orderAlongGraph(Domain& d, const DofMap& map, bool manyEleme
     for (int eq = 0; eq < neq_; ++eq)
       owner[eq] = static_cast<int>(std::lower_bound(sorted.begin(), sorted.end(), tags[eq]) - sorted.begin());
     graph_.build(linear_.matrix(), owner);
-    // Positions along the bridge for the elements' order (§5f, "Order along the bridge"): the
+    // Positions along the bridge for the elements' order (docs/fe-core.md §5f, "Ordering and separators"): the
     // projection of each equation's node on the principal axis of the largest component's
     // nodes. Not the graph's levels: those fold back along every branch that leaves the bridge
     // on the far side of the level structure's root (the two rails of an approach are joined
