@@ -7,20 +7,10 @@
 # the same steps (each to the tolerance). Bad values and
 # combinations are refused.
 source testlib.tcl
+source nonlinear_oscillator.tcl
 
 proc run {algo} {
-  wipe
-  model BasicBuilder -ndm 1 -ndf 1
-  node 1 0.0
-  node 2 0.0 -mass 10.0
-  fix 1 1
-  uniaxialMaterial Elastic 1 4.0e4
-  uniaxialMaterial Viscous 2 300.0 2.0
-  uniaxialMaterial Parallel 3 1 2
-  element zeroLength 1 1 2 -mat 3 -dir 1
-  timeSeries Trig 1 0.0 100.0 0.2 -factor 5000.0
-  pattern Plain 1 1 { load 2 1.0 }
-  constraints Plain; numberer Plain; system BandGeneral
+  nonlinearOscillator 10.0 4.0e4 300.0 2.0 0.2 5000.0
   test NormUnbalance 1e-7 100; algorithm {*}$algo
   integrator Newmark 0.5 0.25
   analysis Transient

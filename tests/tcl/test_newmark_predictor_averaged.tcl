@@ -5,20 +5,10 @@
 # dt (sub-steps) falls back to the extrapolated predictor until two steps of the new dt are
 # committed; the run stays on the same steps through it.
 source testlib.tcl
+source nonlinear_oscillator.tcl
 
 proc run {predictor dts} {
-  wipe
-  model BasicBuilder -ndm 1 -ndf 1
-  node 1 0.0
-  node 2 0.0 -mass 100.0
-  fix 1 1
-  uniaxialMaterial Elastic 1 4.0e4
-  uniaxialMaterial Viscous 2 300.0 0.5
-  uniaxialMaterial Parallel 3 1 2
-  element zeroLength 1 1 2 -mat 3 -dir 1
-  timeSeries Trig 1 0.0 100.0 0.25 -factor 1000.0
-  pattern Plain 1 1 { load 2 1.0 }
-  constraints Plain; numberer Plain; system BandGeneral
+  nonlinearOscillator 100.0 4.0e4 300.0 0.5 0.25 1000.0
   test NormUnbalance 1e-8 50; algorithm Newton
   integrator Newmark 0.5 0.25 -predictor $predictor
   analysis Transient
