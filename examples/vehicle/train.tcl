@@ -20,14 +20,15 @@
 #           consecutive car bodies (buildTrain, docs/vehicle.md §6)
 # options   option/value pairs:
 #   The defaults (since 2026-12-25, docs/vehicle.md §8): ModifiedNewton with -reformRatio 0.3,
-#   tolerance 0.01 N, the averaged predictor — closer to the converged steps than Newton at the
-#   paper's 0.1 N and ~0.6x its time over a whole crossing. For the earlier defaults give
+#   tolerance 0.01 N, the averaged predictor — 4-6x closer to the converged steps than Newton at
+#   the paper's 0.1 N and 0.76x its time over a whole crossing at 30 m/s (0.91x at 50 m/s). For
+#   the earlier defaults give
 #   "-algorithm Newton -tolerance 0.1 -predictor extrapolated".
 #   -predictor averaged  Newmark's predictor (docs/fe-core.md §4): averaged (U_n + dt V_n +
 #             dt^2 (A_n + A_{n-1})/4), extrapolated (U_n + dt V_n) or kept (OpenSees' own, U of
 #             the last step, which examples/vehicle/ml95.tcl keeps for the paper's protocol);
-#             the same converged steps from different starts: ~2.9 / 3.8 / 10 iterations a step
-#             with the default algorithm
+#             the same converged steps from different starts: ~3 / 4 / 10 iterations a step
+#             with the default algorithm at 30 m/s
 #   -algorithm ModifiedNewton  (default: the tangent formed once a step, and again within it
 #             after an iteration that contracts by less than -reformRatio) or Newton (a tangent
 #             every iteration)
@@ -163,7 +164,7 @@ set st [analysisStats]
 puts "train ($tangent): $done steps, $iters iterations, [format %.2f [expr {double($iters)/max(1,$done)}]] per step, $retries steps retried with a line search, $substepped sub-stepped, wall time [format %.1f $wall] s ([format %.1f [expr {1e3 * $wall / max(1,$done)}]] ms a step)[expr {$failed ? " -- step $failed did not converge" : ""}]"
 puts "train: time in element state [format %.2f [dict get $st elementSeconds]] s, residual [format %.2f [dict get $st residualSeconds]] s, tangent + factorisation [format %.2f [dict get $st tangentSeconds]] s, solves [format %.2f [dict get $st solveSeconds]] s, commit + recorders [format %.2f [dict get $st commitSeconds]] s; capacitance order [dict get $st capacitanceSize], hierarchical formations [dict get $st hierarchicalFormations]"
 # the run's summary, last (the safety report reads a car folder's as "the run reached its end")
-set summary [dict create cars $cars tangent $tangent predictor $o(-predictor) algorithm $o(-algorithm) tolerance $o(-tolerance) speed $speed steps $done requested $nSteps iterations $iters \
+set summary [dict create cars $cars tangent $tangent predictor $o(-predictor) algorithm $o(-algorithm) reformRatio $o(-reformRatio) tolerance $o(-tolerance) speed $speed steps $done requested $nSteps iterations $iters \
     retries $retries substepped $substepped failedStep $failed wall $wall \
     elementSeconds [dict get $st elementSeconds] residualSeconds [dict get $st residualSeconds] \
     tangentSeconds [dict get $st tangentSeconds] solveSeconds [dict get $st solveSeconds] \
