@@ -1,8 +1,8 @@
 #include "wrisees/Integrator.h"
 
 #include <algorithm>
-#include <cmath>
 #include <chrono>
+#include <cmath>
 
 #include "wrisees/AnalysisModel.h"
 #include "wrisees/Domain.h"
@@ -73,34 +73,20 @@ void Newmark::newStep(AnalysisModel& m, double dt) {
   m.U = m.Uc;
   m.V = (1.0 - gamma_ / beta_) * m.Vc + dt * (1.0 - 0.5 * gamma_ / beta_) * m.Ac;
   m.A = (1.0 - 0.5 / beta_) * m.Ac - m.Vc / (beta_ * dt);
-  if (predictor_ == Predictor::Averaged) {
-    const double tc = m.domain.committedTime;
-    if (committedSeen_ == 0 || tc != tLast_ || aLast_.size() != m.Ac.size()) {
-      if (committedSeen_ > 0 && aLast_.size() == m.Ac.size()) {
-        aBefore_.swap(aLast_);
-        tBefore_ = tLast_;
-      }
-      aLast_ = m.Ac;
-      tLast_ = tc;
-      committedSeen_ = std::min(committedSeen_ + 1, 2);
-    }
-    const bool twoSteps = committedSeen_ == 2 && aBefore_.size() == m.Ac.size() &&
-                          std::fabs((tLast_ - tBefore_) - dt) <= 1e-9 * dt;
-    const double q = 0.25 * dt * dt;
-    // dU = dt Vc (+ dt^2 (Ac + A_{n-1}) / 4); U += dU, V += c2 dU, A += c3 dU, no temporary.
-    m.U.noalias() += dt * m.Vc;
-    m.V.noalias() += c2_ * (dt * m.Vc);
-    m.A.noalias() += c3_ * (dt * m.Vc);
-    if (twoSteps) {
-      m.U.noalias() += q * (m.Ac + aBefore_);
-      m.V.noalias() += (c2_ * q) * (m.Ac + aBefore_);
-      m.A.noalias() += (c3_ * q) * (m.Ac + aBefore_);
-    }
-  } else if (predictor_ == Predictor::Extrapolated) {
+  if (predictor_ != Predictor::Kept) {
     // in place, no temporary: U += dU, V += c2 dU, A += c3 dU with dU = dt Vc
     m.U.noalias() += dt * m.Vc;
     m.V.noalias() += c2_ * (dt * m.Vc);
     m.A.noalias() += c3_ * (dt * m.Vc);
+  }
+  // Averaged: dU gains dt^2 (Ac + A_{n-1}) / 4 when the state before the committed one is a
+  // step of this dt back (else the extrapolated predictor: first step, after sub-steps).
+  if (predictor_ == Predictor::Averaged && aPrev_.size() == m.Ac.size() &&
+      std::fabs((m.domain.committedTime - tPrev_) - dt) <= 1e-9 * dt) {
+    const double q = 0.25 * dt * dt;
+    m.U.noalias() += q * (m.Ac + aPrev_);
+    m.V.noalias() += (c2_ * q) * (m.Ac + aPrev_);
+    m.A.noalias() += (c3_ * q) * (m.Ac + aPrev_);
   }
   m.domain.time = m.domain.committedTime + dt;
   m.domain.applyLoads(m.domain.time);
@@ -108,5 +94,13 @@ void Newmark::newStep(AnalysisModel& m, double dt) {
 }
 
 void Newmark::update(AnalysisModel& m) { m.applyCorrection(true, c1_, c2_, c3_); }
+
+void Newmark::commit(AnalysisModel& m) {
+  if (predictor_ == Predictor::Averaged) {
+    aPrev_ = m.Ac;  // (no allocation once sized)
+    tPrev_ = m.domain.committedTime;
+  }
+  Integrator::commit(m);
+}
 
 }  // namespace wrisees

@@ -16,7 +16,9 @@ class GraphSeparators {
   void build(const Eigen::SparseMatrix<double>& A, const std::vector<int>& owner);
   int numEquations() const { return static_cast<int>(owner_.size()); }
   /// A position along the graph: the distance of eq's vertex from a pseudo-peripheral vertex of
-  /// its component (George and Liu), and that component. On a bridge, distance along it.
+  /// its component (George and Liu), and that component. On a bridge, distance along it — but it
+  /// folds back along a branch beside the root (an approach's second rail), so the capacitance
+  /// split orders its elements by position on the model's principal axis instead (§5f).
   int level(int eq) const { return level_[owner_[eq]]; }
   int component(int eq) const { return comp_[owner_[eq]]; }
   int largestComponent() const { return largest_; }

@@ -58,16 +58,17 @@ class Newmark : public Integrator {
   bool isTransient() const override { return true; }
   void newStep(AnalysisModel& m, double dt) override;
   void update(AnalysisModel& m) override;
+  /// Keeps the acceleration of the state being superseded (A_{n-1}) for the averaged predictor.
+  void commit(AnalysisModel& m) override;
   double gamma() const { return gamma_; }
   double beta() const { return beta_; }
 
  private:
   double gamma_, beta_;
   Predictor predictor_;
-  // Averaged: the committed accelerations of the last two committed states and their times.
-  Eigen::VectorXd aLast_, aBefore_;
-  double tLast_ = 0.0, tBefore_ = 0.0;
-  int committedSeen_ = 0;
+  // Averaged: the committed acceleration before the last commit, and its time.
+  Eigen::VectorXd aPrev_;
+  double tPrev_ = 0.0;
 };
 
 }  // namespace wrisees
