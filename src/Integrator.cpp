@@ -80,8 +80,9 @@ void Newmark::newStep(AnalysisModel& m, double dt) {
     m.A.noalias() += c3_ * (dt * m.Vc);
   }
   // Averaged: dU gains dt^2 (Ac + A_{n-1}) / 4 when the state before the committed one is a
-  // step of this dt back (else the extrapolated predictor: first step, after sub-steps).
-  if (predictor_ == Predictor::Averaged && aPrev_.size() == m.Ac.size() &&
+  // step of this dt back in the same numbering (else the extrapolated predictor: first step,
+  // after sub-steps, after the model changed between analyze calls).
+  if (predictor_ == Predictor::Averaged && builtPrev_ == m.builtVersion && aPrev_.size() == m.Ac.size() &&
       std::fabs((m.domain.committedTime - tPrev_) - dt) <= 1e-9 * dt) {
     const double q = 0.25 * dt * dt;
     m.U.noalias() += q * (m.Ac + aPrev_);
@@ -99,6 +100,7 @@ void Newmark::commit(AnalysisModel& m) {
   if (predictor_ == Predictor::Averaged) {
     aPrev_ = m.Ac;  // (no allocation once sized)
     tPrev_ = m.domain.committedTime;
+    builtPrev_ = m.builtVersion;
   }
   Integrator::commit(m);
 }

@@ -66,9 +66,11 @@ class Newmark : public Integrator {
  private:
   double gamma_, beta_;
   Predictor predictor_;
-  // Averaged: the committed acceleration before the last commit, and its time.
+  // Averaged: the committed acceleration before the last commit, its time, and the model build
+  // it is numbered in (a change of nodes, elements or constraints renumbers the equations).
   Eigen::VectorXd aPrev_;
   double tPrev_ = 0.0;
+  int builtPrev_ = -1;
 };
 
 }  // namespace wrisees

@@ -37,4 +37,36 @@ foreach a $ua x $ux k $uk {
 assertTrue "averaged: the same steps as extrapolated and kept (worst [format %.2e $worst] m)" {$worst < 1e-9 * $scale + 1e-12}
 assertTrue "averaged: fewer Newton iterations ($ia) than extrapolated ($ix)" {$ia < $ix}
 assertTrue "extrapolated: fewer than kept ($ix vs $ik)" {$ix < $ik}
+
+# A change of the model between analyze calls (here one spring replaced by another, the same
+# two equations) may renumber the equations; A_{n-1} was kept in the old numbering, so the
+# step after it starts from the extrapolated predictor: its iterations are exactly those of a
+# run switched to `-predictor extrapolated` for that step (and, without the change, the
+# averaged start is not that one).
+proc twoMasses {change switch} {
+  nonlinearOscillator 100.0 4.0e4 300.0 0.5 0.25 1000.0
+  node 3 0.0 -mass 50.0
+  element zeroLength 2 2 3 -mat 1 -dir 1
+  test NormUnbalance 1e-8 50; algorithm Newton
+  integrator Newmark 0.5 0.25 -predictor averaged
+  analysis Transient
+  for {set i 0} {$i < 150} {incr i} {
+    if {[analyze 1 0.002] != 0} { error "two masses: a step failed" }
+  }
+  if {$change} {
+    remove element 2
+    element zeroLength 3 1 3 -mat 1 -dir 1
+  }
+  if {$switch} { integrator Newmark 0.5 0.25 -predictor extrapolated }
+  if {[analyze 1 0.002] != 0} { error "two masses: the step after the change failed" }
+  return [testNorms]
+}
+set changedAveraged [twoMasses 1 0]
+set changedExtrapolated [twoMasses 1 1]
+assertTrue "after a model change: the extrapolated start ($changedAveraged vs $changedExtrapolated)" \
+    {$changedAveraged eq $changedExtrapolated}
+set keptAveraged [twoMasses 0 0]
+set keptExtrapolated [twoMasses 0 1]
+assertTrue "without the change the averaged start differs ($keptAveraged vs $keptExtrapolated)" \
+    {$keptAveraged ne $keptExtrapolated}
 done
