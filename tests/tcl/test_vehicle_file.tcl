@@ -252,6 +252,18 @@ assertTrue "train.tcl, AVE coaches: the safety report ($msg)" {$rc == 0 && [file
 set h [open $d/car1/safety.md]; set report [read $h]; close $h
 assertTrue "AVE coaches: Y/Q and the track shift force not assessed (lateral held)" {[regexp -all {not assessed \(lateral held: plane vertical\)} $report] == 8 + 4 + 1}
 assertTrue "AVE coaches: the vertical rows keep their verdicts" {[regexp {b_v .*\| pass \(} $report] && [regexp {ΔQ/Q₀ \(unloading\) \| L1 .*\| pass \|} $report]}
+# The Manchester benchmark coach on the bridge (issue 32's example; its whole crossing is in
+# docs/vehicle.md §7): from the approach onto span 1 (400 steps at 30 m/s: 12 m, the leading
+# wheelset 7 m onto the deck), the defaults, a safety report with the vertical verdicts.
+set d $::outDir/train_manchester
+file delete -force $d
+set rc [catch {exec $exe [file join .. .. examples vehicle train.tcl] 1 30 CTS whole:400 $d [file join .. .. examples vehicles manchester1.vehicle] 2>@1} msg]
+assertTrue "train.tcl, Manchester coach: runs ($msg)" {$rc == 0 && [regexp {train \(CTS\): 400 steps, [0-9]+ iterations, [0-9.]+ per step, 0 steps retried} $msg]}
+assertTrue "train.tcl, Manchester coach: the static loads carry its 44 482 kg" {[regexp {static wheel loads ([0-9.]+) N, the train's weight ([0-9.]+) N} $msg -> a b] && $a == $b && abs($a - 44482.0 * 9.81) < 1e-6 * $a}
+set rc [catch {exec $exe [file join .. .. examples vehicle safety_report.tcl] $d/car1 "Manchester coach" 0.5 2>@1} msg]
+assertTrue "train.tcl, Manchester coach: the safety report ($msg)" {$rc == 0 && [file exists $d/car1/safety.md] && ![string match *INCOMPLETE* $msg]}
+set h [open $d/car1/safety.md]; set report [read $h]; close $h
+assertTrue "Manchester coach: the vertical rows keep their verdicts" {[regexp {b_v .*\| pass \(} $report] && [regexp {ΔQ/Q₀ \(unloading\) \| L1 .*\| pass \|} $report]}
 set rc [catch {exec $exe [file join .. .. examples vehicle train.tcl] 40 2>@1} msg]
 assertTrue "train.tcl: 40 cars refused" {$rc == 1 && [string match "*cars must be an integer in ?1, 16?, got '40'*" $msg]}
 done
