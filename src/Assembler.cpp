@@ -23,6 +23,12 @@ int findValueIndex(const Eigen::SparseMatrix<double>& A, int row, int col) {
 void Assembler::buildItem(Item& it, const std::vector<int>& flat, const DofMap& map,
                           std::vector<std::vector<int>>* columns) {
   const int n = static_cast<int>(flat.size());
+  if (columns == nullptr) {
+    // One term per DOF is the usual case (more only under an MP constraint): sized once, not
+    // grown entry by entry (eight cars' set-up and one step: 3.1 -> 2.9 s).
+    it.vec.reserve(n);
+    it.mat.reserve(static_cast<std::size_t>(n) * n);
+  }
   for (int i = 0; i < n; ++i)
     for (const DofTerm* ti = map.termsBegin(flat[i]); ti != map.termsEnd(flat[i]); ++ti) {
       if (ti->eq < 0) continue;
