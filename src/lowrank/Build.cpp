@@ -187,6 +187,10 @@ void LowRankSystem::sizeBuffers() {
   work_.resize(neq_, maxM_);
   tree_.reserve(maxM_, maxK_, maxGroups, hierarchical_);
   gatheredSeps_.reserve(tree_.separatorCapacity());
+  // (two bounds per leaf; a leaf holds at least one block, at most two per element)
+  gBounds_.reserve(4 * (nonlinear_.size() + 1));
+  newBounds_.reserve(4 * (nonlinear_.size() + 1));
+  gBanded_ = false;
   sizeColumnCache();
 }
 

@@ -395,7 +395,29 @@ void CapacitanceTree::planProduct() {
   // X[I, I]⁻¹ X[I, J_b] through their parent's separator, which was checked for exactly those
   // equations. A lifted-off element's positions are in no block: then G q stays dense.
   treeProduct_ = false;
-  if (hnodes_.size() < 2) return;
+  if (!leafRanges(m_)) return;
+  // Internal nodes after their children (children come later in the preorder).
+  for (int i = static_cast<int>(hnodes_.size()) - 1; i >= 0; --i) {
+    HNode& h = hnodes_[i];
+    if (h.left == -1) continue;
+    h.p0 = std::min(hnodes_[h.left].p0, hnodes_[h.right].p0);
+    h.p1 = std::max(hnodes_[h.left].p1, hnodes_[h.right].p1);
+  }
+  treeProduct_ = true;
+}
+
+void CapacitanceTree::leafBounds(std::vector<int>& bounds) const {
+  bounds.clear();
+  for (const HNode& h : hnodes_)
+    if (h.left == -1) {
+      bounds.push_back(h.p0);
+      bounds.push_back(h.p1);
+    }
+}
+
+bool CapacitanceTree::leafRanges(int m) {
+  m_ = m;
+  if (hnodes_.size() < 2) return false;
   std::fill(leafMark_.begin(), leafMark_.begin() + m_, -1);
   for (int i = 0; i < static_cast<int>(hnodes_.size()); ++i) {
     HNode& h = hnodes_[i];
@@ -405,28 +427,21 @@ void CapacitanceTree::planProduct() {
     for (int b = h.b0; b < h.b1; ++b)
       for (int g = 0; g < factors_.block(b).nS; ++g) {
         const int a = factors_.positions(factors_.block(b))[g];
-        if (leafMark_[a] >= 0 && leafMark_[a] != i) return;  // shared with another leaf
+        if (leafMark_[a] >= 0 && leafMark_[a] != i) return false;  // shared with another leaf
         leafMark_[a] = i;
         h.p0 = std::min(h.p0, a);
         h.p1 = std::max(h.p1, a + 1);
       }
   }
   for (int a = 0; a < m_; ++a)
-    if (leafMark_[a] < 0) return;
+    if (leafMark_[a] < 0) return false;
   for (int i = 0; i < static_cast<int>(hnodes_.size()); ++i) {
     const HNode& h = hnodes_[i];
     if (h.left != -1) continue;
     for (int a = h.p0; a < h.p1; ++a)
-      if (leafMark_[a] != i) return;  // not one range
+      if (leafMark_[a] != i) return false;  // not one range
   }
-  // Internal nodes after their children (children come later in the preorder).
-  for (int i = static_cast<int>(hnodes_.size()) - 1; i >= 0; --i) {
-    HNode& h = hnodes_[i];
-    if (h.left == -1) continue;
-    h.p0 = std::min(hnodes_[h.left].p0, hnodes_[h.right].p0);
-    h.p1 = std::max(hnodes_[h.left].p1, hnodes_[h.right].p1);
-  }
-  treeProduct_ = true;
+  return true;
 }
 
 void CapacitanceTree::gProduct(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::VectorXd> y,

@@ -259,6 +259,7 @@ bool LowRankSystem::factorPlanned() {
   if (factors_.columns() > 0 && !tree_.factor(G_, m_)) {
     if (tree_.oneLeaf()) return false;
     tree_.plan(J_, jGeneration_, false);
+    if (gBanded_) gatherWhole();  // one leaf reads all of G
     if (!tree_.factor(G_, m_)) return false;
   }
   tree_.planProduct();
@@ -274,11 +275,35 @@ void LowRankSystem::gatherActiveSet() {
   // factorisation, never evicted while in J), so only the changed positions' rows and columns
   // are gathered again; all of G after the columns were cleared or a formation gave up.
   auto G = G_.topLeftCorner(m_, m_);
-  if (!gValid_) {
-    for (int b = 0; b < m_; ++b) {
-      const int slot = columns_.slotOf(J_[b]);
-      for (int a = 0; a < m_; ++a) G(a, b) = columns_.at(J_[a], slot);
+  // Under a split whose leaves hold one range of positions each, the leaves read G only in
+  // their diagonal blocks (CapacitanceTree::leafRanges): 1/leaves of G, and of each changed
+  // position's row and column (eight cars: 5 % of the run was this gather, whole).
+  const bool banded = tree_.leafRanges(m_);
+  if (banded) {
+    tree_.leafBounds(newBounds_);
+    const bool same = gValid_ && gBanded_ && newBounds_ == gBounds_;
+    const int nb = static_cast<int>(newBounds_.size());
+    if (!same) {
+      for (int r = 0; r < nb; r += 2)
+        for (int b = newBounds_[r]; b < newBounds_[r + 1]; ++b) {
+          const int slot = columns_.slotOf(J_[b]);
+          for (int a = newBounds_[r]; a < newBounds_[r + 1]; ++a) G(a, b) = columns_.at(J_[a], slot);
+        }
+    } else {
+      for (int a : changed_) {
+        int r = 0;  // its leaf's range (there is one: leafRanges)
+        while (a < newBounds_[r] || a >= newBounds_[r + 1]) r += 2;
+        const int eq = J_[a], slot = columns_.slotOf(eq);
+        for (int b = newBounds_[r]; b < newBounds_[r + 1]; ++b) {
+          G(b, a) = columns_.at(J_[b], slot);
+          G(a, b) = columns_.at(eq, columns_.slotOf(J_[b]));
+        }
+      }
     }
+    gBounds_.swap(newBounds_);
+    gBanded_ = true;
+  } else if (!gValid_ || gBanded_) {
+    gatherWhole();
   } else {
     for (int a : changed_) {
       const int eq = J_[a], slot = columns_.slotOf(eq);
@@ -320,6 +345,15 @@ void LowRankSystem::gatherActiveSet() {
     gatheredSeps_.clear();  // not followed through this J: gathered whole when next needed
   }
   gValid_ = true;
+}
+
+void LowRankSystem::gatherWhole() {
+  auto G = G_.topLeftCorner(m_, m_);
+  for (int b = 0; b < m_; ++b) {
+    const int slot = columns_.slotOf(J_[b]);
+    for (int a = 0; a < m_; ++a) G(a, b) = columns_.at(J_[a], slot);
+  }
+  gBanded_ = false;
 }
 
 void LowRankSystem::appendFactors(const NonlinearElement& ne, const Eigen::Ref<const Eigen::MatrixXd>& L,

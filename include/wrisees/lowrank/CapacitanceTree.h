@@ -60,6 +60,12 @@ class CapacitanceTree {
   bool factor(const Eigen::MatrixXd& G, int m);
   /// After factor: G q by the tree when every position of J is in one leaf's range.
   void planProduct();
+  /// For the plan and an active set of m positions: true when every position is in exactly one
+  /// leaf and each leaf's positions are one range [p0, p1) — then the factorisation and the tree
+  /// product read G only within those ranges' diagonal blocks (the caller gathers no more).
+  bool leafRanges(int m);
+  /// After a true leafRanges: p0, p1 of each leaf, in the plan's order.
+  void leafBounds(std::vector<int>& bounds) const;
   /// No tree product until the next planProduct (a new formation began).
   void resetProduct() { treeProduct_ = false; }
   /// w = Ũ C⁻¹ Ṽᵀ y (m-vectors).
