@@ -62,7 +62,7 @@ int Analysis::analyze(int n, double dt) {
       } catch (...) {
         if (redone) useReference(false);
         domain_.revertToLastCommit();
-      model_.invalidateElementSync();
+        model_.invalidateElementSync();
         integrator_->start(model_);
         domain_.flushRecorders();
         throw;
@@ -72,7 +72,7 @@ int Analysis::analyze(int n, double dt) {
         ++stats_.fallbackSteps;
         stats_.abandonedIterations += std::max(0, test_->iterations() - 1);  // the test counts one ahead
         domain_.revertToLastCommit();
-      model_.invalidateElementSync();
+        model_.invalidateElementSync();
         integrator_->start(model_);
         redone = true;
         continue;
