@@ -224,12 +224,11 @@ class LowRankSystem : public SystemStrategy {
   /// G = Z[J, J], gathered again where J changed; under a split with one range of positions
   /// per leaf only the leaves' diagonal blocks (all the split reads, §5f).
   void gatherActiveSet();
-  /// All of G (the split gave up for one leaf after a banded gather).
-  void gatherWhole();
+  /// G's diagonal blocks over the position ranges gBounds_, whole.
+  void gatherBlocks();
   std::vector<int> oldJ_, changed_;  ///< J before this formation; positions changed since
-  bool gValid_ = false;              ///< G holds the last formation's J (in gBounds_' blocks if gBanded_)
-  bool gBanded_ = false;
-  std::vector<int> gBounds_, newBounds_;  ///< leaf ranges p0, p1 of the last banded gather; this plan's
+  bool gValid_ = false;              ///< G holds the last formation's J in gBounds_' diagonal blocks
+  std::vector<int> gBounds_, newBounds_;  ///< ranges p0, p1 of G gathered ({0, m}: all); this plan's
   long jGeneration_ = 0;  ///< counts the formations that changed J
   /// bx_ = B_true x_J.
   void blockProduct(const Eigen::Ref<const Eigen::VectorXd>& xJ);

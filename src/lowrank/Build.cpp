@@ -190,7 +190,6 @@ void LowRankSystem::sizeBuffers() {
   // (two bounds per leaf; a leaf holds at least one block, at most two per element)
   gBounds_.reserve(4 * (nonlinear_.size() + 1));
   newBounds_.reserve(4 * (nonlinear_.size() + 1));
-  gBanded_ = false;
   sizeColumnCache();
 }
 

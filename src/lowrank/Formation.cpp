@@ -259,7 +259,10 @@ bool LowRankSystem::factorPlanned() {
   if (factors_.columns() > 0 && !tree_.factor(G_, m_)) {
     if (tree_.oneLeaf()) return false;
     tree_.plan(J_, jGeneration_, false);
-    if (gBanded_) gatherWhole();  // one leaf reads all of G
+    if (gBounds_.size() > 2) {  // one leaf reads all of G
+      gBounds_.assign({0, m_});
+      gatherBlocks();
+    }
     if (!tree_.factor(G_, m_)) return false;
   }
   tree_.planProduct();
@@ -274,40 +277,22 @@ void LowRankSystem::gatherActiveSet() {
   // G(a, b) depends only on J's equations at a and b (their columns stay the same: same
   // factorisation, never evicted while in J), so only the changed positions' rows and columns
   // are gathered again; all of G after the columns were cleared or a formation gave up.
-  auto G = G_.topLeftCorner(m_, m_);
   // Under a split whose leaves hold one range of positions each, the leaves read G only in
   // their diagonal blocks (CapacitanceTree::leafRanges): 1/leaves of G, and of each changed
-  // position's row and column (eight cars: 5 % of the run was this gather, whole).
-  const bool banded = tree_.leafRanges(m_);
-  if (banded) {
-    tree_.leafBounds(newBounds_);
-    const bool same = gValid_ && gBanded_ && newBounds_ == gBounds_;
-    const int nb = static_cast<int>(newBounds_.size());
-    if (!same) {
-      for (int r = 0; r < nb; r += 2)
-        for (int b = newBounds_[r]; b < newBounds_[r + 1]; ++b) {
-          const int slot = columns_.slotOf(J_[b]);
-          for (int a = newBounds_[r]; a < newBounds_[r + 1]; ++a) G(a, b) = columns_.at(J_[a], slot);
-        }
-    } else {
-      for (int a : changed_) {
-        int r = 0;  // its leaf's range (there is one: leafRanges)
-        while (a < newBounds_[r] || a >= newBounds_[r + 1]) r += 2;
-        const int eq = J_[a], slot = columns_.slotOf(eq);
-        for (int b = newBounds_[r]; b < newBounds_[r + 1]; ++b) {
-          G(b, a) = columns_.at(J_[b], slot);
-          G(a, b) = columns_.at(eq, columns_.slotOf(J_[b]));
-        }
-      }
-    }
+  // position's row and column (eight cars: 5 % of the run was this gather, whole). Otherwise
+  // one range, all of G.
+  if (tree_.leafRanges(m_)) tree_.leafBounds(newBounds_);
+  else newBounds_.assign({0, m_});
+  if (!(gValid_ && newBounds_ == gBounds_)) {
     gBounds_.swap(newBounds_);
-    gBanded_ = true;
-  } else if (!gValid_ || gBanded_) {
-    gatherWhole();
+    gatherBlocks();
   } else {
+    auto G = G_.topLeftCorner(m_, m_);
     for (int a : changed_) {
+      int r = 0;  // its range (there is one: every position is in one)
+      while (a < gBounds_[r] || a >= gBounds_[r + 1]) r += 2;
       const int eq = J_[a], slot = columns_.slotOf(eq);
-      for (int b = 0; b < m_; ++b) {
+      for (int b = gBounds_[r]; b < gBounds_[r + 1]; ++b) {
         G(b, a) = columns_.at(J_[b], slot);
         G(a, b) = columns_.at(eq, columns_.slotOf(J_[b]));
       }
@@ -347,13 +332,13 @@ void LowRankSystem::gatherActiveSet() {
   gValid_ = true;
 }
 
-void LowRankSystem::gatherWhole() {
+void LowRankSystem::gatherBlocks() {
   auto G = G_.topLeftCorner(m_, m_);
-  for (int b = 0; b < m_; ++b) {
-    const int slot = columns_.slotOf(J_[b]);
-    for (int a = 0; a < m_; ++a) G(a, b) = columns_.at(J_[a], slot);
-  }
-  gBanded_ = false;
+  for (std::size_t r = 0; r < gBounds_.size(); r += 2)
+    for (int b = gBounds_[r]; b < gBounds_[r + 1]; ++b) {
+      const int slot = columns_.slotOf(J_[b]);
+      for (int a = gBounds_[r]; a < gBounds_[r + 1]; ++a) G(a, b) = columns_.at(J_[a], slot);
+    }
 }
 
 void LowRankSystem::appendFactors(const NonlinearElement& ne, const Eigen::Ref<const Eigen::MatrixXd>& L,
