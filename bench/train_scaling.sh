@@ -10,13 +10,36 @@
 # 2026-12-25); options (train.tcl's eighth argument) e.g. "-algorithm Newton -tolerance 0.1
 # -predictor extrapolated" for the earlier ones, "-predictor kept" for OpenSees' predictor.
 #
-#   bench/train_scaling.sh ?wrisees=build/wrisees? ?steps=100? ?outDir=results/train_scaling? ?options?
+# layout "grown" (default): each train on its own whole-crossing model, whose approach rails are
+# the train's length + 8 m (the model grows with the train: 2326 nodes for one car, 6127 for
+# 16); "fixed": every train on the sixteen-car model (train.tcl -approach), so that only the
+# number of cars changes.
+#
+#   bench/train_scaling.sh ?wrisees=build/wrisees? ?steps=100? ?outDir=results/train_scaling? ?options? ?layout=grown|fixed?
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 exe=${1:-$root/build/wrisees}
 steps=${2:-100}
 out=${3:-results/train_scaling}
 opts=${4:-}
+layout=${5:-grown}
+case "$layout" in
+  grown) ;;
+  fixed)
+    # the sixteen-car train's approach (train.tcl: axle span + 8 m), from the vehicle file
+    probe=$(mktemp --suffix=.tcl)
+    cat > "$probe" <<TCL
+source [file join {$root} examples common vehicle.tcl]
+set v [readVehicle [file join {$root} examples vehicles ml95.vehicle]]
+puts [expr {16 * [vehicleAxleSpan \$v] + 15 * [dict get \$v couplingGap] + 8.0}]
+TCL
+    approach=$("$exe" "$probe" 2>&1 | tail -1)
+    rm -f "$probe"
+    [[ "$approach" =~ ^[0-9.]+$ ]] || { echo "train_scaling: could not read the sixteen-car approach ($approach)" >&2; exit 1; }
+    opts="$opts -approach $approach"
+    ;;
+  *) echo "train_scaling: layout must be grown or fixed, got '$layout'" >&2; exit 2 ;;
+esac
 mkdir -p "$out"
 printf '%5s %6s %12s %14s %12s\n' cars WRI "ms a step" "per car (ms)" "vs N x 1 car"
 one=""

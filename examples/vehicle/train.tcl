@@ -37,6 +37,10 @@
 #             retry)
 #   -tolerance 0.01  the unbalance norm [N] that ends a step's iterations (test NormUnbalance;
 #             ml95.tcl and the paper use 0.1)
+#   -approach m  with nSteps whole or whole:n, the rails' length beyond each abutment [m]
+#             (default: the train's axle span + 8 m, just room for it to start and end off
+#             the bridge); longer, to time trains of different lengths on one model
+#             (bench/train_scaling.sh ... fixed)
 source [file join [file dirname [info script]] .. common vehicle.tcl]
 source [file join [file dirname [info script]] .. bridge seven_span_model.tcl]
 source [file join [file dirname [info script]] .. common transient_driver.tcl]
@@ -66,7 +70,7 @@ if {[regexp {^whole:(.*)$} $nSteps -> wholeSteps]} {
 set coupler [expr {$argc > 6 ? [lindex $argv 6] : ""}]
 set opts [expr {$argc > 7 ? [lindex $argv 7] : {}}]
 if {[llength $opts] % 2} { trainFail "options must be option/value pairs, got '$opts'" }
-array set o {-predictor averaged -algorithm ModifiedNewton -tolerance 0.01 -reformRatio 0.3}
+array set o {-predictor averaged -algorithm ModifiedNewton -tolerance 0.01 -reformRatio 0.3 -approach {}}
 set given {}
 foreach {k val} $opts {
   if {![info exists o($k)]} { trainFail "unknown option '$k' (expected one of [join [lsort [array names o]] {, }])" }
@@ -82,6 +86,8 @@ if {$o(-algorithm) ne "ModifiedNewton"} {
   if {"-reformRatio" in $given} { trainFail "-reformRatio is ModifiedNewton's (give -algorithm ModifiedNewton)" }
   set o(-reformRatio) 0
 }
+if {$o(-approach) ne "" && (![isFiniteNumber $o(-approach)] || $o(-approach) <= 0)} { trainFail "-approach must be a positive length in m, got '$o(-approach)'" }
+if {$o(-approach) ne "" && $nSteps ne "whole"} { trainFail "-approach is for nSteps whole or whole:n (the approach rails' layout), got nSteps '$nSteps'" }
 set algorithmWords [expr {$o(-reformRatio) > 0 ? [list ModifiedNewton -reformRatio $o(-reformRatio)] : [list $o(-algorithm)]}]
 set v [readVehicle $vehicle]   ;# a bad file fails here, before anything is built
 if {$coupler ne ""} { set coupler [checkCoupler $coupler] }
@@ -92,7 +98,12 @@ wipe
 set g 9.81; set dt 0.001
 set trainSpan [expr {$cars * [vehicleAxleSpan $v] + ($cars - 1) * [dict get $v couplingGap]}]
 if {$nSteps eq "whole"} {
-  buildSevenSpan 0.6 7 [expr {$trainSpan + 8.0}]
+  set approach [expr {$trainSpan + 8.0}]
+  if {$o(-approach) ne ""} {
+    if {$o(-approach) < $approach} { trainFail "-approach $o(-approach) m does not hold the train: at least [format %.3f $approach] m (its axle span + 8 m)" }
+    set approach $o(-approach)
+  }
+  buildSevenSpan 0.6 7 $approach
   set bridgeLength [expr {$nSpan * $Ls}]
   set x0 [expr {-$trainSpan - 5.0}]
   set nSteps [expr {int(ceil(($bridgeLength + 10.0 + $trainSpan) / $speed / $dt))}]

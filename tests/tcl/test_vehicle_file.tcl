@@ -233,7 +233,8 @@ foreach {opts expected} {
   {-tolerance 0} "*-tolerance must be a positive number of N, got '0'*"
   {-tolerance abc} "*-tolerance must be a positive number of N, got 'abc'*"
   {-algorithm KrylovNewton} "*-algorithm must be Newton or ModifiedNewton, got 'KrylovNewton'*"
-  {-pred kept} "*unknown option '-pred' (expected one of -algorithm, -predictor, -reformRatio, -tolerance)*"
+  {-pred kept} "*unknown option '-pred' (expected one of -algorithm, -approach, -predictor, -reformRatio, -tolerance)*"
+  {-approach 50} "*-approach is for nSteps whole or whole:n (the approach rails' layout), got nSteps '60'*"
   {-predictor} "*options must be option/value pairs*"
   {-predictor kept -predictor kept} "*-predictor is given twice*"
 } {
@@ -264,6 +265,57 @@ set rc [catch {exec $exe [file join .. .. examples vehicle safety_report.tcl] $d
 assertTrue "train.tcl, Manchester coach: the safety report ($msg)" {$rc == 0 && [file exists $d/car1/safety.md] && ![string match *INCOMPLETE* $msg]}
 set h [open $d/car1/safety.md]; set report [read $h]; close $h
 assertTrue "Manchester coach: the vertical rows keep their verdicts" {[regexp {b_v .*\| pass \(} $report] && [regexp {ΔQ/Q₀ \(unloading\) \| L1 .*\| pass \|} $report]}
+# -approach (bench/train_scaling.sh's fixed layout): the approach rails' length of a whole
+# crossing. Too short for the train: refused, naming the least length; that length: the
+# default's model, record for record; longer: more rail nodes, the same run up to the waves
+# the longer rails send back (1e-3 of each record's range).
+proc fileBytes {path} { set h [open $path rb]; set b [read $h]; close $h; return $b }
+proc approachRun {dir approach} {
+  global exe
+  file delete -force $dir
+  set opts [expr {$approach eq "" ? "" : [list -approach $approach]}]
+  set rc [catch {exec $exe [file join .. .. examples vehicle train.tcl] 1 30 CTS whole:30 $dir "" "" $opts 2>@1} msg]
+  return [list $rc $msg]
+}
+lassign [approachRun $::outDir/approach_short 1] rc msg
+assertTrue "train.tcl -approach 1: refused, naming the least length ($msg)" {$rc == 1 && [regexp {\-approach 1 m does not hold the train: at least ([0-9.]+) m} $msg -> least]}
+foreach bad {abc -5 0} {
+  lassign [approachRun $::outDir/approach_bad $bad] rc msg
+  assertTrue "train.tcl -approach $bad: refused ($msg)" {$rc == 1 && [string match "*-approach must be a positive length in m, got '$bad'*" $msg]}
+}
+set nodesOf {{msg} {regexp {WRI elements, ([0-9]+) nodes} $msg -> n; return $n}}
+lassign [approachRun $::outDir/approach_default ""] rc msgDefault
+assertTrue "train.tcl whole:30: runs ($msgDefault)" {$rc == 0 && [string match "*train (CTS): 30 steps*" $msgDefault]}
+lassign [approachRun $::outDir/approach_least $least] rc msgLeast
+assertTrue "train.tcl -approach $least: runs ($msgLeast)" {$rc == 0 && [string match "*train (CTS): 30 steps*" $msgLeast]}
+assertTrue "-approach at the least length: the default's nodes" {[apply $nodesOf $msgLeast] == [apply $nodesOf $msgDefault]}
+foreach f {wheel_force.out car_accel.out deck_accel.out} {
+  assertTrue "-approach at the least length: car1/$f byte for byte the default's" {[fileBytes $::outDir/approach_least/car1/$f] eq [fileBytes $::outDir/approach_default/car1/$f]}
+}
+lassign [approachRun $::outDir/approach_long [expr {$least + 30.0}]] rc msgLong
+assertTrue "train.tcl -approach +30 m: runs ($msgLong)" {$rc == 0 && [string match "*train (CTS): 30 steps*" $msgLong]}
+assertTrue "-approach +30 m: more nodes ([apply $nodesOf $msgLong] against [apply $nodesOf $msgDefault])" {[apply $nodesOf $msgLong] >= [apply $nodesOf $msgDefault] + 4 * 50}
+# The default approach ends 3 m behind the trailing wheelset (its axle span + 8 m: the leading
+# wheelset starts 5 m before the abutment): the rail's end stiffens and reflects there, so the
+# longer approach moves the trailing wheelset's forces most and the leading one's (16 m from
+# the end) least — within 1e-3 of their range.
+proc columnsOff {fileA fileB first last} {
+  set a [recordRows $fileA]; set b [recordRows $fileB]
+  set diff 0.0; set lo Inf; set hi -Inf
+  foreach ra $a rb $b {
+    foreach x [lrange $ra $first $last] y [lrange $rb $first $last] {
+      set diff [expr {max($diff, abs($x - $y))}]
+      set lo [expr {min($lo, $x)}]; set hi [expr {max($hi, $x)}]
+    }
+  }
+  return [list $diff [expr {$hi - $lo}]]
+}
+set wfA $::outDir/approach_default/car1/wheel_force.out; set wfB $::outDir/approach_long/car1/wheel_force.out
+assertTrue "-approach +30 m: 30 rows each" {[llength [recordRows $wfA]] == 30 && [llength [recordRows $wfB]] == 30}
+lassign [columnsOff $wfA $wfB 1 12] offLead spanLead
+lassign [columnsOff $wfA $wfB 37 48] offTrail spanTrail
+assertTrue "-approach +30 m: the leading wheelset's forces agree ($offLead of $spanLead)" {$offLead <= 1e-3 * $spanLead}
+assertTrue "-approach +30 m: the trailing wheelset, near the rail's end, moves more ($offTrail against $offLead)" {$offTrail > $offLead}
 set rc [catch {exec $exe [file join .. .. examples vehicle train.tcl] 40 2>@1} msg]
 assertTrue "train.tcl: 40 cars refused" {$rc == 1 && [string match "*cars must be an integer in ?1, 16?, got '40'*" $msg]}
 done
