@@ -394,6 +394,10 @@ void cmdAnalysisStats(Session& s, Args& a) {
   putD("tangentSeconds", tb.tangent);
   putD("solveSeconds", tb.solve);
   putD("commitSeconds", tb.commit);
+  // tangentSeconds' low-rank formations by part (docs/fe-core.md §5b, "Where a formation's time goes")
+  putD("blockSeconds", lr.blockSeconds);
+  putD("columnSeconds", lr.columnSeconds);
+  putD("capacitanceSeconds", lr.capacitanceSeconds);
   Tcl_SetObjResult(a.interp(), d);
 }
 

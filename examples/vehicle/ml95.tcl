@@ -279,7 +279,8 @@ puts $fs [dict create tangent $tangent speed $speed steps $done requested $nStep
     bpForms $bpN domainForms $bpD training $train elementSeconds [dict get $st elementSeconds] \
     residualSeconds [dict get $st residualSeconds] tangentSeconds [dict get $st tangentSeconds] \
     solveSeconds [dict get $st solveSeconds] commitSeconds [dict get $st commitSeconds] \
-    lowRankFormations [dict get $st lowRankFormations]]
+    blockSeconds [dict get $st blockSeconds] columnSeconds [dict get $st columnSeconds] \
+    capacitanceSeconds [dict get $st capacitanceSeconds] lowRankFormations [dict get $st lowRankFormations]]
 close $fs
-puts "ml95: time in element state [format %.2f [dict get $st elementSeconds]] s, residual [format %.2f [dict get $st residualSeconds]] s, tangent + factorisation [format %.2f [dict get $st tangentSeconds]] s, solves [format %.2f [dict get $st solveSeconds]] s, commit + recorders [format %.2f [dict get $st commitSeconds]] s; low-rank formations [dict get $st lowRankFormations] on [dict get $st lowRankEquations] equations (capacitance order [dict get $st capacitanceSize]), linear-part factorisations [dict get $st linearFactorizations]"
+puts "ml95: time in element state [format %.2f [dict get $st elementSeconds]] s, residual [format %.2f [dict get $st residualSeconds]] s, tangent + factorisation [format %.2f [dict get $st tangentSeconds]] s (element tangents [format %.2f [dict get $st blockSeconds]], columns of A_lin^-1 [format %.2f [dict get $st columnSeconds]], capacitance [format %.2f [dict get $st capacitanceSeconds]]), solves [format %.2f [dict get $st solveSeconds]] s, commit + recorders [format %.2f [dict get $st commitSeconds]] s; low-rank formations [dict get $st lowRankFormations] on [dict get $st lowRankEquations] equations (capacitance order [dict get $st capacitanceSize]), linear-part factorisations [dict get $st linearFactorizations]"
 if {$failed} { exit 2 }

@@ -173,13 +173,14 @@ dict with result {}
 remove recorders
 set st [analysisStats]
 puts "train ($tangent): $done steps, $iters iterations, [format %.2f [expr {double($iters)/max(1,$done)}]] per step, $retries steps retried with a line search, $substepped sub-stepped, wall time [format %.1f $wall] s ([format %.1f [expr {1e3 * $wall / max(1,$done)}]] ms a step)[expr {$failed ? " -- step $failed did not converge" : ""}]"
-puts "train: time in element state [format %.2f [dict get $st elementSeconds]] s, residual [format %.2f [dict get $st residualSeconds]] s, tangent + factorisation [format %.2f [dict get $st tangentSeconds]] s, solves [format %.2f [dict get $st solveSeconds]] s, commit + recorders [format %.2f [dict get $st commitSeconds]] s; capacitance order [dict get $st capacitanceSize], hierarchical formations [dict get $st hierarchicalFormations]"
+puts "train: time in element state [format %.2f [dict get $st elementSeconds]] s, residual [format %.2f [dict get $st residualSeconds]] s, tangent + factorisation [format %.2f [dict get $st tangentSeconds]] s (element tangents [format %.2f [dict get $st blockSeconds]], columns of A_lin^-1 [format %.2f [dict get $st columnSeconds]], capacitance [format %.2f [dict get $st capacitanceSeconds]]), solves [format %.2f [dict get $st solveSeconds]] s, commit + recorders [format %.2f [dict get $st commitSeconds]] s; capacitance order [dict get $st capacitanceSize], hierarchical formations [dict get $st hierarchicalFormations]"
 # the run's summary, last (the safety report reads a car folder's as "the run reached its end")
 set summary [dict create cars $cars tangent $tangent predictor $o(-predictor) algorithm $o(-algorithm) reformRatio $o(-reformRatio) tolerance $o(-tolerance) speed $speed steps $done requested $nSteps iterations $iters \
     retries $retries substepped $substepped failedStep $failed wall $wall \
     elementSeconds [dict get $st elementSeconds] residualSeconds [dict get $st residualSeconds] \
     tangentSeconds [dict get $st tangentSeconds] solveSeconds [dict get $st solveSeconds] \
-    commitSeconds [dict get $st commitSeconds]]
+    commitSeconds [dict get $st commitSeconds] blockSeconds [dict get $st blockSeconds] \
+    columnSeconds [dict get $st columnSeconds] capacitanceSeconds [dict get $st capacitanceSeconds]]
 for {set k 1} {$k <= $cars} {incr k} {
   set fs [open $outDir/car$k/run_summary.tcl w]; puts $fs [dict merge $summary [dict create car $k]]; close $fs
 }

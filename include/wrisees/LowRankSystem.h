@@ -37,6 +37,10 @@ struct LowRankStats {
   int separatorEquations = 0;     ///< Σ of the separators' sizes at the last formation (§5f)
   long hierarchicalFormations = 0;///< formations whose capacitance matrix was split (§5f)
   long declines = 0;              ///< formations declined to the full path after the build
+  // Where a formation's time goes (wall seconds, since the build; docs/fe-core.md §5b):
+  double blockSeconds = 0.0;       ///< J, the elements' tangents and their blocks' factors
+  double columnSeconds = 0.0;      ///< A_lin's factorisation and the new columns of A_lin⁻¹
+  double capacitanceSeconds = 0.0; ///< the plan, G's gather and the capacitance factorisation
   const char* lastDecline = "";   ///< why the last one was (a fixed text)
 };
 

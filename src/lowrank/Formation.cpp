@@ -3,6 +3,7 @@
 #include "wrisees/LowRankSystem.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <iterator>
@@ -22,10 +23,30 @@ static bool declined(LowRankStats& st, const char* why) {
   return false;
 }
 
+namespace {
+// Adds the wall time since the last split to one of LowRankStats' seconds (three clock reads a
+// formation).
+class PhaseClock {
+ public:
+  PhaseClock() : last_(std::chrono::steady_clock::now()) {}
+  void split(double& into) {
+    const auto now = std::chrono::steady_clock::now();
+    into += std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_;
+};
+}  // namespace
+
 bool LowRankSystem::formAndFactor(double c1, double c2, double c3, TangentKind kind) {
   tree_.resetProduct();  // until this formation's tree is planned
   if (!applicable_) return declined(stats_, notApplicable_);
-  if (!factorLinear(c1, c2, c3)) return declined(stats_, "the linear part is singular or ill-conditioned");
+  PhaseClock clock;
+  const bool linearOk = factorLinear(c1, c2, c3);
+  clock.split(stats_.columnSeconds);
+  if (!linearOk) return declined(stats_, "the linear part is singular or ill-conditioned");
 
   assembleActiveSet();
   // G follows J only in gatherActiveSet below, and the next formation regathers only the
@@ -60,12 +81,17 @@ bool LowRankSystem::formAndFactor(double c1, double c2, double c3, TangentKind k
     return declined(stats_, "a symmetric system met a nonsymmetric tangent");  // (gValid_ stays false)
   appendShiftBlock(shiftByElement);
   stats_.capacitanceSize = factors_.columns();
+  clock.split(stats_.blockSeconds);
   if (!planCapacitance())
     return declined(stats_, "a capacitance matrix too large for one dense LU, and no split at a cross-section");
+  clock.split(stats_.capacitanceSeconds);
   ensureColumns();
+  clock.split(stats_.columnSeconds);
   gValid_ = gWasValid;
   gatherActiveSet();
-  if (!factorPlanned()) return declined(stats_, "the capacitance matrix is singular");
+  const bool factored = factorPlanned();
+  clock.split(stats_.capacitanceSeconds);
+  if (!factored) return declined(stats_, "the capacitance matrix is singular");
   ++stats_.formations;
   return true;
 }

@@ -29,6 +29,13 @@ foreach algo {Newton ModifiedNewton KrylovNewton NewtonLineSearch {Newton -initi
   assertTrue "$algo: the low-rank run formed through the update" {[dict get $st lowRankFormations] > 0}
   assertTrue "$algo: one linear factorisation for the whole run" {[dict get $st linearFactorizations] == 1}
   assertTrue "$algo: 3 active equations (the column top, node 21)" {[dict get $st lowRankEquations] == 3}
+  # tangentSeconds' low-rank parts: each measured, together within it; none on the full path
+  set parts [expr {[dict get $st blockSeconds] + [dict get $st columnSeconds] + [dict get $st capacitanceSeconds]}]
+  assertTrue "$algo: the formation's parts timed ([dict get $st blockSeconds] [dict get $st columnSeconds] [dict get $st capacitanceSeconds])" \
+    {[dict get $st blockSeconds] > 0 && [dict get $st columnSeconds] > 0 && [dict get $st capacitanceSeconds] > 0}
+  assertTrue "$algo: the parts within tangentSeconds ($parts of [dict get $st tangentSeconds])" {$parts <= [dict get $st tangentSeconds]}
+  assertTrue "$algo: no low-rank parts on the full path" \
+    {[dict get $refStats blockSeconds] == 0 && [dict get $refStats columnSeconds] == 0 && [dict get $refStats capacitanceSeconds] == 0}
 }
 # A factorisation kept across a change of dt (Newton -factorOnce, ModifiedNewton): the
 # shortcut residual needs the factorised coefficients to be the current ones, else it must
