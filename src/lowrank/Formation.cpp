@@ -24,8 +24,8 @@ static bool declined(LowRankStats& st, const char* why) {
 }
 
 namespace {
-// Adds the wall time since the last split to one of LowRankStats' seconds (three clock reads a
-// formation).
+// Adds the wall time since the last split to one of LowRankStats' seconds (five clock reads a
+// formation, docs/fe-core.md §5b "Where a formation's time goes").
 class PhaseClock {
  public:
   PhaseClock() : last_(std::chrono::steady_clock::now()) {}
