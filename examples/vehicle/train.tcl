@@ -100,7 +100,8 @@ set trainSpan [expr {$cars * [vehicleAxleSpan $v] + ($cars - 1) * [dict get $v c
 if {$nSteps eq "whole"} {
   set approach [expr {$trainSpan + 8.0}]
   if {$o(-approach) ne ""} {
-    if {$o(-approach) < $approach} { trainFail "-approach $o(-approach) m does not hold the train: at least [format %.3f $approach] m (its axle span + 8 m)" }
+    # (1 nm of slack: the least length as printed, %.10g, given back must be taken)
+    if {$o(-approach) < $approach - 1e-9} { trainFail "-approach $o(-approach) m does not hold the train: at least [format %.10g $approach] m (its axle span + 8 m)" }
     set approach $o(-approach)
   }
   buildSevenSpan 0.6 7 $approach
