@@ -40,9 +40,8 @@ for r in "${runs[@]}"; do
   t1=$(date +%s.%N)
   wall=$(awk -v a="$t0" -v b="$t1" 'BEGIN {printf "%.2f", b - a}')
   steps=$(sed -n 's/^[a-z0-9]* ([A-Za-z]*[^)]*): \([0-9]*\) steps, .*/\1/p' "$log" | tail -1)
-  loop=$(sed -n 's/.*wall time \([0-9.]*\) s.*/\1/p' "$log" | tail -1)
   times=$(grep ': time in element state' "$log" | tail -1)
-  [ -n "$steps" ] && [ -n "$loop" ] && [ -n "$times" ] || { echo "speed_targets: no summary lines in $log" >&2; exit 1; }
+  if [ -z "$steps" ] || [ -z "$times" ]; then echo "speed_targets: no summary lines in $log" >&2; exit 1; fi
   # "time in element state A s, residual B s, tangent + factorisation C s (element tangents D,
   # columns of A_lin^-1 E, capacitance F), solves G s, commit + recorders H s"
   parts=$(echo "$times" | sed -n 's/.*element state \([0-9.]*\) s, residual \([0-9.]*\) s, tangent + factorisation [0-9.]* s (element tangents \([0-9.]*\), columns of A_lin^-1 \([0-9.]*\), capacitance \([0-9.]*\)), solves \([0-9.]*\) s, commit + recorders \([0-9.]*\) s.*/\1 \2 \3 \4 \5 \6 \7/p')
