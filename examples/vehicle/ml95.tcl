@@ -33,6 +33,13 @@
 #   -predictor kept       Newmark's predictor: kept (U of the last step, as OpenSees),
 #                         extrapolated or averaged (docs/fe-core.md §4; same converged steps,
 #                         fewer iterations)
+#   -algorithm Newton     the transient's algorithm: Newton (the paper's) or ModifiedNewton (the
+#                         tangent formed once a step); with CTS or perturb
+#   -reformRatio 0        ModifiedNewton's -reformRatio (wrisees': the tangent formed again within
+#                         a step after an iteration that contracts by less; 0: never)
+#   -tolerance 0.1        the transient's NormUnbalance [N] (the paper's; train.tcl uses 0.01)
+#                         (e.g. "-algorithm ModifiedNewton -reformRatio 0.3 -predictor averaged",
+#                         train.tcl's algorithm: docs/vehicle.md §8)
 #   -ySecondary 1.0       lateral semi-spacing of the secondary spring-dampers [m]
 #   -opsSystem WRIUmfPack  in OpenSees (WRI.so, docs/opensees-plugin.md): the transient's system
 #   -railElement 0.6      rail element length [m], 0.2 to 2.0: also the fastener spacing (one per
@@ -63,7 +70,8 @@
 #    +misalignment (its reaction is the lateral force of the paper) with the spin held; all
 #    released at the start of the transient (the paper; the published example ramps its preload
 #    out over 0.02-0.2 s instead). No irregularity (the paper).
-#  * Newmark gamma 0.5, beta 0.25, dt 0.001 s, Newton, NormUnbalance 0.1 N (static 1e-3 N).
+#  * Newmark gamma 0.5, beta 0.25, dt 0.001 s, Newton, NormUnbalance 0.1 N (static 1e-3 N; the
+#    defaults of -algorithm and -tolerance).
 #  * Wheelset 1 is the leading one; "left" is the +y wheel.
 source [file join [file dirname [info script]] ml95_model.tcl]
 source [file join [file dirname [info script]] .. bridge seven_span_model.tcl]
@@ -93,7 +101,7 @@ if {$nSteps ne "crossing" && (![string is integer -strict $nSteps] || $nSteps < 
 if {[llength $opts] % 2} { ml95Fail "options must be option/value pairs, got '$opts'" }
 array set o {-mu 0.3 -misalignment 1.0e-3 -profiles {} -cant 20 -bp {} -record {} -fallback 25
              -wri {} -ySecondary 1.0 -railElement 0.6 -irregularity {} -predictor kept
-             -opsSystem WRIUmfPack}
+             -opsSystem WRIUmfPack -algorithm Newton -reformRatio 0 -tolerance 0.1}
 set given {}
 foreach {k v} $opts {
   if {![info exists o($k)]} {
@@ -159,6 +167,14 @@ if {$o(-record) ne "" && $tangent in {BP auto}} {
 if {$o(-predictor) ni {kept extrapolated averaged}} { ml95Fail "-predictor must be kept, extrapolated or averaged, got '$o(-predictor)'" }
 set inOpenSees [expr {[info commands analysisStats] eq ""}]
 if {$inOpenSees && $o(-predictor) ne "kept"} { ml95Fail "-predictor $o(-predictor) is wrisees' (OpenSees' Newmark keeps U)" }
+if {$o(-algorithm) ni {Newton ModifiedNewton}} { ml95Fail "-algorithm must be Newton or ModifiedNewton, got '$o(-algorithm)'" }
+if {![isFiniteNumber $o(-tolerance)] || $o(-tolerance) <= 0} { ml95Fail "-tolerance must be a positive number of N, got '$o(-tolerance)'" }
+if {![isFiniteNumber $o(-reformRatio)] || $o(-reformRatio) < 0 || $o(-reformRatio) >= 1} { ml95Fail "-reformRatio must be a ratio in \[0, 1) (0: off), got '$o(-reformRatio)'" }
+if {$o(-reformRatio) > 0 && $o(-algorithm) ne "ModifiedNewton"} { ml95Fail "-reformRatio is ModifiedNewton's (give -algorithm ModifiedNewton)" }
+if {$inOpenSees && $o(-reformRatio) > 0} { ml95Fail "-reformRatio is wrisees' (OpenSees' ModifiedNewton has none)" }
+# The BP tangent's fallback and the paper's Tables 7-8 are Newton's: other algorithms with CTS or perturb only
+if {$o(-algorithm) ne "Newton" && $tangent ni {CTS perturb}} { ml95Fail "-algorithm $o(-algorithm) is for tangent CTS or perturb (BP and auto run Newton), got $tangent" }
+set algorithmWords [expr {$o(-reformRatio) > 0 ? [list ModifiedNewton -reformRatio $o(-reformRatio)] : [list $o(-algorithm)]}]
 if {$o(-irregularity) ne ""} {
   foreach side {left right} {
     if {![file isfile $o(-irregularity).$side]} { ml95Fail "-irregularity: cannot read '$o(-irregularity).$side'" }
@@ -246,7 +262,7 @@ recorder Node -file $outDir/deck_accel.out -precision 10 -time -node {*}$midNode
 constraints Transformation; numberer RCM
 if {$inOpenSees} { system $o(-opsSystem) } else { system SparseGeneral }
 set maxIter [expr {$tangent in {BP auto} ? 60 : 20}]
-test NormUnbalance 0.1 $maxIter; algorithm Newton
+test NormUnbalance $o(-tolerance) $maxIter; algorithm {*}$algorithmWords
 if {$inOpenSees} { integrator Newmark 0.5 0.25 } else { integrator Newmark 0.5 0.25 -predictor $o(-predictor) }
 analysis Transient
 set result [runTransient $nSteps 0.001 $outDir/unbalance_norms.out "ml95 ($tangent, $speed m/s)" $ml95(wri)]
@@ -274,6 +290,7 @@ puts "ml95: at t = [getTime %.3f] s: wheelset 1 left wheel lateral [format %.4e 
 # The run in machine-readable form, for the regression report (a Tcl dict).
 set fs [open $outDir/run_summary.tcl w]
 puts $fs [dict create tangent $tangent speed $speed steps $done requested $nSteps iterations $iters \
+    algorithm $algorithmWords tolerance $o(-tolerance) predictor $o(-predictor) \
     retries $retries substepped $substepped failedStep $failed wall $wall \
     fallbackSteps [dict get $st fallbackSteps] abandonedIterations [dict get $st abandonedIterations] \
     bpForms $bpN domainForms $bpD training $train elementSeconds [dict get $st elementSeconds] \

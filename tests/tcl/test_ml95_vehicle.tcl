@@ -90,6 +90,27 @@ foreach file {wheelset1_left_disp.out car_disp.out} {
   }
 }
 
+# (b3) -algorithm / -reformRatio / -tolerance (train.tcl's algorithm on the one vehicle,
+# docs/vehicle.md §8): the tangent once a step (and again after a poor contraction) to 0.01 N
+# from the averaged predictor — all steps, fewer formations than Newton's (one a step and more
+# only where an iteration contracts by less than 0.3), the same steps as the paper's protocol
+# to within its 0.1 N (1e-5 of each column's scale, as the predictors above)
+set outM [runExample 30 CTS $nSteps $::outDir/ml95_modified {-algorithm ModifiedNewton -reformRatio 0.3 -tolerance 0.01 -predictor averaged}]
+lassign [iterCount $outM] sm im
+assertTrue "ModifiedNewton: all steps" {$sm == $nSteps}
+assertTrue "ModifiedNewton: fewer formations than Newton's ($outM)" \
+    {[regexp {low-rank formations ([0-9]+)} $outM -> fm] && $fm >= $nSteps && $fm < $ic}
+foreach file {wheelset1_left_disp.out car_disp.out} {
+  set a [readRows $::outDir/ml95_cts/$file]
+  set b [readRows $::outDir/ml95_modified/$file]
+  set ncol [llength [lindex $a 0]]
+  for {set c 1} {$c < $ncol} {incr c} {
+    lassign [columnDiff $a $b $c] worst scale
+    assertTrue "$file column $c: ModifiedNewton at 0.01 N and Newton at 0.1 N agree (diff $worst, scale $scale)" \
+        {$worst <= 1e-5 * $scale}
+  }
+}
+
 # (c) every error comes before the model is built: no model line in the output
 foreach {what args pattern} {
   "speed zero" {0} "*speed must be a number of m/s in \\\[0.05, 150\\\], got '0'*"
@@ -113,6 +134,11 @@ foreach {what args pattern} {
   "run past the bridge" {50 CTS 5000} "*past the bridge end*at most*steps*"
   "-bp with the CTS" {30 CTS 10 x {-bp net}} "*-bp is for tangent BP or auto, not CTS*"
   "bad predictor" {30 CTS 10 x {-predictor linear}} "*-predictor must be kept, extrapolated or averaged, got 'linear'*"
+  "bad algorithm" {30 CTS 10 x {-algorithm KrylovNewton}} "*-algorithm must be Newton or ModifiedNewton, got 'KrylovNewton'*"
+  "reformRatio with Newton" {30 CTS 10 x {-reformRatio 0.3}} "*-reformRatio is ModifiedNewton's*"
+  "reformRatio 1" {30 CTS 10 x {-algorithm ModifiedNewton -reformRatio 1}} "*-reformRatio must be a ratio in \\\[0, 1) (0: off), got '1'*"
+  "tolerance zero" {30 CTS 10 x {-tolerance 0}} "*-tolerance must be a positive number of N, got '0'*"
+  "ModifiedNewton with auto" {30 auto 10 x {-algorithm ModifiedNewton -bp net}} "*-algorithm ModifiedNewton is for tangent CTS or perturb*"
 } {
   incr ::nChecks
   if {[catch {runExample {*}$args} msg] == 0} { error "FAIL $what: no error (output '$msg')" }
