@@ -3,7 +3,8 @@
 #
 #   wrisees examples/vehicle/ml95.tcl ?speed? ?tangent? ?nSteps? ?outDir? ?options?
 #   OpenSees examples/vehicle/ml95.tcl ...   (the same script with WRI.so on LD_LIBRARY_PATH:
-#            docs/opensees-plugin.md; the wrisees-only statistics and -predictor are left out)
+#            docs/opensees-plugin.md; the wrisees-only statistics, -predictor and -reformRatio
+#            are left out)
 #
 # speed    m/s (default 30; the paper runs 30 and 50), 0.05 to 150 (below ~1 m/s every step
 #          needs the line-search retry: the creep law saturates within tiny slips)
@@ -265,7 +266,8 @@ set maxIter [expr {$tangent in {BP auto} ? 60 : 20}]
 test NormUnbalance $o(-tolerance) $maxIter; algorithm {*}$algorithmWords
 if {$inOpenSees} { integrator Newmark 0.5 0.25 } else { integrator Newmark 0.5 0.25 -predictor $o(-predictor) }
 analysis Transient
-set result [runTransient $nSteps 0.001 $outDir/unbalance_norms.out "ml95 ($tangent, $speed m/s)" $ml95(wri)]
+# (the algorithm is given again after a line-search retry: the driver restores the run's own)
+set result [runTransient $nSteps 0.001 $outDir/unbalance_norms.out "ml95 ($tangent, $speed m/s)" $ml95(wri) linesearch $algorithmWords]
 dict with result {}
 puts "ml95 ($tangent, $speed m/s): $done steps, $iters iterations, [format %.2f [expr {double($iters)/max(1,$done)}]] per step, $retries steps retried with a line search, $substepped sub-stepped, wall time [format %.1f $wall] s[expr {$failed ? " -- step $failed did not converge" : ""}]"
 if {$inOpenSees} {
