@@ -79,16 +79,20 @@ lassign [iterCount $outX] sx ix
 puts "Newton iterations over $nSteps steps: predictor kept $ic, extrapolated $ix"
 assertTrue "extrapolated predictor: all steps" {$sx == $nSteps}
 assertTrue "extrapolated predictor: at most 60 % of the iterations ($ix against $ic)" {$ix <= 0.6 * $ic}
-foreach file {wheelset1_left_disp.out car_disp.out} {
-  set a [readRows $::outDir/ml95_cts/$file]
-  set b [readRows $::outDir/ml95_extrapolated/$file]
-  set ncol [llength [lindex $a 0]]
-  for {set c 1} {$c < $ncol} {incr c} {
-    lassign [columnDiff $a $b $c] worst scale
-    assertTrue "$file column $c: both predictors converge to the same steps (diff $worst, scale $scale)" \
-        {$worst <= 1e-5 * $scale}
+# Another run's displacements against the paper's protocol (ml95_cts): the same converged
+# steps to within the 0.1 N tolerance, 1e-5 of each column's scale
+proc sameStepsAsNewton {dir what} {
+  foreach file {wheelset1_left_disp.out car_disp.out} {
+    set a [readRows $::outDir/ml95_cts/$file]
+    set b [readRows $::outDir/$dir/$file]
+    set ncol [llength [lindex $a 0]]
+    for {set c 1} {$c < $ncol} {incr c} {
+      lassign [columnDiff $a $b $c] worst scale
+      assertTrue "$file column $c: $what (diff $worst, scale $scale)" {$worst <= 1e-5 * $scale}
+    }
   }
 }
+sameStepsAsNewton ml95_extrapolated "both predictors converge to the same steps"
 
 # (b3) -algorithm / -reformRatio / -tolerance (train.tcl's algorithm on the one vehicle,
 # docs/vehicle.md §8): the tangent once a step (and again after a poor contraction) to 0.01 N
@@ -100,16 +104,7 @@ lassign [iterCount $outM] sm im
 assertTrue "ModifiedNewton: all steps" {$sm == $nSteps}
 assertTrue "ModifiedNewton: fewer formations than Newton's ($outM)" \
     {[regexp {low-rank formations ([0-9]+)} $outM -> fm] && $fm >= $nSteps && $fm < $ic}
-foreach file {wheelset1_left_disp.out car_disp.out} {
-  set a [readRows $::outDir/ml95_cts/$file]
-  set b [readRows $::outDir/ml95_modified/$file]
-  set ncol [llength [lindex $a 0]]
-  for {set c 1} {$c < $ncol} {incr c} {
-    lassign [columnDiff $a $b $c] worst scale
-    assertTrue "$file column $c: ModifiedNewton at 0.01 N and Newton at 0.1 N agree (diff $worst, scale $scale)" \
-        {$worst <= 1e-5 * $scale}
-  }
-}
+sameStepsAsNewton ml95_modified "ModifiedNewton at 0.01 N and Newton at 0.1 N agree"
 
 # (c) every error comes before the model is built: no model line in the output
 foreach {what args pattern} {
