@@ -26,12 +26,12 @@ layout=${5:-grown}
 case "$layout" in
   grown) ;;
   fixed)
-    # the sixteen-car train's approach (train.tcl: axle span + 8 m), from the vehicle file
+    # the sixteen-car train's approach, by the proc train.tcl's whole layout uses
     probe=$(mktemp --suffix=.tcl)
     cat > "$probe" <<TCL
 source [file join {$root} examples common vehicle.tcl]
 set v [readVehicle [file join {$root} examples vehicles ml95.vehicle]]
-puts [expr {16 * [vehicleAxleSpan \$v] + 15 * [dict get \$v couplingGap] + 8.0}]
+puts [wholeCrossingApproach \$v 16]
 TCL
     approach=$("$exe" "$probe" 2>&1 | tail -1)
     rm -f "$probe"

@@ -5,20 +5,10 @@
 #include <algorithm>
 #include <chrono>
 
+#include "ScopeTimer.h"
+
 namespace wrisees::detail {
 
-/// Adds the scope's wall time to a counter.
-class ScopeTimer {
- public:
-  explicit ScopeTimer(double& sink) : sink_(sink), t0_(std::chrono::steady_clock::now()) {}
-  ~ScopeTimer() {
-    sink_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
-  }
-
- private:
-  double& sink_;
-  std::chrono::steady_clock::time_point t0_;
-};
 /// Bitwise equality: the shortcuts are exact only for exactly the vector they were derived for.
 inline bool sameBits(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   return a.size() == b.size() && std::equal(a.data(), a.data() + a.size(), b.data());

@@ -1,12 +1,12 @@
 #include "wrisees/Integrator.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 #include "wrisees/AnalysisModel.h"
 #include "wrisees/Domain.h"
 #include "wrisees/Error.h"
+#include "ScopeTimer.h"
 
 namespace wrisees {
 
@@ -24,13 +24,12 @@ void Integrator::commit(AnalysisModel& m) {
   m.keepCommittedResidual();
   m.syncElementsForCommit();
   const bool nodesCommitted = m.syncAndCommitNodes();
-  const auto t0 = std::chrono::steady_clock::now();
+  detail::ScopeTimer timer(m.times.commit);
   m.Uc = m.U;
   m.Vc = m.V;
   m.Ac = m.A;
   m.domain.commit(nodesCommitted);
   m.domain.record();
-  m.times.commit += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void Integrator::formTangent(AnalysisModel& m, TangentKind kind) {

@@ -30,6 +30,18 @@ proc runTransientReach {target h} {
   return 0
 }
 
+# The words of `algorithm` for a run's options -predictor, -algorithm, -reformRatio and
+# -tolerance (examples/vehicle/ml95.tcl, train.tcl), after checking them; a bad one goes to
+# failProc (the script's own error command) naming the option and what was expected.
+proc transientAlgorithm {failProc predictor algorithm reformRatio tolerance} {
+  if {$predictor ni {kept extrapolated averaged}} { $failProc "-predictor must be kept, extrapolated or averaged, got '$predictor'" }
+  if {$algorithm ni {Newton ModifiedNewton}} { $failProc "-algorithm must be Newton or ModifiedNewton, got '$algorithm'" }
+  if {![isFiniteNumber $tolerance] || $tolerance <= 0} { $failProc "-tolerance must be a positive number of N, got '$tolerance'" }
+  if {![isFiniteNumber $reformRatio] || $reformRatio < 0 || $reformRatio >= 1} { $failProc "-reformRatio must be a ratio in \[0, 1) (0: off), got '$reformRatio'" }
+  if {$reformRatio > 0 && $algorithm ne "ModifiedNewton"} { $failProc "-reformRatio is ModifiedNewton's (give -algorithm ModifiedNewton)" }
+  return [expr {$reformRatio > 0 ? [list ModifiedNewton -reformRatio $reformRatio] : [list $algorithm]}]
+}
+
 proc runTransient {nSteps dt normsFile label wriTags {retry linesearch} {algorithm Newton}} {
   if {$retry ni {linesearch substep}} { error "runTransient: retry must be linesearch or substep, got '$retry'" }
   if {[lindex $algorithm 0] ni {Newton ModifiedNewton}} { error "runTransient: algorithm must be Newton or ModifiedNewton (with its options), got '$algorithm'" }

@@ -120,6 +120,18 @@ proc vehicleAxleSpan {v} {
   expr {2 * ([dict get $v halfPivots] + [dict get $v halfWheelbase])}
 }
 
+# The axle span of `cars` such vehicles one behind the other (buildTrain's spacing): from the
+# first car's first axle to the last car's last.
+proc trainAxleSpan {v cars} {
+  expr {$cars * [vehicleAxleSpan $v] + ($cars - 1) * [dict get $v couplingGap]}
+}
+
+# The approach rails a whole crossing of that train needs beyond each abutment
+# (examples/vehicle/train.tcl: the train starts and ends 5 m off the bridge, 3 m to spare).
+proc wholeCrossingApproach {v cars} {
+  expr {[trainAxleSpan $v $cars] + 8.0}
+}
+
 proc buildVehicle {file x0 zRail {rails {}} {wriOptions {}} {perWheel {}} {index 0} {overrides {}}} {
   set v [readVehicle $file]
   dict for {key value} $overrides {

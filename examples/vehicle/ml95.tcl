@@ -165,17 +165,12 @@ if {$tangent eq "BP"} {
 if {$o(-record) ne "" && $tangent in {BP auto}} {
   ml95Fail "-record needs a reference tangent (CTS or perturb), not $tangent"
 }
-if {$o(-predictor) ni {kept extrapolated averaged}} { ml95Fail "-predictor must be kept, extrapolated or averaged, got '$o(-predictor)'" }
+set algorithmWords [transientAlgorithm ml95Fail $o(-predictor) $o(-algorithm) $o(-reformRatio) $o(-tolerance)]
 set inOpenSees [expr {[info commands analysisStats] eq ""}]
 if {$inOpenSees && $o(-predictor) ne "kept"} { ml95Fail "-predictor $o(-predictor) is wrisees' (OpenSees' Newmark keeps U)" }
-if {$o(-algorithm) ni {Newton ModifiedNewton}} { ml95Fail "-algorithm must be Newton or ModifiedNewton, got '$o(-algorithm)'" }
-if {![isFiniteNumber $o(-tolerance)] || $o(-tolerance) <= 0} { ml95Fail "-tolerance must be a positive number of N, got '$o(-tolerance)'" }
-if {![isFiniteNumber $o(-reformRatio)] || $o(-reformRatio) < 0 || $o(-reformRatio) >= 1} { ml95Fail "-reformRatio must be a ratio in \[0, 1) (0: off), got '$o(-reformRatio)'" }
-if {$o(-reformRatio) > 0 && $o(-algorithm) ne "ModifiedNewton"} { ml95Fail "-reformRatio is ModifiedNewton's (give -algorithm ModifiedNewton)" }
 if {$inOpenSees && $o(-reformRatio) > 0} { ml95Fail "-reformRatio is wrisees' (OpenSees' ModifiedNewton has none)" }
 # The BP tangent's fallback and the paper's Tables 7-8 are Newton's: other algorithms with CTS or perturb only
 if {$o(-algorithm) ne "Newton" && $tangent ni {CTS perturb}} { ml95Fail "-algorithm $o(-algorithm) is for tangent CTS or perturb (BP and auto run Newton), got $tangent" }
-set algorithmWords [expr {$o(-reformRatio) > 0 ? [list ModifiedNewton -reformRatio $o(-reformRatio)] : [list $o(-algorithm)]}]
 if {$o(-irregularity) ne ""} {
   foreach side {left right} {
     if {![file isfile $o(-irregularity).$side]} { ml95Fail "-irregularity: cannot read '$o(-irregularity).$side'" }

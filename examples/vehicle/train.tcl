@@ -78,17 +78,12 @@ foreach {k val} $opts {
   lappend given $k
   set o($k) $val
 }
-if {$o(-predictor) ni {kept extrapolated averaged}} { trainFail "-predictor must be kept, extrapolated or averaged, got '$o(-predictor)'" }
-if {$o(-algorithm) ni {Newton ModifiedNewton}} { trainFail "-algorithm must be Newton or ModifiedNewton, got '$o(-algorithm)'" }
-if {![isFiniteNumber $o(-tolerance)] || $o(-tolerance) <= 0} { trainFail "-tolerance must be a positive number of N, got '$o(-tolerance)'" }
-if {![isFiniteNumber $o(-reformRatio)] || $o(-reformRatio) < 0 || $o(-reformRatio) >= 1} { trainFail "-reformRatio must be a ratio in \[0, 1) (0: off), got '$o(-reformRatio)'" }
-if {$o(-algorithm) ne "ModifiedNewton"} {
-  if {"-reformRatio" in $given} { trainFail "-reformRatio is ModifiedNewton's (give -algorithm ModifiedNewton)" }
-  set o(-reformRatio) 0
-}
+# (the default -reformRatio 0.3 is ModifiedNewton's: off for Newton unless given)
+if {$o(-algorithm) ne "ModifiedNewton" && "-reformRatio" ni $given} { set o(-reformRatio) 0 }
+set algorithmWords [transientAlgorithm trainFail $o(-predictor) $o(-algorithm) $o(-reformRatio) $o(-tolerance)]
+if {$o(-algorithm) ne "ModifiedNewton" && "-reformRatio" in $given} { trainFail "-reformRatio is ModifiedNewton's (give -algorithm ModifiedNewton)" }
 if {$o(-approach) ne "" && (![isFiniteNumber $o(-approach)] || $o(-approach) <= 0)} { trainFail "-approach must be a positive length in m, got '$o(-approach)'" }
 if {$o(-approach) ne "" && $nSteps ne "whole"} { trainFail "-approach is for nSteps whole or whole:n (the approach rails' layout), got nSteps '$nSteps'" }
-set algorithmWords [expr {$o(-reformRatio) > 0 ? [list ModifiedNewton -reformRatio $o(-reformRatio)] : [list $o(-algorithm)]}]
 set v [readVehicle $vehicle]   ;# a bad file fails here, before anything is built
 if {$coupler ne ""} { set coupler [checkCoupler $coupler] }
 if {$outDir eq ""} { set outDir "results/train_${cars}_[expr {int($speed)}]_$tangent" }
@@ -96,12 +91,12 @@ if {$outDir eq ""} { set outDir "results/train_${cars}_[expr {int($speed)}]_$tan
 # --- model ---
 wipe
 set g 9.81; set dt 0.001
-set trainSpan [expr {$cars * [vehicleAxleSpan $v] + ($cars - 1) * [dict get $v couplingGap]}]
+set trainSpan [trainAxleSpan $v $cars]
 if {$nSteps eq "whole"} {
-  set approach [expr {$trainSpan + 8.0}]
+  set approach [wholeCrossingApproach $v $cars]
   if {$o(-approach) ne ""} {
-    # (1 nm of slack: the least length as printed, %.10g, given back must be taken)
-    if {$o(-approach) < $approach - 1e-9} { trainFail "-approach $o(-approach) m does not hold the train: at least [format %.10g $approach] m (its axle span + 8 m)" }
+    # (the least length in Tcl's shortest form, which reads back as the same number)
+    if {$o(-approach) < $approach} { trainFail "-approach $o(-approach) m does not hold the train: at least [expr {$approach}] m (its axle span + 8 m)" }
     set approach $o(-approach)
   }
   buildSevenSpan 0.6 7 $approach

@@ -3,7 +3,6 @@
 #include "wrisees/LowRankSystem.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <iterator>
@@ -13,6 +12,7 @@
 #include "wrisees/Element.h"
 #include "wrisees/Node.h"
 #include "wrisees/WorkerPool.h"
+#include "../ScopeTimer.h"
 
 namespace wrisees {
 
@@ -23,75 +23,68 @@ static bool declined(LowRankStats& st, const char* why) {
   return false;
 }
 
-namespace {
-// Adds the wall time since the last split to one of LowRankStats' seconds (five clock reads a
-// formation, docs/fe-core.md §5b "Where a formation's time goes").
-class PhaseClock {
- public:
-  PhaseClock() : last_(std::chrono::steady_clock::now()) {}
-  void split(double& into) {
-    const auto now = std::chrono::steady_clock::now();
-    into += std::chrono::duration<double>(now - last_).count();
-    last_ = now;
-  }
-
- private:
-  std::chrono::steady_clock::time_point last_;
-};
-}  // namespace
-
 bool LowRankSystem::formAndFactor(double c1, double c2, double c3, TangentKind kind) {
   tree_.resetProduct();  // until this formation's tree is planned
   if (!applicable_) return declined(stats_, notApplicable_);
-  PhaseClock clock;
-  const bool linearOk = factorLinear(c1, c2, c3);
-  clock.split(stats_.columnSeconds);
-  if (!linearOk) return declined(stats_, "the linear part is singular or ill-conditioned");
-
-  assembleActiveSet();
-  // G follows J only in gatherActiveSet below, and the next formation regathers only the
-  // positions that differ from this J: if anything between here and there gives up — an
-  // element's tangent throwing (a BP tangent abandoned for the fallback, a diverging state)
-  // or the symmetry check — G must be gathered whole next time, or positions whose equation
-  // changed here and not again there would keep the old equation's values (a wrong Woodbury
-  // solve: Newton directions off, seen as a CTS redo that no longer converged).
-  const bool gWasValid = gValid_;
-  gValid_ = false;
-  // A symmetric solver must not meet a nonsymmetric A: the block sum is assembled to check.
-  const bool checkSymmetry = factor_.namedRequiresSymmetric();
-  auto B = B_.topLeftCorner(m_, m_);
-  if (checkSymmetry) B.setZero();
-
-  // B = Σ blocks P_b U_b V_bᵀ P_bᵀ (P_b: the block's positions in J). An element whose tangent
-  // has its rows (or columns) in a subspace of dimension kc gives kc columns: W = (W Q) Qᵀ (or
-  // Q (Qᵀ W)); otherwise the block is taken whole, W = W Iᵀ.
-  factors_.clear();
-  shiftPos_.clear();
-  // With a hierarchy the shift goes in by element, next to the element's block (it is
-  // diagonal, so its pieces are blocks of their own and the split can cut between wheels, §5f);
-  // without, one block after all (as it always was).
-  const bool shiftByElement = shift_ != 0.0 && hierarchical_;
-  prepareBlocks(c1, c2, c3, kind);
-  for (const int ei : order_) {
-    const NonlinearElement& ne = nonlinear_[ei];
-    if (shiftByElement) appendShift(ne);
-    appendElementBlock(ne, c1, c2, c3, kind, checkSymmetry);
+  // The wall time of each part (docs/fe-core.md §5b, "Where a formation's time goes"); a part
+  // left by a decline or a throw counts up to there.
+  using detail::ScopeTimer;
+  {
+    ScopeTimer timer(stats_.columnSeconds);
+    if (!factorLinear(c1, c2, c3)) return declined(stats_, "the linear part is singular or ill-conditioned");
   }
-  if (checkSymmetry && (B - B.transpose()).cwiseAbs().maxCoeff() > 1e-10 * B.cwiseAbs().maxCoeff())
-    return declined(stats_, "a symmetric system met a nonsymmetric tangent");  // (gValid_ stays false)
-  appendShiftBlock(shiftByElement);
-  stats_.capacitanceSize = factors_.columns();
-  clock.split(stats_.blockSeconds);
-  if (!planCapacitance())
-    return declined(stats_, "a capacitance matrix too large for one dense LU, and no split at a cross-section");
-  clock.split(stats_.capacitanceSeconds);
-  ensureColumns();
-  clock.split(stats_.columnSeconds);
+  bool gWasValid = false;
+  {
+    ScopeTimer timer(stats_.blockSeconds);
+    assembleActiveSet();
+    // G follows J only in gatherActiveSet below, and the next formation regathers only the
+    // positions that differ from this J: if anything between here and there gives up — an
+    // element's tangent throwing (a BP tangent abandoned for the fallback, a diverging state)
+    // or the symmetry check — G must be gathered whole next time, or positions whose equation
+    // changed here and not again there would keep the old equation's values (a wrong Woodbury
+    // solve: Newton directions off, seen as a CTS redo that no longer converged).
+    gWasValid = gValid_;
+    gValid_ = false;
+    // A symmetric solver must not meet a nonsymmetric A: the block sum is assembled to check.
+    const bool checkSymmetry = factor_.namedRequiresSymmetric();
+    auto B = B_.topLeftCorner(m_, m_);
+    if (checkSymmetry) B.setZero();
+
+    // B = Σ blocks P_b U_b V_bᵀ P_bᵀ (P_b: the block's positions in J). An element whose tangent
+    // has its rows (or columns) in a subspace of dimension kc gives kc columns: W = (W Q) Qᵀ (or
+    // Q (Qᵀ W)); otherwise the block is taken whole, W = W Iᵀ.
+    factors_.clear();
+    shiftPos_.clear();
+    // With a hierarchy the shift goes in by element, next to the element's block (it is
+    // diagonal, so its pieces are blocks of their own and the split can cut between wheels, §5f);
+    // without, one block after all (as it always was).
+    const bool shiftByElement = shift_ != 0.0 && hierarchical_;
+    prepareBlocks(c1, c2, c3, kind);
+    for (const int ei : order_) {
+      const NonlinearElement& ne = nonlinear_[ei];
+      if (shiftByElement) appendShift(ne);
+      appendElementBlock(ne, c1, c2, c3, kind, checkSymmetry);
+    }
+    if (checkSymmetry && (B - B.transpose()).cwiseAbs().maxCoeff() > 1e-10 * B.cwiseAbs().maxCoeff())
+      return declined(stats_, "a symmetric system met a nonsymmetric tangent");  // (gValid_ stays false)
+    appendShiftBlock(shiftByElement);
+    stats_.capacitanceSize = factors_.columns();
+  }
+  {
+    ScopeTimer timer(stats_.capacitanceSeconds);
+    if (!planCapacitance())
+      return declined(stats_, "a capacitance matrix too large for one dense LU, and no split at a cross-section");
+  }
+  {
+    ScopeTimer timer(stats_.columnSeconds);
+    ensureColumns();
+  }
   gValid_ = gWasValid;
-  gatherActiveSet();
-  const bool factored = factorPlanned();
-  clock.split(stats_.capacitanceSeconds);
-  if (!factored) return declined(stats_, "the capacitance matrix is singular");
+  {
+    ScopeTimer timer(stats_.capacitanceSeconds);
+    gatherActiveSet();
+    if (!factorPlanned()) return declined(stats_, "the capacitance matrix is singular");
+  }
   ++stats_.formations;
   return true;
 }

@@ -173,13 +173,14 @@ proc recordRows {file} {
   set h [open $file]; set rows [split [string trim [read $h]] \n]; close $h
   return $rows
 }
-# Two runs' records of one file, value columns only: rows of each, the largest difference, the
-# largest magnitude of the second run's values and the span (max − min) of the first's.
-proc compareRecords {fileA fileB} {
+# Two runs' records of one file, value columns only (or columns first..last): rows of each, the
+# largest difference, the largest magnitude of the second run's values and the span (max − min)
+# of the first's.
+proc compareRecords {fileA fileB {first 1} {last end}} {
   set a [recordRows $fileA]; set b [recordRows $fileB]
   set diff 0.0; set maxAbs 0.0; set lo Inf; set hi -Inf
   foreach ra $a rb $b {
-    foreach x [lrange $ra 1 end] y [lrange $rb 1 end] {
+    foreach x [lrange $ra $first $last] y [lrange $rb $first $last] {
       set diff [expr {max($diff, abs($x - $y))}]; set maxAbs [expr {max($maxAbs, abs($y))}]
       set lo [expr {min($lo, $x)}]; set hi [expr {max($hi, $x)}]
     }
@@ -269,7 +270,6 @@ assertTrue "Manchester coach: the vertical rows keep their verdicts" {[regexp {b
 # crossing. Too short for the train: refused, naming the least length; that length: the
 # default's model, record for record; longer: more rail nodes, the same run up to the waves
 # the longer rails send back (1e-3 of each record's range).
-proc fileBytes {path} { set h [open $path rb]; set b [read $h]; close $h; return $b }
 proc approachRun {dir approach} {
   global exe
   file delete -force $dir
@@ -299,21 +299,10 @@ assertTrue "-approach +30 m: more nodes ([apply $nodesOf $msgLong] against [appl
 # wheelset starts 5 m before the abutment): the rail's end stiffens and reflects there, so the
 # longer approach moves the trailing wheelset's forces most and the leading one's (16 m from
 # the end) least — within 1e-3 of their range.
-proc columnsOff {fileA fileB first last} {
-  set a [recordRows $fileA]; set b [recordRows $fileB]
-  set diff 0.0; set lo Inf; set hi -Inf
-  foreach ra $a rb $b {
-    foreach x [lrange $ra $first $last] y [lrange $rb $first $last] {
-      set diff [expr {max($diff, abs($x - $y))}]
-      set lo [expr {min($lo, $x)}]; set hi [expr {max($hi, $x)}]
-    }
-  }
-  return [list $diff [expr {$hi - $lo}]]
-}
 set wfA $::outDir/approach_default/car1/wheel_force.out; set wfB $::outDir/approach_long/car1/wheel_force.out
 assertTrue "-approach +30 m: 30 rows each" {[llength [recordRows $wfA]] == 30 && [llength [recordRows $wfB]] == 30}
-lassign [columnsOff $wfA $wfB 1 12] offLead spanLead
-lassign [columnsOff $wfA $wfB 37 48] offTrail spanTrail
+set lead [compareRecords $wfA $wfB 1 12]; set offLead [dict get $lead diff]; set spanLead [dict get $lead span]
+set trail [compareRecords $wfA $wfB 37 48]; set offTrail [dict get $trail diff]
 assertTrue "-approach +30 m: the leading wheelset's forces agree ($offLead of $spanLead)" {$offLead <= 1e-3 * $spanLead}
 assertTrue "-approach +30 m: the trailing wheelset, near the rail's end, moves more ($offTrail against $offLead)" {$offTrail > $offLead}
 set rc [catch {exec $exe [file join .. .. examples vehicle train.tcl] 40 2>@1} msg]

@@ -23,6 +23,8 @@ proc expectError {what script pattern} {
 }
 proc done {} { puts stdout "ok: $::nChecks checks" }
 
+# A file's bytes (for byte-for-byte comparisons of records).
+proc fileBytes {path} { set h [open $path rb]; set b [read $h]; close $h; return $b }
 # The non-blank lines of a recorder file, each a list of numbers.
 proc readRows {file} {
   set f [open $file]; set data [read $f]; close $f
